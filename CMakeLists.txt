@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.22)
+project(mpcg VERSION 0.1.0 DESCRIPTION "Model predictive guidance for underactuated marine vehicles" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every executable lands in build/bin, every library in build/lib.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+option(MPCG_BUILD_TESTS "Build the unit and integration tests" ON)
+option(MPCG_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(MpcgWarnings)
+include(MpcgDependencies)
+
+# Components, bottom-up: each is a plain C++ library with no DDS inside.
+add_subdirectory(services/common)      # angles, errors, validation helpers
+add_subdirectory(vehicle_sim)          # vehicle models and the integrator
+add_subdirectory(services/control)     # low-level PID controllers
+add_subdirectory(guidance_server)      # line geometry, MPC (Ipopt + collocation), guidance laws
+add_subdirectory(services/indices)     # performance indices, scaling and score
+add_subdirectory(services/simulation)  # the in-process closed loop and its run files
+add_subdirectory(clients)              # the mpcg command-line front end
+
+if(MPCG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,38 @@
+// mpcg: the command-line front end of the model predictive guidance.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "commands.hpp"
+#include "mpcg/common/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mpcg: model predictive guidance for underactuated marine vehicles"};
+  app.require_subcommand(1);
+  std::vector<mpcg::cli::CommandRunner> commands = {mpcg::cli::add_simulate_command(app),
+                                                    mpcg::cli::add_bench_command(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    if (error.get_exit_code() == 0) return app.exit(error);  // --help
+
+    std::fprintf(stderr, "mpcg: %s\n", error.what());
+    std::fprintf(stderr, "Run with --help for the list of options.\n");
+    return mpcg::cli::kExitBadInput;
+  }
+  try {
+    for (const auto& run : commands) {
+      const int status = run();
+      if (status >= 0) return status;
+    }
+  } catch (const mpcg::InputError& error) {
+    std::fprintf(stderr, "mpcg: invalid input: %s\n", error.what());
+    return mpcg::cli::kExitBadInput;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "mpcg: error: %s\n", error.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,199 @@
+#include "scenario_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "mpcg/common/angles.hpp"
+#include "mpcg/common/input_error.hpp"
+
+namespace mpcg::cli {
+
+namespace {
+
+using simulation::Scenario;
+
+double parse_number(const std::string& key, const std::string& text) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError(key, "expected a number, got '" + text + "'");
+  if (!std::isfinite(value)) throw InputError(key, "must be a finite number, got '" + text + "'");
+  return value;
+}
+
+int parse_integer(const std::string& key, const std::string& text) {
+  const double value = parse_number(key, text);
+  if (value != std::floor(value) || std::abs(value) > 1e9) {
+    throw InputError(key, "expected a whole number, got '" + text + "'");
+  }
+  return static_cast<int>(value);
+}
+
+bool parse_bool(const std::string& key, const std::string& text) {
+  if (text == "true" || text == "yes" || text == "1") return true;
+  if (text == "false" || text == "no" || text == "0") return false;
+  throw InputError(key, "expected true or false, got '" + text + "'");
+}
+
+// Builders for the table below.
+SettingSpec number(std::string key, std::string help, double Scenario::*field) {
+  return {key, std::move(help), false,
+          [key, field](Scenario& s, const std::string& v) { s.*field = parse_number(key, v); }};
+}
+
+template <typename Setter>
+SettingSpec custom(std::string key, std::string help, Setter setter, bool is_switch = false) {
+  return {key, std::move(help), is_switch,
+          [key, setter](Scenario& s, const std::string& v) { setter(s, key, v); }};
+}
+
+std::string normalise_key(std::string key) {
+  std::replace(key.begin(), key.end(), '_', '-');
+  return key;
+}
+
+const SettingSpec* find_setting(const std::string& key) {
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (spec.key == key) return &spec;
+  }
+  return nullptr;
+}
+
+// A YAML value as the text the command line would carry.
+std::string yaml_scalar_text(const std::string& key, const YAML::Node& node) {
+  if (key == "waypoints" && node.IsSequence()) {
+    std::ostringstream text;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node point = node[i];
+      if (!point.IsSequence() || point.size() != 2) {
+        throw InputError("waypoints[" + std::to_string(i) + "]", "expected [x, y]");
+      }
+      text << (i ? ";" : "") << point[0].as<std::string>() << "," << point[1].as<std::string>();
+    }
+    return text.str();
+  }
+  if (!node.IsScalar()) throw InputError(key, "expected a single value");
+  return node.as<std::string>();
+}
+
+}  // namespace
+
+std::vector<path::Point> parse_waypoints(const std::string& text) {
+  std::vector<path::Point> points;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ';')) {
+    const std::string field = "waypoints[" + std::to_string(points.size()) + "]";
+    const auto comma = item.find(',');
+    if (comma == std::string::npos) throw InputError(field, "expected 'x,y', got '" + item + "'");
+    points.push_back({parse_number(field + ".x", item.substr(0, comma)),
+                      parse_number(field + ".y", item.substr(comma + 1))});
+  }
+  return points;
+}
+
+const std::vector<SettingSpec>& scenario_settings() {
+  using mpc::HorizonMode;
+  static const std::vector<SettingSpec> settings = {
+      custom("Tp", "prediction horizon [s]",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Tp = parse_number(k, v); }),
+      custom("Nsteps", "control intervals over the horizon",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Nsteps = parse_integer(k, v); }),
+      custom("horizon-mode", "acado (Nsteps intervals of Tp/Nsteps) | control-horizon (Tc = Nsteps*Ts)",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.horizon_mode = mpc::parse_horizon_mode(v, k); }),
+      custom("Kd", "weight of d^2",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Kd = parse_number(k, v); }),
+      custom("Kbeta", "weight of beta^2",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Kbeta = parse_number(k, v); }),
+      custom("Kdint", "weight of d_int^2",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Kdint = parse_number(k, v); }),
+      custom("model", "prediction model: linear | sin",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.model = mpc::parse_model(v, k); }),
+      custom("no-dint", "leave the integral state d_int out of the model",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); },
+             true),
+      custom("nu-hat", "current estimate across the line fed to the model [m/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.nu_hat = parse_number(k, v); }),
+      custom("collocation-degree", "Radau IIA points per element (1-5)",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.collocation_degree = parse_integer(k, v); }),
+      custom("elements-per-interval", "collocation elements per control interval",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.elements_per_interval = parse_integer(k, v); }),
+      custom("tol", "Ipopt tolerance",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.ipopt.tol = parse_number(k, v); }),
+      custom("max-iter", "Ipopt iteration limit per solve",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.ipopt.max_iter = parse_integer(k, v); }),
+      custom("max-solve-time", "wall-time budget per solve [s]",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.ipopt.max_solve_time = parse_number(k, v); }),
+      number("d0", "initial cross-track error [m]", &Scenario::d0),
+      number("beta0", "initial heading error [rad] (pi: pointing backwards)", &Scenario::beta0),
+      number("s0", "initial along-track position [m]", &Scenario::s0),
+      number("U", "surge speed through the water [m/s]", &Scenario::U),
+      custom("current-x", "current, earth x [m/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.current.x = parse_number(k, v); }),
+      custom("current-y", "current, earth y [m/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.current.y = parse_number(k, v); }),
+      custom("rmax-deg", "yaw-rate bound [deg/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.r_max = deg_to_rad(parse_number(k, v)); }),
+      number("duration", "simulated time [s]", &Scenario::duration),
+      number("Ts", "guidance sample time [s]", &Scenario::Ts),
+      number("epsilon", "steady-state zone of the indices [m]", &Scenario::epsilon),
+      number("switch-distance", "switch legs this far before a line's end [m]", &Scenario::switch_distance),
+      custom("rk4-substeps", "RK4 steps per sample for the vehicle",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.rk4_substeps = parse_integer(k, v); }),
+      custom("vehicle", "vehicle model: kinematic | dynamic",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.vehicle = simulation::parse_vehicle(v, k); }),
+      custom("waypoints", "mission waypoints 'x1,y1;x2,y2;...' [m]",
+             [](Scenario& s, const std::string&, const std::string& v) { s.waypoints = parse_waypoints(v); }),
+  };
+  return settings;
+}
+
+void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& error) {
+    throw InputError("config", file.string() + ": " + error.what());
+  }
+  if (root.IsNull()) return;  // an empty file changes nothing
+  if (!root.IsMap()) throw InputError("config", file.string() + ": expected a mapping of settings");
+  for (const auto& entry : root) {
+    const std::string key = normalise_key(entry.first.as<std::string>());
+    const SettingSpec* spec = find_setting(key);
+    if (spec == nullptr) throw InputError(key, "unknown setting in " + file.string());
+    spec->apply(scenario, yaml_scalar_text(key, entry.second));
+  }
+}
+
+void ScenarioOptions::add_to(CLI::App& command) {
+  command_ = &command;
+  command.add_option("--config", config_file_, "YAML file with any of the settings below")
+      ->check(CLI::ExistingFile);
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (spec.is_switch) {
+      command.add_flag("--" + spec.key, switches_[spec.key], spec.help);
+    } else {
+      command.add_option("--" + spec.key, values_[spec.key], spec.help);
+    }
+  }
+}
+
+simulation::Scenario ScenarioOptions::build(simulation::Scenario scenario) const {
+  if (!config_file_.empty()) apply_yaml_file(scenario, config_file_);
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (command_->count("--" + spec.key) == 0) continue;  // not given: keep default/config
+    spec.apply(scenario, spec.is_switch ? (switches_.at(spec.key) ? "true" : "false")
+                                        : values_.at(spec.key));
+  }
+  simulation::validate(scenario);
+  return scenario;
+}
+
+}  // namespace mpcg::cli

@@ -1,0 +1,51 @@
+// The scenario settings shared by the command line and YAML config files:
+// one table of keys, so `--Tp 30` and `Tp: 30` are the same setting and a
+// bad value is reported under the same name either way.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "mpcg/simulation/scenario.hpp"
+
+namespace mpcg::cli {
+
+struct SettingSpec {
+  std::string key;   ///< flag name without "--", YAML key
+  std::string help;
+  bool is_switch;    ///< a flag without a value on the command line (true/false in YAML)
+  std::function<void(simulation::Scenario&, const std::string&)> apply;
+};
+
+/// Every scenario setting, in help order.
+const std::vector<SettingSpec>& scenario_settings();
+
+/// Collects scenario settings from the command line and a --config file.
+class ScenarioOptions {
+ public:
+  /// Registers --config and every setting's flag on `command`.
+  void add_to(CLI::App& command);
+  /// The scenario: defaults, then the config file, then the flags given.
+  /// Throws mpcg::InputError naming the key for any bad value.
+  simulation::Scenario build(simulation::Scenario defaults = {}) const;
+
+ private:
+  std::string config_file_;
+  std::map<std::string, std::string> values_;
+  std::map<std::string, bool> switches_;
+  CLI::App* command_ = nullptr;
+};
+
+/// Applies a YAML mapping of settings (keys as on the command line; '_'
+/// may stand for '-'). Throws mpcg::InputError naming the key.
+void apply_yaml_file(simulation::Scenario& scenario, const std::filesystem::path& file);
+
+/// Parses "x1,y1;x2,y2;..." into waypoints (InputError "waypoints").
+std::vector<path::Point> parse_waypoints(const std::string& text);
+
+}  // namespace mpcg::cli

@@ -1,0 +1,38 @@
+// Model predictive guidance (the paper's MPC) over a mission's lines.
+#pragma once
+
+#include "mpcg/guidance/guidance_law.hpp"
+#include "mpcg/mpc/mpc_solver.hpp"
+#include "mpcg/path/path_follower.hpp"
+
+namespace mpcg::guidance {
+
+/// Each sample: update the active line (switching legs), form (d, beta,
+/// d_int) in the line's frame, solve the MPC and return its first control.
+///
+/// d_int integrates the measured d with the trapezoidal rule and restarts at
+/// 0 on every new line, as the paper's d_int0 = 0; the MPC's warm start is
+/// dropped on a switch, since the old plan belongs to another line.
+class MpcGuidance final : public GuidanceLaw {
+ public:
+  /// `surge_speed` is the reference passed on to the low-level controller
+  /// (and should equal settings.U, the MPC's model speed).
+  MpcGuidance(const mpc::MpcSettings& settings, path::PathFollower path, double surge_speed);
+
+  GuidanceOutput step(const Navigation& navigation) override;
+  std::string name() const override { return "mpc"; }
+
+  const mpc::MpcSolver& solver() const { return solver_; }
+  const path::PathFollower& path() const { return path_; }
+
+ private:
+  mpc::MpcSolver solver_;
+  path::PathFollower path_;
+  double surge_speed_;
+  double d_int_ = 0.0;
+  double previous_d_ = 0.0;
+  double previous_t_ = 0.0;
+  bool has_previous_ = false;
+};
+
+}  // namespace mpcg::guidance

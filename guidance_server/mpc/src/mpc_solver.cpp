@@ -1,0 +1,225 @@
+#include "mpcg/mpc/mpc_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "mpc_nlp.hpp"
+#include "mpcg/common/input_error.hpp"
+
+namespace mpcg::mpc {
+
+const char* to_string(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::kSolved: return "solved";
+    case SolverStatus::kSolvedAcceptable: return "acceptable";
+    case SolverStatus::kMaxIterations: return "max_iterations";
+    case SolverStatus::kCpuTimeExceeded: return "time_exceeded";
+    case SolverStatus::kInfeasible: return "infeasible";
+    case SolverStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+const char* to_string(ReferenceSource source) {
+  switch (source) {
+    case ReferenceSource::kOptimal: return "optimal";
+    case ReferenceSource::kPreviousPlan: return "previous_plan";
+    case ReferenceSource::kFallbackLaw: return "fallback_law";
+  }
+  return "fallback_law";
+}
+
+namespace {
+
+SolverStatus from_ipopt(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return SolverStatus::kSolved;
+    case Ipopt::Solved_To_Acceptable_Level: return SolverStatus::kSolvedAcceptable;
+    case Ipopt::Maximum_Iterations_Exceeded: return SolverStatus::kMaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+    case Ipopt::User_Requested_Stop:  // our wall-time budget, see MpcNlp
+      return SolverStatus::kCpuTimeExceeded;
+    case Ipopt::Infeasible_Problem_Detected: return SolverStatus::kInfeasible;
+    default: return SolverStatus::kFailed;
+  }
+}
+
+// One Ipopt application with its options; the first solve builds Ipopt's
+// algorithm objects, every later one re-uses them (ReOptimizeTNLP) together
+// with MUMPS's symbolic analysis (warm_start_same_structure).
+class IpoptRunner {
+ public:
+  IpoptRunner(const MpcSettings& settings, bool constant_derivatives, bool warm_start)
+      : app_(IpoptApplicationFactory()) {
+    Ipopt::OptionsList& options = *app_->Options();
+    options.SetIntegerValue("print_level", settings.ipopt.print_level);
+    options.SetStringValue("sb", "yes");
+    options.SetNumericValue("tol", settings.ipopt.tol);
+    options.SetNumericValue("acceptable_tol", settings.ipopt.acceptable_tol);
+    options.SetIntegerValue("max_iter", settings.ipopt.max_iter);
+    options.SetStringValue("mu_strategy", "monotone");
+    // MUMPS has a large fixed cost per call at this size (about 1 M
+    // instructions, mostly its save/restore bookkeeping), so every call
+    // saved counts: no mandatory iterative-refinement solve per step.
+    options.SetIntegerValue("min_refinement_steps", 0);
+    if (constant_derivatives) {
+      // The linear model is a QP: Ipopt evaluates the derivatives once.
+      options.SetStringValue("jac_c_constant", "yes");
+      options.SetStringValue("jac_d_constant", "yes");
+      options.SetStringValue("hessian_constant", "yes");
+    }
+    if (warm_start) {
+      // Start near the previous optimum: small barrier parameter, duals kept,
+      // and only a tiny push away from the bounds.
+      options.SetStringValue("warm_start_init_point", "yes");
+      options.SetNumericValue("mu_init", 1e-6);
+      options.SetNumericValue("warm_start_bound_push", 1e-6);
+      options.SetNumericValue("warm_start_bound_frac", 1e-6);
+      options.SetNumericValue("warm_start_slack_bound_push", 1e-6);
+      options.SetNumericValue("warm_start_slack_bound_frac", 1e-6);
+      options.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    }
+    for (const auto& [name, value] : settings.ipopt.extra) {
+      if (!options.SetStringValue(name, value, true, true) &&
+          !options.SetNumericValue(name, std::stod(value), true, true) &&
+          !options.SetIntegerValue(name, std::stoi(value), true, true)) {
+        throw InputError("ipopt." + name, "not accepted by Ipopt: '" + value + "'");
+      }
+    }
+    if (app_->Initialize() != Ipopt::Solve_Succeeded) {
+      throw InputError("ipopt", "Ipopt rejected the options");
+    }
+  }
+
+  SolverStatus run(const Ipopt::SmartPtr<MpcNlp>& nlp, int& iterations) {
+    Ipopt::ApplicationReturnStatus status;
+    if (!started_) {
+      status = app_->OptimizeTNLP(nlp);
+      started_ = true;
+      app_->Options()->SetStringValue("warm_start_same_structure", "yes");
+    } else {
+      status = app_->ReOptimizeTNLP(nlp);
+    }
+    const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app_->Statistics();
+    iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : 0;
+    return from_ipopt(status);
+  }
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  bool started_ = false;
+};
+
+}  // namespace
+
+struct MpcSolver::IpoptState {
+  Ipopt::SmartPtr<MpcNlp> nlp;
+  IpoptRunner cold;
+  IpoptRunner warm;
+};
+
+MpcSolver::MpcSolver(const MpcSettings& settings)
+    : transcription_((validate(settings), settings)) {
+  const bool constant = transcription_.has_constant_derivatives();
+  ipopt_ = std::make_unique<IpoptState>(IpoptState{new MpcNlp(transcription_),
+                                         IpoptRunner(settings, constant, false),
+                                         IpoptRunner(settings, constant, true)});
+  plan_.assign(transcription_.variable_count(), 0.0);
+}
+
+MpcSolver::~MpcSolver() = default;
+
+void MpcSolver::reset() {
+  warm_ = false;
+  has_plan_ = false;
+}
+
+double MpcSolver::fallback_law(const ModelState& state) const {
+  // Line of sight with a look-ahead of a few seconds of travel, turning at
+  // the bounded rate. No wrapping: the model's beta lives in [-pi, pi], so a
+  // vehicle at beta = +pi turns towards smaller beta, as the MPC would.
+  const MpcSettings& s = settings();
+  const double lookahead = std::max(1.0, 4.0 * s.U);
+  const double desired_beta = -std::atan(state.d / lookahead);
+  constexpr double kTurnTime = 1.0;  // s to remove the heading error at the unsaturated rate
+  return std::clamp(-(state.beta - desired_beta) / kTurnTime, -s.r_max, s.r_max);
+}
+
+void MpcSolver::prepare_guess(const ModelState& state) {
+  std::vector<double>& z = ipopt_->nlp->primal();
+  if (warm_) {
+    const std::vector<double> previous = z;
+    transcription_.shifted_guess(previous.data(), ipopt_->nlp->initial_state(), settings().Ts,
+                                 z.data());
+  } else {
+    transcription_.rollout_guess(
+        state, [this](const ModelState& x) { return fallback_law(x); }, z.data());
+    ipopt_->nlp->clear_duals();
+  }
+  ipopt_->nlp->set_initial_state(state);
+}
+
+MpcSolution MpcSolver::solve(const ModelState& state) {
+  require_finite("state.d", state.d);
+  require_finite("state.beta", state.beta);
+  require_finite("state.d_int", state.d_int);
+  const auto start = std::chrono::steady_clock::now();
+  plan_age_ += settings().Ts;
+
+  const bool warm = warm_ && settings().ipopt.warm_start;
+  warm_ = warm;
+  prepare_guess(state);
+  ipopt_->nlp->start_clock(settings().ipopt.max_solve_time);
+  MpcSolution solution;
+  solution.status = (warm ? ipopt_->warm : ipopt_->cold).run(ipopt_->nlp, solution.iterations);
+
+  const std::vector<double>& z = ipopt_->nlp->primal();
+  const double first_control = z[transcription_.control_index(0)];
+  if (succeeded(solution.status) && std::isfinite(first_control)) {
+    solution.r_ref = std::clamp(first_control, -settings().r_max, settings().r_max);
+    solution.source = ReferenceSource::kOptimal;
+    solution.cost = ipopt_->nlp->objective_value();
+    plan_ = z;
+    plan_initial_ = state;
+    plan_age_ = 0.0;
+    has_plan_ = true;
+    warm_ = true;
+  } else {
+    solution = fall_back(state, solution);
+    warm_ = false;  // the iterate is not a trustworthy start
+  }
+  solution.solve_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return solution;
+}
+
+MpcSolution MpcSolver::fall_back(const ModelState& state, MpcSolution solution) const {
+  if (has_plan_ && plan_age_ < settings().Tp) {
+    solution.r_ref = transcription_.control_at(plan_.data(), plan_age_);
+    solution.source = ReferenceSource::kPreviousPlan;
+  } else {
+    solution.r_ref = fallback_law(state);
+    solution.source = ReferenceSource::kFallbackLaw;
+  }
+  solution.r_ref = std::clamp(solution.r_ref, -settings().r_max, settings().r_max);
+  return solution;
+}
+
+std::vector<PredictedPoint> MpcSolver::predicted_horizon(double dt) const {
+  std::vector<PredictedPoint> points;
+  if (!has_plan_ || dt <= 0.0) return points;
+  const double remaining = settings().Tp - plan_age_;
+  for (double t = 0.0; t <= remaining + 1e-9; t += dt) {
+    const double plan_time = t + plan_age_;
+    points.push_back({t, transcription_.state_at(plan_.data(), plan_initial_, plan_time),
+                      transcription_.control_at(plan_.data(), plan_time)});
+  }
+  return points;
+}
+
+}  // namespace mpcg::mpc

@@ -1,0 +1,28 @@
+// The one exception type for rejected input: it names the offending field so
+// that every front end (command line, config file, DDS message) can report it.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace mpcg {
+
+class InputError : public std::invalid_argument {
+ public:
+  InputError(std::string field, const std::string& reason);
+
+  /// The name of the rejected field, e.g. "Tp" or "waypoints[2].x".
+  const std::string& field() const noexcept { return field_; }
+
+ private:
+  std::string field_;
+};
+
+/// Throws InputError unless `value` is finite.
+void require_finite(const std::string& field, double value);
+/// Throws InputError unless `value` is finite and > 0.
+void require_positive(const std::string& field, double value);
+/// Throws InputError unless `value` is finite and >= 0.
+void require_non_negative(const std::string& field, double value);
+
+}  // namespace mpcg

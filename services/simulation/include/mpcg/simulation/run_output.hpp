@@ -1,0 +1,32 @@
+// The files a run writes: log.csv (one row per Ts) and summary.json.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mpcg/simulation/closed_loop.hpp"
+
+namespace mpcg::simulation {
+
+/// The header of log.csv, in column order.
+const std::vector<const char*>& log_columns();
+
+void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>& log);
+
+/// The indices of one episode as JSON; undefined indices are null.
+nlohmann::json indices_json(const indices::EpisodeIndices& indices);
+
+/// summary.json: "indices" (the first leg), "legs", "solver",
+/// "max_abs_r_ref_deg", "mission_complete", "wall_s" and the "scenario".
+nlohmann::json summary_json(const Scenario& scenario, const RunResult& result);
+
+/// The scenario as the flat key/value map that `mpcg simulate --config` reads.
+nlohmann::json scenario_json(const Scenario& scenario);
+
+/// Writes log.csv and summary.json into `directory` (created if needed).
+void write_run(const std::filesystem::path& directory, const Scenario& scenario,
+               const RunResult& result);
+
+}  // namespace mpcg::simulation

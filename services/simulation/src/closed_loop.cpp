@@ -1,0 +1,142 @@
+#include "mpcg/simulation/closed_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "mpcg/guidance/mpc_guidance.hpp"
+#include "mpcg/path/path_follower.hpp"
+#include "mpcg/vehicle/dynamic_model.hpp"
+#include "mpcg/vehicle/kinematic_model.hpp"
+
+namespace mpcg::simulation {
+
+namespace {
+
+std::unique_ptr<vehicle::VehicleModel> make_vehicle(const Scenario& scenario) {
+  if (scenario.vehicle == VehicleKind::kDynamic) {
+    return std::make_unique<vehicle::DynamicModel>(scenario.dynamics, scenario.current);
+  }
+  return std::make_unique<vehicle::KinematicModel>(scenario.current);
+}
+
+vehicle::VehicleState initial_state(const Scenario& scenario) {
+  const path::Line first = path::lines_from_waypoints(scenario.waypoints).front();
+  const path::Point p = first.point_at(scenario.s0, scenario.d0);
+  return {p.x, p.y, first.heading() + scenario.beta0, scenario.U, 0.0};
+}
+
+LogRow make_row(double t, const vehicle::VehicleState& state,
+                const guidance::GuidanceOutput& out) {
+  LogRow row;
+  row.t = t;
+  row.x = state.x;
+  row.y = state.y;
+  row.psi = state.psi;
+  row.u = state.u;
+  row.r = state.r;
+  row.r_ref = out.r_ref;
+  row.s = out.frame.s;
+  row.d = out.frame.d;
+  row.beta = out.frame.beta;
+  row.d_int = out.d_int;
+  row.line = static_cast<int>(out.line);
+  row.solve_ms = out.solve_ms;
+  row.solver_status = out.solver_status;
+  row.reference_source = out.reference_source;
+  row.iterations = out.iterations;
+  return row;
+}
+
+}  // namespace
+
+double percentile(const std::vector<double>& sorted, double fraction) {
+  if (sorted.empty()) return 0.0;
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(sorted.size())));
+  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
+
+std::unique_ptr<guidance::GuidanceLaw> make_guidance(const Scenario& scenario) {
+  path::PathFollower path(path::lines_from_waypoints(scenario.waypoints), scenario.switch_distance);
+  return std::make_unique<guidance::MpcGuidance>(effective_mpc(scenario), std::move(path),
+                                                 scenario.U);
+}
+
+RunResult run_closed_loop(const Scenario& scenario) {
+  validate(scenario);
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::unique_ptr<guidance::GuidanceLaw> guidance = make_guidance(scenario);
+  std::unique_ptr<vehicle::VehicleModel> vehicle = make_vehicle(scenario);
+  control::LowLevelController low_level(vehicle->actuation(), scenario.low_level,
+                                        scenario.dynamics);
+  vehicle::VehicleState state = initial_state(scenario);
+
+  RunResult result;
+  const auto samples = static_cast<long>(std::floor(scenario.duration / scenario.Ts + 1e-9));
+  result.log.reserve(static_cast<std::size_t>(samples) + 1);
+  for (long k = 0; k <= samples; ++k) {
+    const double t = static_cast<double>(k) * scenario.Ts;  // no drift from repeated sums
+    const guidance::GuidanceOutput out =
+        guidance->step({t, state.x, state.y, state.psi, state.u, state.r});
+    result.log.push_back(make_row(t, state, out));
+    result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(out.r_ref));
+    result.mission_complete = out.mission_complete;
+    if (scenario.stop_when_complete && out.mission_complete) break;
+
+    control::LowLevelReference reference;
+    reference.surge_speed = out.surge_ref;
+    reference.yaw_rate = out.r_ref;
+    reference.heading = out.heading_ref;
+    const control::YawMode mode = out.kind == guidance::ReferenceKind::kHeading
+                                      ? control::YawMode::kHeading
+                                      : control::YawMode::kYawRate;
+    const vehicle::ActuatorCommand command = low_level.step(reference, mode, state, scenario.Ts);
+    state = vehicle->step(state, command, scenario.Ts, scenario.rk4_substeps);
+  }
+  result.legs = evaluate_legs(result.log, {scenario.epsilon, scenario.r_max});
+  result.solver = solver_statistics(result.log);
+  result.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+std::vector<LegResult> evaluate_legs(const std::vector<LogRow>& log,
+                                     const indices::IndexOptions& options) {
+  std::vector<LegResult> legs;
+  std::size_t begin = 0;
+  while (begin < log.size()) {
+    std::size_t end = begin;
+    while (end < log.size() && log[end].line == log[begin].line) ++end;
+    std::vector<indices::Sample> episode;
+    for (std::size_t i = begin; i < end; ++i) {
+      episode.push_back({log[i].t, log[i].s, log[i].d, log[i].r_ref, log[i].r});
+    }
+    if (episode.size() >= 2) legs.push_back({log[begin].line, indices::compute_indices(episode, options)});
+    begin = end;
+  }
+  return legs;
+}
+
+SolverStatistics solver_statistics(const std::vector<LogRow>& log) {
+  SolverStatistics stats;
+  std::vector<double> times;
+  double iterations = 0.0;
+  for (const LogRow& row : log) {
+    if (row.solver_status == "none") continue;  // a law without a solver
+    times.push_back(row.solve_ms);
+    iterations += row.iterations;
+    if (row.solver_status != "solved" && row.solver_status != "acceptable") ++stats.failures;
+  }
+  stats.samples = static_cast<int>(times.size());
+  if (times.empty()) return stats;
+  std::sort(times.begin(), times.end());
+  stats.median_ms = percentile(times, 0.50);
+  stats.p95_ms = percentile(times, 0.95);
+  stats.p99_ms = percentile(times, 0.99);
+  stats.max_ms = times.back();
+  stats.mean_iterations = iterations / static_cast<double>(times.size());
+  return stats;
+}
+
+}  // namespace mpcg::simulation

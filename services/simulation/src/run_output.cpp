@@ -1,0 +1,120 @@
+#include "mpcg/simulation/run_output.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "mpcg/common/angles.hpp"
+
+namespace mpcg::simulation {
+
+namespace {
+
+nlohmann::json optional_json(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+std::ofstream open_for_writing(const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  return out;
+}
+
+}  // namespace
+
+const std::vector<const char*>& log_columns() {
+  static const std::vector<const char*> columns = {
+      "t",    "x",    "y",        "psi",       "u",        "r",
+      "r_ref", "s",   "d",        "beta",      "d_int",    "line",
+      "solve_ms", "solver_status", "iterations", "reference_source"};
+  return columns;
+}
+
+void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>& log) {
+  std::ofstream out = open_for_writing(file);
+  const auto& columns = log_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << '\n';
+  char buffer[512];
+  for (const LogRow& row : log) {
+    // %.17g keeps every double exact, so a log re-read gives the same indices.
+    std::snprintf(buffer, sizeof buffer,
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s\n",
+                  row.t, row.x, row.y, row.psi, row.u, row.r, row.r_ref, row.s, row.d, row.beta,
+                  row.d_int, row.line, row.solve_ms, row.solver_status.c_str(), row.iterations,
+                  row.reference_source.c_str());
+    out << buffer;
+  }
+  if (!out) throw std::runtime_error("error writing " + file.string());
+}
+
+nlohmann::json indices_json(const indices::EpisodeIndices& e) {
+  nlohmann::json j;
+  for (indices::Index index : indices::kAllIndices) j[indices::key(index)] = optional_json(e.get(index));
+  return j;
+}
+
+nlohmann::json scenario_json(const Scenario& s) {
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (const path::Point& p : s.waypoints) waypoints.push_back({p.x, p.y});
+  return {{"Tp", s.mpc.Tp},
+          {"Nsteps", s.mpc.Nsteps},
+          {"horizon-mode", mpc::to_string(s.mpc.horizon_mode)},
+          {"Kd", s.mpc.Kd},
+          {"Kbeta", s.mpc.Kbeta},
+          {"Kdint", s.mpc.Kdint},
+          {"model", mpc::to_string(s.mpc.model)},
+          {"no-dint", !s.mpc.use_dint},
+          {"nu-hat", s.mpc.nu_hat},
+          {"collocation-degree", s.mpc.collocation_degree},
+          {"d0", s.d0},
+          {"beta0", s.beta0},
+          {"U", s.U},
+          {"current-x", s.current.x},
+          {"current-y", s.current.y},
+          {"rmax-deg", rad_to_deg(s.r_max)},
+          {"Ts", s.Ts},
+          {"duration", s.duration},
+          {"epsilon", s.epsilon},
+          {"vehicle", to_string(s.vehicle)},
+          {"waypoints", waypoints}};
+}
+
+nlohmann::json summary_json(const Scenario& scenario, const RunResult& result) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (const LegResult& leg : result.legs) {
+    nlohmann::json entry = indices_json(leg.indices);
+    entry["line"] = leg.line;
+    entry["entered_zone"] = leg.indices.entered_zone;
+    entry["settled"] = leg.indices.settled;
+    entry["max_abs_r_deg"] = leg.indices.max_abs_r_deg;
+    entry["frac_over_bound"] = leg.indices.frac_over_bound;
+    legs.push_back(entry);
+  }
+  const SolverStatistics& solver = result.solver;
+  return {{"indices", result.legs.empty() ? nlohmann::json(nullptr)
+                                          : indices_json(result.legs.front().indices)},
+          {"legs", legs},
+          {"solver",
+           {{"median_ms", solver.median_ms},
+            {"p95_ms", solver.p95_ms},
+            {"p99_ms", solver.p99_ms},
+            {"max_ms", solver.max_ms},
+            {"failures", solver.failures},
+            {"samples", solver.samples},
+            {"mean_iterations", solver.mean_iterations}}},
+          {"max_abs_r_ref_deg", rad_to_deg(result.max_abs_r_ref)},
+          {"mission_complete", result.mission_complete},
+          {"wall_s", result.wall_s},
+          {"scenario", scenario_json(scenario)}};
+}
+
+void write_run(const std::filesystem::path& directory, const Scenario& scenario,
+               const RunResult& result) {
+  std::filesystem::create_directories(directory);
+  write_log_csv(directory / "log.csv", result.log);
+  std::ofstream out = open_for_writing(directory / "summary.json");
+  out << summary_json(scenario, result).dump(2) << '\n';
+}
+
+}  // namespace mpcg::simulation
