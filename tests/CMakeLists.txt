@@ -15,3 +15,18 @@ mpcg_add_unit_test(test_common SOURCES unit/test_angles.cpp unit/test_input_erro
 mpcg_add_unit_test(test_vehicle SOURCES unit/test_kinematic_model.cpp unit/test_dynamic_model.cpp LIBS mpcg_vehicle)
 mpcg_add_unit_test(test_control SOURCES unit/test_pid.cpp unit/test_low_level_controller.cpp LIBS mpcg_control)
 mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cpp LIBS mpcg_indices)
+
+# Integration: the closed loop and the command line.
+add_executable(test_closed_loop integration/test_closed_loop.cpp)
+target_link_libraries(test_closed_loop PRIVATE mpcg_simulation GTest::gtest_main)
+mpcg_set_warnings(test_closed_loop)
+set_target_properties(test_closed_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+
+add_executable(test_cli integration/test_cli.cpp)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli PRIVATE MPCG_BINARY="$<TARGET_FILE:mpcg>")
+add_dependencies(test_cli mpcg)
+mpcg_set_warnings(test_cli)
+set_target_properties(test_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

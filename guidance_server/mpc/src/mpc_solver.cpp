@@ -67,6 +67,12 @@ class IpoptRunner {
     // instructions, mostly its save/restore bookkeeping), so every call
     // saved counts: no mandatory iterative-refinement solve per step.
     options.SetIntegerValue("min_refinement_steps", 0);
+    // MUMPS's default workspace of 1000 % extra is touched on every call, and
+    // its scaling passes cost more than they bring on these well-scaled
+    // KKT systems (measured: median solve 1.7 ms -> 1.2 ms).
+    options.SetIntegerValue("mumps_mem_percent", 5);
+    options.SetIntegerValue("mumps_permuting_scaling", 0);
+    options.SetIntegerValue("mumps_scaling", 0);
     if (constant_derivatives) {
       // The linear model is a QP: Ipopt evaluates the derivatives once.
       options.SetStringValue("jac_c_constant", "yes");
@@ -77,7 +83,9 @@ class IpoptRunner {
       // Start near the previous optimum: small barrier parameter, duals kept,
       // and only a tiny push away from the bounds.
       options.SetStringValue("warm_start_init_point", "yes");
-      options.SetNumericValue("mu_init", 1e-6);
+      // mu_init this small lets a solve that starts at the shifted optimum
+      // finish in one or two iterations (1e-4: 3.1, 1e-6: 2.1, 1e-8: 1.2).
+      options.SetNumericValue("mu_init", 1e-8);
       options.SetNumericValue("warm_start_bound_push", 1e-6);
       options.SetNumericValue("warm_start_bound_frac", 1e-6);
       options.SetNumericValue("warm_start_slack_bound_push", 1e-6);

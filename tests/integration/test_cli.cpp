@@ -1,0 +1,143 @@
+// The mpcg command line as a user runs it: exit codes, messages and files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome run_mpcg(const std::string& arguments) {
+  const std::string command = std::string(MPCG_BINARY) + " " + arguments + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) outcome.output += buffer;
+  const int raw = pclose(pipe);
+  outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return outcome;
+}
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mpcg_test_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_file(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+
+TEST(Cli, SimulateWritesTheLogAndTheSummary) {
+  const fs::path out = fresh_directory("simulate");
+  const Outcome outcome = run_mpcg("simulate --duration 20 --out " + out.string());
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_NE(outcome.output.find("H_par"), std::string::npos);
+
+  std::ifstream log(out / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("t,x,y,psi,", 0), 0u) << header;
+  for (const char* column : {"r", "r_ref", "s", "d", "beta", "d_int", "line", "solve_ms", "solver_status"}) {
+    EXPECT_NE(("," + header + ",").find("," + std::string(column) + ","), std::string::npos) << column;
+  }
+  int rows = 0;
+  for (std::string line; std::getline(log, line);) ++rows;
+  EXPECT_EQ(rows, 161);  // 0 .. 20 s every 0.125 s
+
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  for (const char* key : {"H_par", "H_perp", "A1", "A2", "chi_mean", "chi_max", "H2", "A3_star", "t_s", "dr_mean"}) {
+    EXPECT_TRUE(summary["indices"].contains(key)) << key;
+  }
+  EXPECT_TRUE(summary["indices"]["t_s"].is_null());  // 20 s is too short to settle
+  for (const char* key : {"median_ms", "p95_ms", "max_ms", "failures"}) {
+    EXPECT_TRUE(summary["solver"].contains(key)) << key;
+  }
+  EXPECT_NEAR(summary["max_abs_r_ref_deg"].get<double>(), 20.0, 1e-9);
+}
+
+TEST(Cli, ConfigFileTakesTheFlagKeysAndFlagsOverrideIt) {
+  const fs::path dir = fresh_directory("config");
+  write_file(dir / "scenario.yaml", "Tp: 10\nNsteps: 5\nmodel: sin\nno_dint: true\nrmax-deg: 12\nduration: 5\n");
+  const Outcome outcome =
+      run_mpcg("simulate --config " + (dir / "scenario.yaml").string() + " --Nsteps 4 --out " + dir.string());
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  const nlohmann::json scenario =
+      nlohmann::json::parse(std::ifstream(dir / "summary.json"))["scenario"];
+  EXPECT_EQ(scenario["Tp"].get<double>(), 10.0);
+  EXPECT_EQ(scenario["Nsteps"].get<int>(), 4);
+  EXPECT_EQ(scenario["model"].get<std::string>(), "sin");
+  EXPECT_TRUE(scenario["no-dint"].get<bool>());
+  EXPECT_NEAR(scenario["rmax-deg"].get<double>(), 12.0, 1e-12);
+}
+
+struct BadInput {
+  std::string arguments;
+  std::string named;  // what the message must name
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, ExitsWithStatusTwoNamingIt) {
+  const Outcome outcome = run_mpcg(GetParam().arguments);
+  EXPECT_EQ(outcome.status, 2) << outcome.output;
+  EXPECT_NE(outcome.output.find(GetParam().named), std::string::npos) << outcome.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Flags, CliBadInput,
+    ::testing::Values(BadInput{"simulate --Tp 0", "Tp"}, BadInput{"simulate --Tp -3", "Tp"},
+                      BadInput{"simulate --Nsteps 0", "Nsteps"},
+                      BadInput{"simulate --Nsteps 2.5", "Nsteps"},
+                      BadInput{"simulate --Kd -1", "Kd"}, BadInput{"simulate --Kdint abc", "Kdint"},
+                      BadInput{"simulate --rmax-deg 0", "rmax-deg"},
+                      BadInput{"simulate --d0 nan", "d0"},
+                      BadInput{"simulate --model cubic", "model"},
+                      BadInput{"simulate --waypoints '1,1;1,1'", "waypoints"},
+                      BadInput{"simulate --no-such-flag 3", "no-such-flag"},
+                      BadInput{"simulate --duration", "duration"}));
+
+TEST(Cli, BadConfigValueExitsWithStatusTwoNamingTheKey) {
+  const fs::path dir = fresh_directory("bad_config");
+  write_file(dir / "bad.yaml", "Tp: 30\nKbeta: -0.5\n");
+  Outcome outcome = run_mpcg("simulate --config " + (dir / "bad.yaml").string());
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_NE(outcome.output.find("Kbeta"), std::string::npos) << outcome.output;
+
+  write_file(dir / "unknown.yaml", "Tpp: 30\n");
+  outcome = run_mpcg("simulate --config " + (dir / "unknown.yaml").string());
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_NE(outcome.output.find("Tpp"), std::string::npos) << outcome.output;
+
+  write_file(dir / "broken.yaml", "Tp: [30\n");
+  outcome = run_mpcg("simulate --config " + (dir / "broken.yaml").string());
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_NE(outcome.output.find("config"), std::string::npos) << outcome.output;
+}
+
+TEST(Cli, BenchPrintsTheGridAndWritesJson) {
+  const fs::path dir = fresh_directory("bench");
+  const Outcome outcome = run_mpcg("bench --Tp-list 5 30 --Nsteps-list 5 --models linear --repeat 1 --duration 10 --json " +
+                                   (dir / "bench.json").string());
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  const nlohmann::json bench = nlohmann::json::parse(std::ifstream(dir / "bench.json"));
+  ASSERT_EQ(bench["cells"].size(), 2u);
+  for (const auto& cell : bench["cells"]) {
+    EXPECT_EQ(cell["samples"].get<int>(), 81);
+    EXPECT_LE(cell["median_ms"].get<double>(), cell["p95_ms"].get<double>());
+    EXPECT_LE(cell["p95_ms"].get<double>(), cell["max_ms"].get<double>());
+  }
+}
+
+}  // namespace

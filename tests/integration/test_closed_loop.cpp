@@ -1,0 +1,165 @@
+// Closed-loop behaviour of the paper's scenario (section IV): the in-process
+// simulator with the MPC, the kinematic vehicle and the indices.
+#include "mpcg/simulation/closed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "mpcg/common/angles.hpp"
+#include "mpcg/common/input_error.hpp"
+
+namespace mpcg::simulation {
+namespace {
+
+// The paper's stage-1 setting: Tp = 30 s, Nsteps = 10, Kd = 1, Kbeta = 0.001,
+// Kdint = 0.01 (the Scenario defaults), with the given model and d0.
+Scenario stage_one(mpc::PredictionModel model, double d0) {
+  Scenario scenario;
+  scenario.mpc.model = model;
+  scenario.d0 = d0;
+  return scenario;
+}
+
+std::string field_of(const Scenario& scenario) {
+  try {
+    run_closed_loop(scenario);
+  } catch (const InputError& error) {
+    return error.field();
+  }
+  return "";
+}
+
+// A maximum-rate U-turn against the 0.2 m/s cross current: the turn indices
+// follow from geometry alone, H_par = U / r_max and H_perp = 1.18 m.
+TEST(PaperScenario, UTurnIndicesMatchTheGeometry) {
+  const RunResult run = run_closed_loop(stage_one(mpc::PredictionModel::kLinear, 0.0));
+  ASSERT_FALSE(run.legs.empty());
+  const indices::EpisodeIndices& e = run.legs.front().indices;
+  ASSERT_TRUE(e.H_par && e.H_perp);
+  EXPECT_NEAR(*e.H_par, 1.43, 0.1);
+  EXPECT_NEAR(*e.H_perp, 1.18, 0.05);
+  EXPECT_NEAR(*e.H_par, 0.5 / deg_to_rad(20.0), 0.01);
+}
+
+// beta0 = +pi (the wrap boundary belongs to +pi): the bounded MPC can only
+// decrease beta, so the vehicle turns to starboard (r < 0). In the paper's
+// geometry (line along +y, current along +x) that swings it upstream, to
+// -x, i.e. to d > 0 (the current first sets it back a little towards d < 0).
+TEST(PaperScenario, TurnsUpstreamFromTheWrapBoundary) {
+  const RunResult run = run_closed_loop(stage_one(mpc::PredictionModel::kLinear, 0.0));
+  EXPECT_DOUBLE_EQ(run.log.front().beta, kPi);
+  EXPECT_DOUBLE_EQ(run.log.front().r_ref, -deg_to_rad(20.0));
+  double min_x = 0.0, max_d = 0.0;
+  for (const LogRow& row : run.log) {
+    if (row.t > 9.0) break;  // the half turn takes pi / r_max = 9 s
+    min_x = std::min(min_x, row.x);
+    max_d = std::max(max_d, row.d);
+    EXPECT_LT(row.r_ref, 0.0) << "at t = " << row.t;
+  }
+  EXPECT_LT(min_x, -1.0);        // went upstream
+  EXPECT_NEAR(max_d, 1.18, 0.05);  // and out to H_perp on the upstream side
+}
+
+class StageOneConvergence
+    : public ::testing::TestWithParam<std::tuple<mpc::PredictionModel, double>> {};
+
+// Enters the 0.1 m zone and stays there by 120 s, never commanding more than
+// the 20 deg/s bound.
+TEST_P(StageOneConvergence, SettlesWithinTheBound) {
+  const auto [model, d0] = GetParam();
+  const RunResult run = run_closed_loop(stage_one(model, d0));
+  ASSERT_EQ(run.legs.size(), 1u);
+  const indices::EpisodeIndices& e = run.legs.front().indices;
+  EXPECT_TRUE(e.entered_zone);
+  EXPECT_TRUE(e.settled);
+  ASSERT_TRUE(e.t_s.has_value());
+  EXPECT_LT(*e.t_s, 120.0);
+  EXPECT_LE(std::abs(run.log.back().d), 0.1);
+  const double bound = deg_to_rad(20.0);
+  for (const LogRow& row : run.log) {
+    ASSERT_LE(std::abs(row.r_ref), bound + 1e-12) << "at t = " << row.t;
+  }
+  EXPECT_EQ(run.solver.failures, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModelsBothStarts, StageOneConvergence,
+                         ::testing::Combine(::testing::Values(mpc::PredictionModel::kLinear,
+                                                              mpc::PredictionModel::kSin),
+                                            ::testing::Values(0.0, 5.0)));
+
+// The crab angle: at steady state U sin(beta) cancels the 0.2 m/s current
+// across the line, beta = asin(0.2 / 0.5).
+TEST(PaperScenario, SteadyStateCrabsAgainstTheCurrent) {
+  const RunResult run = run_closed_loop(stage_one(mpc::PredictionModel::kSin, 0.0));
+  EXPECT_NEAR(run.log.back().beta, std::asin(0.4), 0.01);
+}
+
+// For small heading errors sin(beta) ~ beta: the two models fly the same path.
+TEST(Models, LinearAndSinAgreeForSmallBeta) {
+  Scenario linear;
+  linear.d0 = 0.3;
+  linear.beta0 = 0.05;
+  linear.current = {0.0, 0.0};
+  linear.duration = 40.0;
+  Scenario sin_model = linear;
+  sin_model.mpc.model = mpc::PredictionModel::kSin;
+  const RunResult a = run_closed_loop(linear);
+  const RunResult b = run_closed_loop(sin_model);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  double max_beta = 0.0;
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    EXPECT_NEAR(a.log[i].d, b.log[i].d, 0.01) << "at t = " << a.log[i].t;
+    EXPECT_NEAR(a.log[i].r_ref, b.log[i].r_ref, deg_to_rad(0.5)) << "at t = " << a.log[i].t;
+    max_beta = std::max(max_beta, std::abs(a.log[i].beta));
+  }
+  EXPECT_LT(max_beta, 0.3);  // the premise: beta stayed small
+}
+
+TEST(Scenario, BadInputIsRefusedNamingTheField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Scenario s;
+  s.d0 = nan;
+  EXPECT_EQ(field_of(s), "d0");
+  s = Scenario{};
+  s.beta0 = nan;
+  EXPECT_EQ(field_of(s), "beta0");
+  s = Scenario{};
+  s.mpc.Tp = 0.0;
+  EXPECT_EQ(field_of(s), "Tp");
+  s = Scenario{};
+  s.mpc.Nsteps = 0;
+  EXPECT_EQ(field_of(s), "Nsteps");
+  s = Scenario{};
+  s.mpc.Kbeta = -1.0;
+  EXPECT_EQ(field_of(s), "Kbeta");
+  s = Scenario{};
+  s.r_max = 0.0;
+  EXPECT_EQ(field_of(s), "rmax-deg");
+  s = Scenario{};
+  s.waypoints = {{1.0, 2.0}, {1.0, 2.0}};
+  EXPECT_EQ(field_of(s), "waypoints");
+  s = Scenario{};
+  s.waypoints = {{1.0, 2.0}};
+  EXPECT_EQ(field_of(s), "waypoints");
+}
+
+// A lawnmower of 4 legs: each leg is its own episode, and the mission ends.
+TEST(Lawnmower, VisitsEveryLegInOrder) {
+  Scenario s;
+  s.waypoints = {{0, 0}, {20, 0}, {20, 5}, {0, 5}};
+  s.d0 = 0.0;
+  s.beta0 = 0.0;
+  s.current = {0.0, 0.0};
+  s.duration = 200.0;
+  const RunResult run = run_closed_loop(s);
+  EXPECT_TRUE(run.mission_complete);
+  ASSERT_EQ(run.legs.size(), 3u);
+  for (std::size_t i = 0; i < run.legs.size(); ++i) EXPECT_EQ(run.legs[i].line, static_cast<int>(i));
+  EXPECT_LE(run.max_abs_r_ref, deg_to_rad(20.0) + 1e-12);
+}
+
+}  // namespace
+}  // namespace mpcg::simulation
