@@ -7,6 +7,12 @@
 
 namespace mpcg::simulation {
 
+mpc::MpcSettings simulation_mpc_defaults() {
+  mpc::MpcSettings settings;
+  settings.ipopt.max_solve_time = 2.0;
+  return settings;
+}
+
 mpc::MpcSettings effective_mpc(const Scenario& scenario) {
   mpc::MpcSettings settings = scenario.mpc;
   settings.U = scenario.U;

@@ -16,10 +16,16 @@ namespace mpcg::simulation {
 
 enum class VehicleKind { kKinematic, kDynamic };
 
+/// The MPC defaults for simulated time. The per-solve wall-time budget is
+/// 2 s instead of the real-time 0.1 s: a simulated run must give the same
+/// trajectory however loaded the machine is (parallel tuning, CI), and its
+/// solve-time statistics still show what real time would have cost.
+mpc::MpcSettings simulation_mpc_defaults();
+
 struct Scenario {
   /// The MPC's parameters (Tp, Nsteps, weights, model, ...). Its U and r_max
   /// are overwritten from `U` and `r_max` below, which the whole loop shares.
-  mpc::MpcSettings mpc;
+  mpc::MpcSettings mpc = simulation_mpc_defaults();
 
   /// The mission: a line through the origin along the earth y axis.
   std::vector<path::Point> waypoints{{0.0, 0.0}, {0.0, 100.0}};
