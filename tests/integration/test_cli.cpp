@@ -37,7 +37,9 @@ fs::path fresh_directory(const std::string& name) {
   return dir;
 }
 
-void write_file(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+void write_file(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+}
 
 TEST(Cli, SimulateWritesTheLogAndTheSummary) {
   const fs::path out = fresh_directory("simulate");
@@ -49,15 +51,18 @@ TEST(Cli, SimulateWritesTheLogAndTheSummary) {
   std::string header;
   std::getline(log, header);
   EXPECT_EQ(header.rfind("t,x,y,psi,", 0), 0u) << header;
-  for (const char* column : {"r", "r_ref", "s", "d", "beta", "d_int", "line", "solve_ms", "solver_status"}) {
-    EXPECT_NE(("," + header + ",").find("," + std::string(column) + ","), std::string::npos) << column;
+  for (const char* column :
+       {"r", "r_ref", "s", "d", "beta", "d_int", "line", "solve_ms", "solver_status"}) {
+    EXPECT_NE(("," + header + ",").find("," + std::string(column) + ","), std::string::npos)
+        << column;
   }
   int rows = 0;
   for (std::string line; std::getline(log, line);) ++rows;
   EXPECT_EQ(rows, 161);  // 0 .. 20 s every 0.125 s
 
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-  for (const char* key : {"H_par", "H_perp", "A1", "A2", "chi_mean", "chi_max", "H2", "A3_star", "t_s", "dr_mean"}) {
+  for (const char* key :
+       {"H_par", "H_perp", "A1", "A2", "chi_mean", "chi_max", "H2", "A3_star", "t_s", "dr_mean"}) {
     EXPECT_TRUE(summary["indices"].contains(key)) << key;
   }
   EXPECT_TRUE(summary["indices"]["t_s"].is_null());  // 20 s is too short to settle
@@ -69,9 +74,10 @@ TEST(Cli, SimulateWritesTheLogAndTheSummary) {
 
 TEST(Cli, ConfigFileTakesTheFlagKeysAndFlagsOverrideIt) {
   const fs::path dir = fresh_directory("config");
-  write_file(dir / "scenario.yaml", "Tp: 10\nNsteps: 5\nmodel: sin\nno_dint: true\nrmax-deg: 12\nduration: 5\n");
-  const Outcome outcome =
-      run_mpcg("simulate --config " + (dir / "scenario.yaml").string() + " --Nsteps 4 --out " + dir.string());
+  write_file(dir / "scenario.yaml",
+             "Tp: 10\nNsteps: 5\nmodel: sin\nno_dint: true\nrmax-deg: 12\nduration: 5\n");
+  const Outcome outcome = run_mpcg("simulate --config " + (dir / "scenario.yaml").string() +
+                                   " --Nsteps 4 --out " + dir.string());
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   const nlohmann::json scenario =
       nlohmann::json::parse(std::ifstream(dir / "summary.json"))["scenario"];
@@ -95,18 +101,19 @@ TEST_P(CliBadInput, ExitsWithStatusTwoNamingIt) {
   EXPECT_NE(outcome.output.find(GetParam().named), std::string::npos) << outcome.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Flags, CliBadInput,
-    ::testing::Values(BadInput{"simulate --Tp 0", "Tp"}, BadInput{"simulate --Tp -3", "Tp"},
-                      BadInput{"simulate --Nsteps 0", "Nsteps"},
-                      BadInput{"simulate --Nsteps 2.5", "Nsteps"},
-                      BadInput{"simulate --Kd -1", "Kd"}, BadInput{"simulate --Kdint abc", "Kdint"},
-                      BadInput{"simulate --rmax-deg 0", "rmax-deg"},
-                      BadInput{"simulate --d0 nan", "d0"},
-                      BadInput{"simulate --model cubic", "model"},
-                      BadInput{"simulate --waypoints '1,1;1,1'", "waypoints"},
-                      BadInput{"simulate --no-such-flag 3", "no-such-flag"},
-                      BadInput{"simulate --duration", "duration"}));
+INSTANTIATE_TEST_SUITE_P(Flags, CliBadInput,
+                         ::testing::Values(BadInput{"simulate --Tp 0", "Tp"},
+                                           BadInput{"simulate --Tp -3", "Tp"},
+                                           BadInput{"simulate --Nsteps 0", "Nsteps"},
+                                           BadInput{"simulate --Nsteps 2.5", "Nsteps"},
+                                           BadInput{"simulate --Kd -1", "Kd"},
+                                           BadInput{"simulate --Kdint abc", "Kdint"},
+                                           BadInput{"simulate --rmax-deg 0", "rmax-deg"},
+                                           BadInput{"simulate --d0 nan", "d0"},
+                                           BadInput{"simulate --model cubic", "model"},
+                                           BadInput{"simulate --waypoints '1,1;1,1'", "waypoints"},
+                                           BadInput{"simulate --no-such-flag 3", "no-such-flag"},
+                                           BadInput{"simulate --duration", "duration"}));
 
 TEST(Cli, BadConfigValueExitsWithStatusTwoNamingTheKey) {
   const fs::path dir = fresh_directory("bad_config");
@@ -128,8 +135,9 @@ TEST(Cli, BadConfigValueExitsWithStatusTwoNamingTheKey) {
 
 TEST(Cli, BenchPrintsTheGridAndWritesJson) {
   const fs::path dir = fresh_directory("bench");
-  const Outcome outcome = run_mpcg("bench --Tp-list 5 30 --Nsteps-list 5 --models linear --repeat 1 --duration 10 --json " +
-                                   (dir / "bench.json").string());
+  const Outcome outcome = run_mpcg(
+      "bench --Tp-list 5 30 --Nsteps-list 5 --models linear --repeat 1 --duration 10 --json " +
+      (dir / "bench.json").string());
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   const nlohmann::json bench = nlohmann::json::parse(std::ifstream(dir / "bench.json"));
   ASSERT_EQ(bench["cells"].size(), 2u);

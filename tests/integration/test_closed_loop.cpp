@@ -1,7 +1,5 @@
 // Closed-loop behaviour of the paper's scenario (section IV): the in-process
 // simulator with the MPC, the kinematic vehicle and the indices.
-#include "mpcg/simulation/closed_loop.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/simulation/closed_loop.hpp"
 
 namespace mpcg::simulation {
 namespace {
@@ -59,7 +58,7 @@ TEST(PaperScenario, TurnsUpstreamFromTheWrapBoundary) {
     max_d = std::max(max_d, row.d);
     EXPECT_LT(row.r_ref, 0.0) << "at t = " << row.t;
   }
-  EXPECT_LT(min_x, -1.0);        // went upstream
+  EXPECT_LT(min_x, -1.0);          // went upstream
   EXPECT_NEAR(max_d, 1.18, 0.05);  // and out to H_perp on the upstream side
 }
 
@@ -157,7 +156,8 @@ TEST(Lawnmower, VisitsEveryLegInOrder) {
   const RunResult run = run_closed_loop(s);
   EXPECT_TRUE(run.mission_complete);
   ASSERT_EQ(run.legs.size(), 3u);
-  for (std::size_t i = 0; i < run.legs.size(); ++i) EXPECT_EQ(run.legs[i].line, static_cast<int>(i));
+  for (std::size_t i = 0; i < run.legs.size(); ++i)
+    EXPECT_EQ(run.legs[i].line, static_cast<int>(i));
   EXPECT_LE(run.max_abs_r_ref, deg_to_rad(20.0) + 1e-12);
 }
 

@@ -1,6 +1,6 @@
-#include "mpcg/common/angles.hpp"
-
 #include <gtest/gtest.h>
+
+#include "mpcg/common/angles.hpp"
 
 namespace mpcg {
 namespace {

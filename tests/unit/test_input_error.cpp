@@ -1,9 +1,9 @@
-#include "mpcg/common/input_error.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+
+#include "mpcg/common/input_error.hpp"
 
 namespace mpcg {
 namespace {

@@ -27,8 +27,8 @@ bool MpcNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_ja
   return true;
 }
 
-bool MpcNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u,
-                             Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
+bool MpcNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                             Ipopt::Number* g_l, Ipopt::Number* g_u) {
   transcription_.variable_bounds(x_l, x_u);
   std::fill(g_l, g_l + m, 0.0);  // every constraint is a collocation equation
   std::fill(g_u, g_u + m, 0.0);
@@ -108,9 +108,9 @@ void MpcNlp::start_clock(double budget_s) {
                   std::chrono::duration<double>(budget_s));
 }
 
-bool MpcNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number,
+bool MpcNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
                                    Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                   Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                                   Ipopt::Number, Ipopt::Number, Ipopt::Index,
                                    const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   return std::chrono::steady_clock::now() < deadline_;
 }

@@ -2,10 +2,12 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
-
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "mpc_nlp.hpp"
@@ -15,21 +17,30 @@ namespace mpcg::mpc {
 
 const char* to_string(SolverStatus status) {
   switch (status) {
-    case SolverStatus::kSolved: return "solved";
-    case SolverStatus::kSolvedAcceptable: return "acceptable";
-    case SolverStatus::kMaxIterations: return "max_iterations";
-    case SolverStatus::kCpuTimeExceeded: return "time_exceeded";
-    case SolverStatus::kInfeasible: return "infeasible";
-    case SolverStatus::kFailed: return "failed";
+    case SolverStatus::kSolved:
+      return "solved";
+    case SolverStatus::kSolvedAcceptable:
+      return "acceptable";
+    case SolverStatus::kMaxIterations:
+      return "max_iterations";
+    case SolverStatus::kCpuTimeExceeded:
+      return "time_exceeded";
+    case SolverStatus::kInfeasible:
+      return "infeasible";
+    case SolverStatus::kFailed:
+      return "failed";
   }
   return "failed";
 }
 
 const char* to_string(ReferenceSource source) {
   switch (source) {
-    case ReferenceSource::kOptimal: return "optimal";
-    case ReferenceSource::kPreviousPlan: return "previous_plan";
-    case ReferenceSource::kFallbackLaw: return "fallback_law";
+    case ReferenceSource::kOptimal:
+      return "optimal";
+    case ReferenceSource::kPreviousPlan:
+      return "previous_plan";
+    case ReferenceSource::kFallbackLaw:
+      return "fallback_law";
   }
   return "fallback_law";
 }
@@ -38,20 +49,55 @@ namespace {
 
 SolverStatus from_ipopt(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return SolverStatus::kSolved;
-    case Ipopt::Solved_To_Acceptable_Level: return SolverStatus::kSolvedAcceptable;
-    case Ipopt::Maximum_Iterations_Exceeded: return SolverStatus::kMaxIterations;
+    case Ipopt::Solve_Succeeded:
+      return SolverStatus::kSolved;
+    case Ipopt::Solved_To_Acceptable_Level:
+      return SolverStatus::kSolvedAcceptable;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return SolverStatus::kMaxIterations;
     case Ipopt::Maximum_CpuTime_Exceeded:
     case Ipopt::User_Requested_Stop:  // our wall-time budget, see MpcNlp
       return SolverStatus::kCpuTimeExceeded;
-    case Ipopt::Infeasible_Problem_Detected: return SolverStatus::kInfeasible;
-    default: return SolverStatus::kFailed;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolverStatus::kInfeasible;
+    default:
+      return SolverStatus::kFailed;
+  }
+}
+
+// Sets one Ipopt option given as text, by the type Ipopt registered for it;
+// false for an unknown name, a value of the wrong form or out of range.
+// (Trying every setter in turn would throw std::invalid_argument from
+// std::stod for a non-numeric value, and Ipopt prints each type mismatch.)
+bool set_option(Ipopt::IpoptApplication& app, Ipopt::OptionsList& options, const std::string& name,
+                const std::string& value) {
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(option)) return false;
+  char* end = nullptr;
+  switch (option->Type()) {
+    case Ipopt::OT_String:
+      return options.SetStringValue(name, value, true, true);
+    case Ipopt::OT_Number: {
+      const double number = std::strtod(value.c_str(), &end);
+      return end != value.c_str() && *end == '\0' &&
+             options.SetNumericValue(name, number, true, true);
+    }
+    case Ipopt::OT_Integer: {
+      errno = 0;
+      const long integer = std::strtol(value.c_str(), &end, 10);
+      return end != value.c_str() && *end == '\0' && errno == 0 && integer >= INT_MIN &&
+             integer <= INT_MAX &&
+             options.SetIntegerValue(name, static_cast<int>(integer), true, true);
+    }
+    default:
+      return false;
   }
 }
 
 // One Ipopt application with its options; the first solve builds Ipopt's
-// algorithm objects, every later one re-uses them (ReOptimizeTNLP) together
-// with MUMPS's symbolic analysis (warm_start_same_structure).
+// algorithm objects, every later one re-uses them (ReOptimizeTNLP) and skips
+// re-reading the problem structure (warm_start_same_structure). Ipopt 3.11's
+// MUMPS interface still redoes its symbolic analysis on every solve.
 class IpoptRunner {
  public:
   IpoptRunner(const MpcSettings& settings, bool constant_derivatives, bool warm_start)
@@ -93,9 +139,7 @@ class IpoptRunner {
       options.SetNumericValue("warm_start_mult_bound_push", 1e-6);
     }
     for (const auto& [name, value] : settings.ipopt.extra) {
-      if (!options.SetStringValue(name, value, true, true) &&
-          !options.SetNumericValue(name, std::stod(value), true, true) &&
-          !options.SetIntegerValue(name, std::stoi(value), true, true)) {
+      if (!set_option(*app_, options, name, value)) {
         throw InputError("ipopt." + name, "not accepted by Ipopt: '" + value + "'");
       }
     }
@@ -131,12 +175,11 @@ struct MpcSolver::IpoptState {
   IpoptRunner warm;
 };
 
-MpcSolver::MpcSolver(const MpcSettings& settings)
-    : transcription_((validate(settings), settings)) {
+MpcSolver::MpcSolver(const MpcSettings& settings) : transcription_((validate(settings), settings)) {
   const bool constant = transcription_.has_constant_derivatives();
   ipopt_ = std::make_unique<IpoptState>(IpoptState{new MpcNlp(transcription_),
-                                         IpoptRunner(settings, constant, false),
-                                         IpoptRunner(settings, constant, true)});
+                                                   IpoptRunner(settings, constant, false),
+                                                   IpoptRunner(settings, constant, true)});
   plan_.assign(transcription_.variable_count(), 0.0);
 }
 

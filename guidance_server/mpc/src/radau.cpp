@@ -78,7 +78,8 @@ RadauCollocation::RadauCollocation(int degree) : degree_(degree) {
   for (int j = 1; j <= degree; ++j) {
     for (int l = 0; l < n; ++l) {
       double slope = 0.0;
-      for (int m = 1; m < n; ++m) slope += m * lagrange_coefficients_(m, l) * std::pow(nodes_(j), m - 1);
+      for (int m = 1; m < n; ++m)
+        slope += m * lagrange_coefficients_(m, l) * std::pow(nodes_(j), m - 1);
       derivative_(j - 1, l) = slope;
     }
   }

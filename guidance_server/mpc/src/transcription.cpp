@@ -31,8 +31,8 @@ void Transcription::build_grid() {
     }
   };
   const double control_horizon = n * settings_.Ts;
-  const bool equal_split = settings_.horizon_mode == HorizonMode::kAcado ||
-                           control_horizon >= settings_.Tp - 1e-12;
+  const bool equal_split =
+      settings_.horizon_mode == HorizonMode::kAcado || control_horizon >= settings_.Tp - 1e-12;
   const double interval = equal_split ? settings_.Tp / n : settings_.Ts;
   for (int c = 0; c < n; ++c) {
     control_start_.push_back(c * interval);
@@ -247,8 +247,8 @@ void Transcription::shifted_guess(const double* previous_z, const ModelState& pr
     for (int j = 1; j <= degree(); ++j) {
       const double t = element_start_[e] + tau(j) * element_length_[e] + shift;
       const ModelState x = state_at(previous_z, previous_initial, t);
-      const double values[3] = {x.d, std::clamp(x.beta, -settings_.beta_bound, settings_.beta_bound),
-                                x.d_int};
+      const double values[3] = {
+          x.d, std::clamp(x.beta, -settings_.beta_bound, settings_.beta_bound), x.d_int};
       for (int m = 0; m < state_dim_; ++m) z[state_index(e, j, m)] = values[m];
     }
   }

@@ -12,7 +12,9 @@ namespace {
 // Waypoints closer than this are one waypoint: a line needs a direction.
 constexpr double kMinLineLength = 1e-6;
 
-bool same_point(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y) < kMinLineLength; }
+bool same_point(Point a, Point b) {
+  return std::hypot(b.x - a.x, b.y - a.y) < kMinLineLength;
+}
 }  // namespace
 
 Line::Line(Point start, Point end) : start_(start), end_(end) {
@@ -37,7 +39,9 @@ Point Line::point_at(double s, double d) const {
   return {start_.x + s * cos_ - d * sin_, start_.y + s * sin_ + d * cos_};
 }
 
-double Line::normal_component(double vx, double vy) const { return -vx * sin_ + vy * cos_; }
+double Line::normal_component(double vx, double vy) const {
+  return -vx * sin_ + vy * cos_;
+}
 
 std::vector<Line> lines_from_waypoints(const std::vector<Point>& waypoints) {
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
@@ -71,7 +75,8 @@ std::vector<Point> lawnmower_waypoints(Point origin, double heading, double leg_
     const bool forward = leg % 2 == 0;
     const double s_begin = forward ? 0.0 : leg_length;
     const double s_end = forward ? leg_length : 0.0;
-    points.push_back({origin.x + s_begin * tx + offset * nx, origin.y + s_begin * ty + offset * ny});
+    points.push_back(
+        {origin.x + s_begin * tx + offset * nx, origin.y + s_begin * ty + offset * ny});
     points.push_back({origin.x + s_end * tx + offset * nx, origin.y + s_end * ty + offset * ny});
   }
   return points;

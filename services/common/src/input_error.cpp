@@ -17,7 +17,8 @@ std::string describe(double value) {
 }  // namespace
 
 void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value)) throw InputError(field, "must be a finite number, got " + describe(value));
+  if (!std::isfinite(value))
+    throw InputError(field, "must be a finite number, got " + describe(value));
 }
 
 void require_positive(const std::string& field, double value) {

@@ -26,8 +26,7 @@ vehicle::VehicleState initial_state(const Scenario& scenario) {
   return {p.x, p.y, first.heading() + scenario.beta0, scenario.U, 0.0};
 }
 
-LogRow make_row(double t, const vehicle::VehicleState& state,
-                const guidance::GuidanceOutput& out) {
+LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::GuidanceOutput& out) {
   LogRow row;
   row.t = t;
   row.x = state.x;
@@ -112,7 +111,8 @@ std::vector<LegResult> evaluate_legs(const std::vector<LogRow>& log,
     for (std::size_t i = begin; i < end; ++i) {
       episode.push_back({log[i].t, log[i].s, log[i].d, log[i].r_ref, log[i].r});
     }
-    if (episode.size() >= 2) legs.push_back({log[begin].line, indices::compute_indices(episode, options)});
+    if (episode.size() >= 2)
+      legs.push_back({log[begin].line, indices::compute_indices(episode, options)});
     begin = end;
   }
   return legs;

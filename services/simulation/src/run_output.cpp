@@ -23,10 +23,14 @@ std::ofstream open_for_writing(const std::filesystem::path& file) {
 }  // namespace
 
 const std::vector<const char*>& log_columns() {
-  static const std::vector<const char*> columns = {
-      "t",    "x",    "y",        "psi",       "u",        "r",
-      "r_ref", "s",   "d",        "beta",      "d_int",    "line",
-      "solve_ms", "solver_status", "iterations", "reference_source"};
+  static const std::vector<const char*> columns = {"t",          "x",
+                                                   "y",          "psi",
+                                                   "u",          "r",
+                                                   "r_ref",      "s",
+                                                   "d",          "beta",
+                                                   "d_int",      "line",
+                                                   "solve_ms",   "solver_status",
+                                                   "iterations", "reference_source"};
   return columns;
 }
 
@@ -38,11 +42,12 @@ void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>&
   char buffer[512];
   for (const LogRow& row : log) {
     // %.17g keeps every double exact, so a log re-read gives the same indices.
-    std::snprintf(buffer, sizeof buffer,
-                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s\n",
-                  row.t, row.x, row.y, row.psi, row.u, row.r, row.r_ref, row.s, row.d, row.beta,
-                  row.d_int, row.line, row.solve_ms, row.solver_status.c_str(), row.iterations,
-                  row.reference_source.c_str());
+    std::snprintf(
+        buffer, sizeof buffer,
+        "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s\n",
+        row.t, row.x, row.y, row.psi, row.u, row.r, row.r_ref, row.s, row.d, row.beta, row.d_int,
+        row.line, row.solve_ms, row.solver_status.c_str(), row.iterations,
+        row.reference_source.c_str());
     out << buffer;
   }
   if (!out) throw std::runtime_error("error writing " + file.string());
@@ -50,7 +55,8 @@ void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>&
 
 nlohmann::json indices_json(const indices::EpisodeIndices& e) {
   nlohmann::json j;
-  for (indices::Index index : indices::kAllIndices) j[indices::key(index)] = optional_json(e.get(index));
+  for (indices::Index index : indices::kAllIndices)
+    j[indices::key(index)] = optional_json(e.get(index));
   return j;
 }
 

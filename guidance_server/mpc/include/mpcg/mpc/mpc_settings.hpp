@@ -32,7 +32,7 @@ struct IpoptSettings {
   /// max_cpu_time: Ipopt 3.11 counts that from the application's first solve,
   /// so with ReOptimizeTNLP every later solve would be "over time".
   double max_solve_time = 0.1;
-  bool warm_start = true;        ///< start from the shifted previous solution
+  bool warm_start = true;  ///< start from the shifted previous solution
   int print_level = 0;
   /// Further Ipopt options by name, passed as they are (numbers as text);
   /// they override the ones above.
@@ -43,18 +43,19 @@ struct MpcSettings {
   double Tp = 30.0;  ///< s, prediction horizon
   int Nsteps = 10;   ///< control intervals
   HorizonMode horizon_mode = HorizonMode::kAcado;
-  double Ts = 0.125;  ///< s, sampling time (used by the control-horizon mode and the warm-start shift)
+  double Ts =
+      0.125;  ///< s, sampling time (used by the control-horizon mode and the warm-start shift)
   PredictionModel model = PredictionModel::kLinear;
   bool use_dint = true;  ///< include the integral state d_int (eq. 3)
   double Kd = 1.0;
   double Kbeta = 0.001;
   double Kdint = 0.01;
-  double U = 0.5;                       ///< m/s, surge speed through the water
-  double r_max = deg_to_rad(20.0);      ///< rad/s, |r| <= r_max (eq. 9)
-  double beta_bound = kPi;              ///< rad, |beta| <= beta_bound (eq. 8)
-  double nu_hat = 0.0;                  ///< m/s, current estimate across the line
-  int collocation_degree = 3;           ///< Radau IIA points per element, 1..5
-  int elements_per_interval = 1;        ///< collocation elements per control interval
+  double U = 0.5;                   ///< m/s, surge speed through the water
+  double r_max = deg_to_rad(20.0);  ///< rad/s, |r| <= r_max (eq. 9)
+  double beta_bound = kPi;          ///< rad, |beta| <= beta_bound (eq. 8)
+  double nu_hat = 0.0;              ///< m/s, current estimate across the line
+  int collocation_degree = 3;       ///< Radau IIA points per element, 1..5
+  int elements_per_interval = 1;    ///< collocation elements per control interval
   IpoptSettings ipopt;
 };
 

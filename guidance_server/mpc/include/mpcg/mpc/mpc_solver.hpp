@@ -27,9 +27,9 @@ inline bool succeeded(SolverStatus status) {
 
 /// Where the reference came from.
 enum class ReferenceSource {
-  kOptimal,        ///< the first control of this sample's solution
-  kPreviousPlan,   ///< solve failed: the last good plan, shifted to now
-  kFallbackLaw,    ///< solve failed and no plan: a saturated line-of-sight law
+  kOptimal,       ///< the first control of this sample's solution
+  kPreviousPlan,  ///< solve failed: the last good plan, shifted to now
+  kFallbackLaw,   ///< solve failed and no plan: a saturated line-of-sight law
 };
 
 const char* to_string(ReferenceSource source);

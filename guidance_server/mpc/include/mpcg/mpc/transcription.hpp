@@ -17,10 +17,9 @@
 // derivatives, which the solver is told.
 #pragma once
 
+#include <Eigen/Dense>
 #include <functional>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "mpcg/mpc/mpc_settings.hpp"
 #include "mpcg/mpc/radau.hpp"

@@ -47,9 +47,9 @@ struct RunResult {
   std::vector<LogRow> log;
   std::vector<LegResult> legs;  ///< one per line visited, in order
   SolverStatistics solver;
-  double max_abs_r_ref = 0.0;   ///< rad/s
+  double max_abs_r_ref = 0.0;  ///< rad/s
   bool mission_complete = false;
-  double wall_s = 0.0;          ///< wall time of the run
+  double wall_s = 0.0;  ///< wall time of the run
 };
 
 /// The guidance law a scenario asks for (the MPC, for now).
@@ -60,7 +60,8 @@ std::unique_ptr<guidance::GuidanceLaw> make_guidance(const Scenario& scenario);
 RunResult run_closed_loop(const Scenario& scenario);
 
 /// Splits a log into episodes by line and computes each one's indices.
-std::vector<LegResult> evaluate_legs(const std::vector<LogRow>& log, const indices::IndexOptions& options);
+std::vector<LegResult> evaluate_legs(const std::vector<LogRow>& log,
+                                     const indices::IndexOptions& options);
 
 /// The nearest-rank percentile of ascending `sorted` values (0 if empty).
 double percentile(const std::vector<double>& sorted, double fraction);

@@ -2,9 +2,8 @@
 #pragma once
 
 #include <filesystem>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "mpcg/simulation/closed_loop.hpp"
 

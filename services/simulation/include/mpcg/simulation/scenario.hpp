@@ -41,10 +41,10 @@ struct Scenario {
   double r_max = deg_to_rad(20.0);  ///< rad/s, yaw-rate bound of the guidance
   vehicle::Current current{0.2, 0.0};
 
-  double Ts = 0.125;       ///< s, guidance sample time
-  double duration = 120.0; ///< s of simulated time
-  int rk4_substeps = 4;    ///< RK4 steps per Ts for the vehicle
-  double epsilon = 0.1;    ///< m, the steady-state zone of the indices
+  double Ts = 0.125;               ///< s, guidance sample time
+  double duration = 120.0;         ///< s of simulated time
+  int rk4_substeps = 4;            ///< RK4 steps per Ts for the vehicle
+  double epsilon = 0.1;            ///< m, the steady-state zone of the indices
   bool stop_when_complete = true;  ///< end the run when the last line's end is passed
 
   VehicleKind vehicle = VehicleKind::kKinematic;
