@@ -33,3 +33,7 @@ add_dependencies(test_cli mpcg)
 mpcg_set_warnings(test_cli)
 set_target_properties(test_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+
+if(MPCG_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)  # speed targets print numbers here; never timed tests
+endif()
