@@ -27,6 +27,8 @@ add_subdirectory(vehicle_sim)          # vehicle models and the integrator
 add_subdirectory(services/control)     # low-level PID controllers
 add_subdirectory(guidance_server)      # line geometry, MPC (Ipopt + collocation), guidance laws
 add_subdirectory(services/indices)     # performance indices, scaling and score
+add_subdirectory(idl)
+add_subdirectory(services/dds)
 add_subdirectory(services/simulation)  # the in-process closed loop and its run files
 add_subdirectory(clients)              # the mpcg command-line front end
 

@@ -6,6 +6,7 @@ function(mpcg_add_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
   mpcg_set_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -18,10 +19,12 @@ mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cp
 mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp LIBS mpcg_path)
 mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp LIBS mpcg_mpc)
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
+add_subdirectory(dds)
 
 # Integration: the closed loop and the command line.
 add_executable(test_closed_loop integration/test_closed_loop.cpp)
 target_link_libraries(test_closed_loop PRIVATE mpcg_simulation GTest::gtest_main)
+target_include_directories(test_closed_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 mpcg_set_warnings(test_closed_loop)
 set_target_properties(test_closed_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

@@ -9,6 +9,7 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/closed_loop.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::simulation {
 namespace {
@@ -23,12 +24,7 @@ Scenario stage_one(mpc::PredictionModel model, double d0) {
 }
 
 std::string field_of(const Scenario& scenario) {
-  try {
-    run_closed_loop(scenario);
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "";
+  return test::field_of([&] { run_closed_loop(scenario); });
 }
 
 // A maximum-rate U-turn against the 0.2 m/s cross current: the turn indices

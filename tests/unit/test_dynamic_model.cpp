@@ -9,6 +9,7 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/vehicle/dynamic_model.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::vehicle {
 namespace {
@@ -42,15 +43,7 @@ DynamicParameters hand_parameters() {
   return p;
 }
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 TEST(DynamicModel, SteadySurgeSpeedSolvesTheDampingBalance) {
   const DynamicParameters p;  // defaults

@@ -7,6 +7,7 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/vehicle/kinematic_model.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::vehicle {
 namespace {
@@ -33,15 +34,7 @@ double position_error(const VehicleState& a, const VehicleState& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 TEST(KinematicModel, StraightLineWithCurrentMatchesClosedForm) {
   const Current current{0.2, -0.1};

@@ -10,6 +10,7 @@
 #include "mpcg/control/low_level_controller.hpp"
 #include "mpcg/vehicle/dynamic_model.hpp"
 #include "mpcg/vehicle/kinematic_model.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::control {
 namespace {
@@ -23,15 +24,7 @@ using vehicle::VehicleState;
 constexpr double kDt = 0.1;  // control period [s]
 constexpr int kSubsteps = 4;
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 LowLevelReference reference(double u, double r, double heading = 0.0) {
   LowLevelReference ref;

@@ -11,21 +11,14 @@
 #include "mpcg/mpc/mpc_solver.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/path/path_follower.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::guidance {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 // The paper's line (heading pi/2, n = (-1, 0): d = -x) for 10 m, then a
 // second line to the west (heading pi, n = (0, -1): d = 10 - y).

@@ -10,6 +10,7 @@
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/mpc/mpc_solver.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::mpc {
 namespace {
@@ -17,17 +18,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  } catch (const std::exception& error) {
-    return std::string("<not an InputError: ") + error.what() + ">";
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 // The paper's stage-1 setting: Tp = 30 s, Nsteps = 10, Kd = 1, Kbeta = 0.001,
 // Kdint = 0.01, U = 0.5 m/s, 20 deg/s.

@@ -9,21 +9,14 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/path/path_follower.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::path {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 // ------------------------------------------------------------------ Line
 

@@ -5,19 +5,12 @@
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/control/pid.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::control {
 namespace {
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 TEST(Pid, ProportionalIntegralAndDerivativeTermsByHand) {
   Pid pid(PidGains{2.0, 0.5, 0.1});

@@ -5,19 +5,12 @@
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/mpc/radau.hpp"
+#include "support/field_of.hpp"
 
 namespace mpcg::mpc {
 namespace {
 
-template <typename F>
-std::string field_of(const F& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.field();
-  }
-  return "<no InputError>";
-}
+using mpcg::test::field_of;
 
 // sum_j b_j tau_j^m, the Radau quadrature of t^m on [0, 1].
 double quadrature_of_power(const RadauCollocation& radau, int m) {

@@ -1,0 +1,50 @@
+// Vendor-neutral QoS: the few policies mpcg uses, set explicitly on both the
+// writer and the reader side (the vendors' defaults differ: Fast DDS writers
+// default to reliable transient-local, readers to best-effort volatile).
+#pragma once
+
+#include "mpcg/dds/topics.hpp"
+
+namespace mpcg::dds {
+
+enum class Reliability { kBestEffort, kReliable };
+enum class Durability { kVolatile, kTransientLocal };
+
+/// Matching rules (DDS request/offer): a reader matches a writer only if the
+/// writer's reliability and durability are at least the reader's, the
+/// writer's deadline is <= the reader's and its liveliness lease <= the
+/// reader's. The per-topic profiles below are the same on both sides.
+struct QosProfile {
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  int history_depth = 1;           ///< keep-last depth, per instance (key)
+  double deadline = 0.0;           ///< s, per instance; 0 = none (infinite)
+  double liveliness_lease = 0.0;   ///< s, automatic liveliness; 0 = infinite
+  double max_blocking_time = 0.1;  ///< s, reliable writers
+  int max_instances = 1024;        ///< keys per writer/reader (Fast DDS limit)
+};
+
+/// The timing the default profiles are derived from.
+struct QosTiming {
+  double ts = 0.125;  ///< s, sampling time of the loop
+  /// Deadline of NavState, YawRateReference and ActuatorCommand in units of
+  /// ts; 0 disables the deadline (e.g. for lock-step runs).
+  double deadline_periods = 4.0;
+  double liveliness_lease = 1.0;  ///< s, of the streaming topics and Status; 0 = infinite
+  double status_deadline = 3.0;   ///< s, of the Status heartbeat; 0 = none
+};
+
+/// The per-topic profiles (docs/dds.md):
+/// - NavState, YawRateReference, ActuatorCommand: reliable, volatile,
+///   keep-last 1, deadline = deadline_periods * ts, liveliness lease;
+/// - Mission, GuidanceConfig: reliable, transient-local, keep-last 1 per key,
+///   no deadline, infinite liveliness;
+/// - Status: reliable, volatile, keep-last 1, status_deadline, lease.
+/// Throws mpcg::InputError for a bad timing.
+QosProfile default_qos(MessageType type, const QosTiming& timing = {});
+
+/// Throws mpcg::InputError naming the bad field ("qos.history_depth", ...).
+void validate(const QosProfile& qos);
+void validate(const QosTiming& timing);
+
+}  // namespace mpcg::dds

@@ -1,0 +1,409 @@
+// The Cyclone DDS (C API) implementation of the publish/subscribe interface.
+#include <dds/dds.h>
+
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "cyclone_convert.hpp"
+#include "dispatch.hpp"
+#include "mpcg/common/input_error.hpp"
+#include "mpcg/dds/participant.hpp"
+#include "vendor_factories.hpp"
+
+namespace mpcg::dds::detail {
+namespace {
+
+std::string describe(dds_return_t rc) {
+  return dds_strretcode(rc < 0 ? -rc : rc);
+}
+
+[[noreturn]] void fail(const std::string& what, dds_return_t rc) {
+  throw DdsError("Cyclone DDS: " + what + ": " + describe(rc));
+}
+
+dds_duration_t to_duration(double seconds) {
+  if (seconds <= 0.0) return DDS_INFINITY;
+  return static_cast<dds_duration_t>(seconds * 1e9);
+}
+
+// ------------------------------------------------------------------ domains
+
+/// Cyclone keeps one domain (configuration, sockets, threads) per domain id
+/// and process. The loopback configuration is installed with
+/// dds_create_domain() before the first participant; the domain is deleted
+/// when the last participant created through it goes.
+class DomainRegistry {
+ public:
+  static DomainRegistry& instance() {
+    static DomainRegistry registry;
+    return registry;
+  }
+
+  void acquire(int domain_id, const std::string& config) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Entry& entry = domains_[domain_id];
+    if (entry.refs++ > 0) return;
+    const dds_entity_t domain =
+        dds_create_domain(static_cast<dds_domainid_t>(domain_id), config.c_str());
+    // PRECONDITION_NOT_MET: the domain exists already (created implicitly by
+    // a participant outside this registry); share it, do not delete it.
+    if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
+      domains_.erase(domain_id);
+      fail("cannot create domain " + std::to_string(domain_id), domain);
+    }
+    entry.handle = domain > 0 ? domain : 0;
+  }
+
+  void release(int domain_id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = domains_.find(domain_id);
+    if (it == domains_.end() || --it->second.refs > 0) return;
+    if (it->second.handle > 0) dds_delete(it->second.handle);
+    domains_.erase(it);
+  }
+
+ private:
+  struct Entry {
+    int refs = 0;
+    dds_entity_t handle = 0;
+  };
+  std::mutex mutex_;
+  std::map<int, Entry> domains_;
+};
+
+// --------------------------------------------------------------------- QoS
+
+struct QosDeleter {
+  void operator()(dds_qos_t* qos) const { dds_delete_qos(qos); }
+};
+using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+QosPtr make_qos(const QosProfile& profile, bool writer) {
+  QosPtr qos(dds_create_qos());
+  dds_qset_reliability(qos.get(),
+                       profile.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
+                                                                     : DDS_RELIABILITY_BEST_EFFORT,
+                       to_duration(profile.max_blocking_time));
+  dds_qset_durability(qos.get(), profile.durability == Durability::kTransientLocal
+                                     ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                     : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, profile.history_depth);
+  dds_qset_deadline(qos.get(), to_duration(profile.deadline));
+  dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, to_duration(profile.liveliness_lease));
+  // Plain CDR (XCDR1): the only encoding Fast DDS 2.9 speaks.
+  dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos.get(), 1, &xcdr1);
+  if (!writer) {
+    dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, profile.max_instances,
+                             profile.history_depth);
+  }
+  if (writer) {
+    // Deleting a writer unregisters its instances, it does not dispose them
+    // (Cyclone's default would), the same as the Fast DDS writers here.
+    dds_qset_writer_data_lifecycle(qos.get(), false);
+  }
+  return qos;
+}
+
+// ------------------------------------------------------------- participant
+
+class CycloneParticipant final : public Participant {
+ public:
+  CycloneParticipant(int domain_id, const ParticipantOptions& options)
+      : Participant(domain_id, options) {
+    std::string config = options.cyclone_config;
+    if (config.empty() && options.network == Network::kLoopback) {
+      config = cyclone_loopback_config();
+    }
+    if (!config.empty()) {
+      DomainRegistry::instance().acquire(domain_id, config);
+      registered_ = true;
+    }
+    QosPtr qos(dds_create_qos());
+    dds_qset_entity_name(qos.get(), options.name.c_str());
+    participant_ =
+        dds_create_participant(static_cast<dds_domainid_t>(domain_id), qos.get(), nullptr);
+    if (participant_ < 0) {
+      if (registered_) DomainRegistry::instance().release(domain_id);
+      fail("cannot create a participant on domain " + std::to_string(domain_id), participant_);
+    }
+  }
+
+  ~CycloneParticipant() override {
+    dds_delete(participant_);
+    if (registered_) DomainRegistry::instance().release(domain_id());
+  }
+
+  Vendor vendor() const override { return Vendor::kCyclone; }
+  dds_entity_t handle() const { return participant_; }
+
+  dds_entity_t topic(MessageType type, const std::string& name,
+                     const dds_topic_descriptor_t* descriptor) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(name);
+    if (it != topics_.end()) {
+      if (it->second.type != type) {
+        throw DdsError("topic '" + name + "' exists with type " + type_name(it->second.type) +
+                       ", not " + type_name(type));
+      }
+      return it->second.handle;
+    }
+    const dds_entity_t topic =
+        dds_create_topic(participant_, descriptor, name.c_str(), nullptr, nullptr);
+    if (topic < 0) fail("cannot create topic '" + name + "'", topic);
+    topics_[name] = TopicEntry{type, topic};
+    return topic;
+  }
+
+ protected:
+  std::unique_ptr<WriterBackend> make_writer(MessageType type, const std::string& topic,
+                                             const QosProfile& qos) override;
+  std::unique_ptr<ReaderBackend> make_reader(MessageType type, const std::string& topic,
+                                             const QosProfile& qos) override;
+
+ private:
+  struct TopicEntry {
+    MessageType type;
+    dds_entity_t handle;
+  };
+  dds_entity_t participant_ = 0;
+  bool registered_ = false;
+  std::mutex mutex_;
+  std::map<std::string, TopicEntry> topics_;
+};
+
+// ------------------------------------------------------------------ writer
+
+template <class Msg>
+class CycloneWriter final : public WriterBackend {
+ public:
+  using C = typename CycloneType<Msg>::C;
+
+  CycloneWriter(std::shared_ptr<CycloneParticipant> participant, const std::string& topic,
+                const QosProfile& profile)
+      : participant_(std::move(participant)), topic_(topic) {
+    const dds_entity_t t =
+        participant_->topic(MessageTraits<Msg>::kType, topic, CycloneType<Msg>::descriptor());
+    const QosPtr qos = make_qos(profile, true);
+    writer_ = dds_create_writer(participant_->handle(), t, qos.get(), nullptr);
+    if (writer_ < 0) fail("cannot create a writer on '" + topic + "'", writer_);
+  }
+
+  ~CycloneWriter() override { dds_delete(writer_); }
+
+  void write(const void* sample) override {
+    C c{};
+    CycloneScratch scratch;
+    to_c(*static_cast<const Msg*>(sample), c, scratch);
+    const dds_return_t rc = dds_write(writer_, &c);
+    if (rc < 0) fail("write on '" + topic_ + "' failed", rc);
+    written_.fetch_add(1, std::memory_order_relaxed);
+  }
+
+  void dispose(const void* sample) override {
+    C c{};
+    CycloneScratch scratch;
+    to_c(*static_cast<const Msg*>(sample), c, scratch);
+    const dds_return_t rc = dds_dispose(writer_, &c);
+    if (rc < 0) fail("dispose on '" + topic_ + "' failed", rc);
+  }
+
+  WriterStatus status() const override {
+    WriterStatus status;
+    dds_publication_matched_status_t matched{};
+    if (dds_get_publication_matched_status(writer_, &matched) == DDS_RETCODE_OK) {
+      status.matched_readers = matched.current_count;
+    }
+    dds_offered_deadline_missed_status_t deadline{};
+    if (dds_get_offered_deadline_missed_status(writer_, &deadline) == DDS_RETCODE_OK) {
+      status.deadline_missed = deadline.total_count;
+    }
+    dds_liveliness_lost_status_t lost{};
+    if (dds_get_liveliness_lost_status(writer_, &lost) == DDS_RETCODE_OK) {
+      status.liveliness_lost = lost.total_count;
+    }
+    dds_offered_incompatible_qos_status_t incompatible{};
+    if (dds_get_offered_incompatible_qos_status(writer_, &incompatible) == DDS_RETCODE_OK) {
+      status.incompatible_qos = incompatible.total_count;
+    }
+    status.written = written_.load(std::memory_order_relaxed);
+    return status;
+  }
+
+  const std::string& topic() const override { return topic_; }
+
+ private:
+  std::shared_ptr<CycloneParticipant> participant_;
+  std::string topic_;
+  dds_entity_t writer_ = 0;
+  std::atomic<std::uint64_t> written_{0};
+};
+
+// ------------------------------------------------------------------ reader
+
+template <class Msg>
+class CycloneReader final : public ReaderBackend {
+ public:
+  using C = typename CycloneType<Msg>::C;
+
+  CycloneReader(std::shared_ptr<CycloneParticipant> participant, const std::string& topic,
+                const QosProfile& profile)
+      : participant_(std::move(participant)),
+        topic_(topic),
+        batch_(static_cast<std::size_t>(profile.max_instances) *
+               static_cast<std::size_t>(profile.history_depth)) {
+    const dds_entity_t t =
+        participant_->topic(MessageTraits<Msg>::kType, topic, CycloneType<Msg>::descriptor());
+    const QosPtr qos = make_qos(profile, false);
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_data_available(listener, &CycloneReader::on_data_available);
+    dds_lset_liveliness_changed(listener, &CycloneReader::on_liveliness_changed);
+    reader_ = dds_create_reader(participant_->handle(), t, qos.get(), listener);
+    dds_delete_listener(listener);
+    if (reader_ < 0) fail("cannot create a reader on '" + topic + "'", reader_);
+    unread_ = dds_create_readcondition(
+        reader_, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE);
+    if (unread_ < 0) {
+      dds_delete(reader_);
+      fail("cannot create a read condition on '" + topic + "'", unread_);
+    }
+  }
+
+  // Deleting the reader waits for listener calls in progress.
+  ~CycloneReader() override { dds_delete(reader_); }
+
+  void fetch(void* out, bool take) override {
+    auto& samples = *static_cast<std::vector<Sample<Msg>>*>(out);
+    std::lock_guard<std::mutex> fetch_lock(fetch_mutex_);
+    std::vector<void*>& buffer = buffer_;
+    std::vector<dds_sample_info_t>& infos = infos_;
+    buffer.resize(batch_);
+    infos.resize(batch_);
+    const auto max = static_cast<std::uint32_t>(batch_);
+    for (;;) {
+      std::fill(buffer.begin(), buffer.end(), nullptr);
+      const dds_return_t n = take ? dds_take(reader_, buffer.data(), infos.data(), batch_, max)
+                                  : dds_read(reader_, buffer.data(), infos.data(), batch_, max);
+      if (n < 0) fail((take ? "take on '" : "read on '") + topic_ + "' failed", n);
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+        Sample<Msg> sample;
+        from_c(*static_cast<const C*>(buffer[static_cast<std::size_t>(i)]), sample.data);
+        try {
+          validate_bounds(sample.data);
+        } catch (const InputError& error) {
+          invalid_.fetch_add(1, std::memory_order_relaxed);
+          std::lock_guard<std::mutex> lock(reason_mutex_);
+          last_invalid_reason_ = error.what();
+          continue;
+        }
+        const dds_sample_info_t& info = infos[static_cast<std::size_t>(i)];
+        sample.info.source_timestamp_ns = info.source_timestamp;
+        sample.info.instance_alive = info.instance_state == DDS_IST_ALIVE;
+        samples.push_back(std::move(sample));
+        received_.fetch_add(1, std::memory_order_relaxed);
+      }
+      if (n > 0) dds_return_loan(reader_, buffer.data(), n);
+      if (!take || static_cast<std::size_t>(n) < batch_) break;
+    }
+  }
+
+  bool has_unread() override { return dds_triggered(unread_) > 0; }
+
+  ReaderStatus status() const override {
+    ReaderStatus status;
+    dds_subscription_matched_status_t matched{};
+    if (dds_get_subscription_matched_status(reader_, &matched) == DDS_RETCODE_OK) {
+      status.matched_writers = matched.current_count;
+    }
+    dds_requested_deadline_missed_status_t deadline{};
+    if (dds_get_requested_deadline_missed_status(reader_, &deadline) == DDS_RETCODE_OK) {
+      status.deadline_missed = deadline.total_count;
+    }
+    dds_sample_lost_status_t lost{};
+    if (dds_get_sample_lost_status(reader_, &lost) == DDS_RETCODE_OK) {
+      status.samples_lost = lost.total_count;
+    }
+    dds_sample_rejected_status_t rejected{};
+    if (dds_get_sample_rejected_status(reader_, &rejected) == DDS_RETCODE_OK) {
+      status.samples_rejected = rejected.total_count;
+    }
+    dds_requested_incompatible_qos_status_t incompatible{};
+    if (dds_get_requested_incompatible_qos_status(reader_, &incompatible) == DDS_RETCODE_OK) {
+      status.incompatible_qos = incompatible.total_count;
+    }
+    status.alive_writers = alive_.load(std::memory_order_relaxed);
+    status.liveliness_lost = liveliness_lost_.load(std::memory_order_relaxed);
+    status.invalid_samples = invalid_.load(std::memory_order_relaxed);
+    status.received = received_.load(std::memory_order_relaxed);
+    std::lock_guard<std::mutex> lock(reason_mutex_);
+    status.last_invalid_reason = last_invalid_reason_;
+    return status;
+  }
+
+  const std::string& topic() const override { return topic_; }
+
+ private:
+  static void on_data_available(dds_entity_t /*reader*/, void* arg) {
+    static_cast<CycloneReader*>(arg)->notify_data();
+  }
+
+  static void on_liveliness_changed(dds_entity_t /*reader*/,
+                                    const dds_liveliness_changed_status_t status, void* arg) {
+    auto* self = static_cast<CycloneReader*>(arg);
+    self->alive_.store(status.alive_count, std::memory_order_relaxed);
+    if (status.not_alive_count_change > 0) {
+      self->liveliness_lost_.fetch_add(static_cast<std::uint64_t>(status.not_alive_count_change),
+                                       std::memory_order_relaxed);
+    }
+  }
+
+  std::shared_ptr<CycloneParticipant> participant_;
+  std::string topic_;
+  std::size_t batch_;
+  dds_entity_t reader_ = 0;
+  dds_entity_t unread_ = 0;
+  std::atomic<std::uint32_t> alive_{0};
+  std::atomic<std::uint64_t> liveliness_lost_{0};
+  std::atomic<std::uint64_t> invalid_{0};
+  std::atomic<std::uint64_t> received_{0};
+  mutable std::mutex reason_mutex_;
+  std::string last_invalid_reason_;
+  std::mutex fetch_mutex_;  // guards the buffers below
+  std::vector<void*> buffer_;
+  std::vector<dds_sample_info_t> infos_;
+};
+
+std::unique_ptr<WriterBackend> CycloneParticipant::make_writer(MessageType type,
+                                                               const std::string& topic,
+                                                               const QosProfile& qos) {
+  auto self = std::static_pointer_cast<CycloneParticipant>(shared_from_this());
+  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<WriterBackend> {
+    using Msg = typename decltype(tag)::type;
+    return std::make_unique<CycloneWriter<Msg>>(self, topic, qos);
+  });
+}
+
+std::unique_ptr<ReaderBackend> CycloneParticipant::make_reader(MessageType type,
+                                                               const std::string& topic,
+                                                               const QosProfile& qos) {
+  auto self = std::static_pointer_cast<CycloneParticipant>(shared_from_this());
+  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<ReaderBackend> {
+    using Msg = typename decltype(tag)::type;
+    return std::make_unique<CycloneReader<Msg>>(self, topic, qos);
+  });
+}
+
+}  // namespace
+
+std::shared_ptr<Participant> make_cyclone_participant(int domain_id,
+                                                      const ParticipantOptions& options) {
+  return std::make_shared<CycloneParticipant>(domain_id, options);
+}
+
+}  // namespace mpcg::dds::detail

@@ -1,0 +1,471 @@
+// The Fast DDS 2.9 (C++ DDS API) implementation of the publish/subscribe
+// interface.
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dispatch.hpp"
+#include "fastdds_convert.hpp"
+#include "mpcg/common/input_error.hpp"
+#include "mpcg/dds/participant.hpp"
+#include "vendor_factories.hpp"
+
+namespace mpcg::dds::detail {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace frtps = eprosima::fastrtps;
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+/// Status counts are int32 or uint32 depending on the status; never negative.
+template <class Count>
+std::uint64_t count(Count value) {
+  return value > 0 ? static_cast<std::uint64_t>(value) : 0u;
+}
+
+[[noreturn]] void fail(const std::string& what) {
+  throw DdsError("Fast DDS: " + what);
+}
+
+frtps::Duration_t to_duration(double seconds) {
+  if (seconds <= 0.0) return frtps::c_TimeInfinite;
+  return frtps::Duration_t(static_cast<long double>(seconds));
+}
+
+// The RTPS well-known port of the unicast discovery (metatraffic) locator
+// of participant `index` on `domain`: PB + DG * domain + d1 + PG * index.
+std::uint32_t discovery_port(int domain, int index) {
+  return static_cast<std::uint32_t>(7400 + 250 * domain + 10 + 2 * index);
+}
+
+/// True if UDP `port` on 127.0.0.1 can be bound (nobody, Cyclone or Fast DDS,
+/// in any process, holds it).
+bool loopback_port_free(std::uint32_t port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return true;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool free = ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0;
+  ::close(fd);
+  return free;
+}
+
+/// The lowest participant index whose discovery and user ports are free, or
+/// -1. Fast DDS's own choice counts up per process and never reuses an id,
+/// so a long-lived process would leave the range that loopback discovery
+/// probes after kMaxLocalParticipants participants.
+int free_participant_index(int domain) {
+  for (int index = 0; index < kMaxLocalParticipants; ++index) {
+    const std::uint32_t port = discovery_port(domain, index);
+    if (loopback_port_free(port) && loopback_port_free(port + 1)) return index;
+  }
+  return -1;
+}
+
+/// Serialises participant creation in this process, so that two threads do
+/// not pick the same free index.
+std::mutex& creation_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// --------------------------------------------------------------------- QoS
+
+/// Settings shared by readers and writers; both vendors get the same ones.
+template <class EndpointQos>
+void apply_common(const QosProfile& profile, EndpointQos& qos) {
+  qos.reliability().kind = profile.reliability == Reliability::kReliable
+                               ? fdds::RELIABLE_RELIABILITY_QOS
+                               : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.reliability().max_blocking_time = to_duration(profile.max_blocking_time);
+  qos.durability().kind = profile.durability == Durability::kTransientLocal
+                              ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                              : fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = profile.history_depth;
+  qos.deadline().period = to_duration(profile.deadline);
+  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  qos.liveliness().lease_duration = to_duration(profile.liveliness_lease);
+  // Must be below the lease; Fast DDS advises < 0.7 of it.
+  qos.liveliness().announcement_period = profile.liveliness_lease > 0.0
+                                             ? to_duration(0.4 * profile.liveliness_lease)
+                                             : frtps::c_TimeInfinite;
+  // The defaults (10 instances, 5000 samples) are too small for a fleet.
+  qos.resource_limits().max_instances = profile.max_instances;
+  qos.resource_limits().max_samples_per_instance = profile.history_depth;
+  qos.resource_limits().max_samples = profile.max_instances * profile.history_depth;
+  qos.resource_limits().allocated_samples = std::min(100, qos.resource_limits().max_samples);
+  // No zero-copy data sharing through /dev/shm: UDP only, as configured.
+  qos.data_sharing().off();
+  qos.endpoint().history_memory_policy = frtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+}
+
+fdds::DataWriterQos writer_qos(fdds::Publisher* publisher, const QosProfile& profile) {
+  fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
+  apply_common(profile, qos);
+  // Deleting a writer unregisters its instances, it does not dispose them.
+  qos.writer_data_lifecycle().autodispose_unregistered_instances = false;
+  // Repair and late-joiner delivery at Cyclone's pace (100 ms), not 3 s.
+  qos.reliable_writer_qos().times.heartbeatPeriod = frtps::Duration_t(0, 100000000);
+  return qos;
+}
+
+fdds::DataReaderQos reader_qos(fdds::Subscriber* subscriber, const QosProfile& profile) {
+  fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
+  apply_common(profile, qos);
+  // read() must see every instance, not the default first 32 samples.
+  qos.reader_resource_limits().max_samples_per_read = qos.resource_limits().max_samples;
+  return qos;
+}
+
+// ------------------------------------------------------------- participant
+
+class FastDdsParticipant final : public Participant {
+ public:
+  FastDdsParticipant(int domain_id, const ParticipantOptions& options)
+      : Participant(domain_id, options) {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    qos.name(options.name);
+    if (options.network == Network::kLoopback) {
+      // UDPv4 on 127.0.0.1 only (the whitelist takes addresses, not
+      // interface names, in 2.9), no built-in transports: no shared memory
+      // unless asked for (the container trap, docs/dds.md).
+      qos.transport().use_builtin_transports = false;
+      qos.transport().user_transports.clear();
+      auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+      udp->interfaceWhiteList.push_back("127.0.0.1");
+      qos.transport().user_transports.push_back(udp);
+      if (options.fastdds_shared_memory) {
+        qos.transport().user_transports.push_back(
+            std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+      }
+      // Unicast discovery: announce to the discovery ports of the first
+      // kMaxLocalParticipants participants on 127.0.0.1, as Cyclone does.
+      auto& peers = qos.wire_protocol().builtin.initialPeersList;
+      peers.clear();
+      for (int index = 0; index < kMaxLocalParticipants; ++index) {
+        frtps::rtps::Locator_t locator;
+        locator.kind = LOCATOR_KIND_UDPv4;
+        frtps::rtps::IPLocator::setIPv4(locator, 127, 0, 0, 1);
+        locator.port = discovery_port(domain_id, index);
+        peers.push_back(locator);
+      }
+    }
+    std::lock_guard<std::mutex> lock(creation_mutex());
+    if (options.network == Network::kLoopback) {
+      qos.wire_protocol().participant_id = free_participant_index(domain_id);
+    }
+    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
+    if (participant_ == nullptr) {
+      fail("cannot create a participant on domain " + std::to_string(domain_id));
+    }
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher_ == nullptr || subscriber_ == nullptr) {
+      destroy();
+      fail("cannot create the publisher and subscriber");
+    }
+  }
+
+  ~FastDdsParticipant() override { destroy(); }
+
+  Vendor vendor() const override { return Vendor::kFastDds; }
+  fdds::Publisher* publisher() const { return publisher_; }
+  fdds::Subscriber* subscriber() const { return subscriber_; }
+
+  template <class Msg>
+  fdds::Topic* topic(const std::string& name) {
+    constexpr MessageType type = MessageTraits<Msg>::kType;
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(name);
+    if (it != topics_.end()) {
+      if (it->second.type != type) {
+        throw DdsError("topic '" + name + "' exists with type " + type_name(it->second.type) +
+                       ", not " + type_name(type));
+      }
+      return it->second.topic;
+    }
+    if (registered_.count(type) == 0) {
+      fdds::TypeSupport support(new typename FastDdsType<Msg>::PubSub());
+      if (support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+        fail(std::string("cannot register type ") + type_name(type));
+      }
+      registered_.insert(type);
+    }
+    fdds::Topic* topic = participant_->create_topic(name, type_name(type), fdds::TOPIC_QOS_DEFAULT);
+    if (topic == nullptr) fail("cannot create topic '" + name + "'");
+    topics_[name] = TopicEntry{type, topic};
+    return topic;
+  }
+
+ protected:
+  std::unique_ptr<WriterBackend> make_writer(MessageType type, const std::string& topic,
+                                             const QosProfile& qos) override;
+  std::unique_ptr<ReaderBackend> make_reader(MessageType type, const std::string& topic,
+                                             const QosProfile& qos) override;
+
+ private:
+  void destroy() {
+    if (participant_ == nullptr) return;
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+
+  struct TopicEntry {
+    MessageType type;
+    fdds::Topic* topic;
+  };
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, TopicEntry> topics_;
+  std::set<MessageType> registered_;
+};
+
+// ------------------------------------------------------------------ writer
+
+template <class Msg>
+class FastDdsWriter final : public WriterBackend {
+ public:
+  using Generated = typename FastDdsType<Msg>::Generated;
+
+  FastDdsWriter(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
+                const QosProfile& profile)
+      : participant_(std::move(participant)), topic_(topic) {
+    fdds::Topic* t = participant_->template topic<Msg>(topic);
+    writer_ = participant_->publisher()->create_datawriter(
+        t, writer_qos(participant_->publisher(), profile), nullptr);
+    if (writer_ == nullptr) fail("cannot create a writer on '" + topic + "'");
+  }
+
+  ~FastDdsWriter() override { participant_->publisher()->delete_datawriter(writer_); }
+
+  void write(const void* sample) override {
+    Generated generated;
+    to_fast(*static_cast<const Msg*>(sample), generated);
+    const ReturnCode_t rc = writer_->write(&generated, fdds::HANDLE_NIL);
+    if (rc != ReturnCode_t::RETCODE_OK) {
+      fail("write on '" + topic_ + "' failed (code " + std::to_string(rc()) + ")");
+    }
+    written_.fetch_add(1, std::memory_order_relaxed);
+  }
+
+  void dispose(const void* sample) override {
+    Generated generated;
+    to_fast(*static_cast<const Msg*>(sample), generated);
+    const ReturnCode_t rc = writer_->dispose(&generated, fdds::HANDLE_NIL);
+    if (rc != ReturnCode_t::RETCODE_OK) {
+      fail("dispose on '" + topic_ + "' failed (code " + std::to_string(rc()) + ")");
+    }
+  }
+
+  WriterStatus status() const override {
+    WriterStatus status;
+    fdds::PublicationMatchedStatus matched;
+    if (writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK) {
+      status.matched_readers = static_cast<std::uint32_t>(count(matched.current_count));
+    }
+    fdds::OfferedDeadlineMissedStatus deadline;
+    if (writer_->get_offered_deadline_missed_status(deadline) == ReturnCode_t::RETCODE_OK) {
+      status.deadline_missed = count(deadline.total_count);
+    }
+    fdds::LivelinessLostStatus lost;
+    if (writer_->get_liveliness_lost_status(lost) == ReturnCode_t::RETCODE_OK) {
+      status.liveliness_lost = count(lost.total_count);
+    }
+    fdds::OfferedIncompatibleQosStatus incompatible;
+    if (writer_->get_offered_incompatible_qos_status(incompatible) == ReturnCode_t::RETCODE_OK) {
+      status.incompatible_qos = count(incompatible.total_count);
+    }
+    status.written = written_.load(std::memory_order_relaxed);
+    return status;
+  }
+
+  const std::string& topic() const override { return topic_; }
+
+ private:
+  std::shared_ptr<FastDdsParticipant> participant_;
+  std::string topic_;
+  fdds::DataWriter* writer_ = nullptr;
+  std::atomic<std::uint64_t> written_{0};
+};
+
+// ------------------------------------------------------------------ reader
+
+template <class Msg>
+class FastDdsReader final : public ReaderBackend {
+ public:
+  using Generated = typename FastDdsType<Msg>::Generated;
+
+  FastDdsReader(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
+                const QosProfile& profile)
+      : participant_(std::move(participant)), topic_(topic), listener_(*this) {
+    fdds::Topic* t = participant_->template topic<Msg>(topic);
+    reader_ = participant_->subscriber()->create_datareader(
+        t, reader_qos(participant_->subscriber(), profile), &listener_);
+    if (reader_ == nullptr) fail("cannot create a reader on '" + topic + "'");
+  }
+
+  ~FastDdsReader() override { participant_->subscriber()->delete_datareader(reader_); }
+
+  void fetch(void* out, bool take) override {
+    auto& samples = *static_cast<std::vector<Sample<Msg>>*>(out);
+    for (;;) {
+      fdds::LoanableSequence<Generated> data;
+      fdds::SampleInfoSeq infos;
+      const ReturnCode_t rc = take ? reader_->take(data, infos) : reader_->read(data, infos);
+      if (rc == ReturnCode_t::RETCODE_NO_DATA) return;
+      if (rc != ReturnCode_t::RETCODE_OK) {
+        fail((take ? "take on '" : "read on '") + topic_ + "' failed (code " +
+             std::to_string(rc()) + ")");
+      }
+      const auto n = static_cast<std::size_t>(data.length());
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto index = static_cast<fdds::LoanableCollection::size_type>(i);
+        const fdds::SampleInfo& info = infos[index];
+        if (!info.valid_data) continue;
+        Sample<Msg> sample;
+        from_fast(data[index], sample.data);
+        try {
+          validate_bounds(sample.data);
+        } catch (const InputError& error) {
+          invalid_.fetch_add(1, std::memory_order_relaxed);
+          std::lock_guard<std::mutex> lock(reason_mutex_);
+          last_invalid_reason_ = error.what();
+          continue;
+        }
+        sample.info.source_timestamp_ns = info.source_timestamp.to_ns();
+        sample.info.instance_alive = info.instance_state == fdds::ALIVE_INSTANCE_STATE;
+        samples.push_back(std::move(sample));
+        received_.fetch_add(1, std::memory_order_relaxed);
+      }
+      reader_->return_loan(data, infos);
+      if (!take) return;
+    }
+  }
+
+  bool has_unread() override { return reader_->get_unread_count() > 0; }
+
+  ReaderStatus status() const override {
+    ReaderStatus status;
+    fdds::SubscriptionMatchedStatus matched;
+    if (reader_->get_subscription_matched_status(matched) == ReturnCode_t::RETCODE_OK) {
+      status.matched_writers = static_cast<std::uint32_t>(count(matched.current_count));
+    }
+    fdds::RequestedDeadlineMissedStatus deadline;
+    if (reader_->get_requested_deadline_missed_status(deadline) == ReturnCode_t::RETCODE_OK) {
+      status.deadline_missed = count(deadline.total_count);
+    }
+    fdds::SampleLostStatus lost;
+    if (reader_->get_sample_lost_status(lost) == ReturnCode_t::RETCODE_OK) {
+      status.samples_lost = count(lost.total_count);
+    }
+    fdds::SampleRejectedStatus rejected;
+    if (reader_->get_sample_rejected_status(rejected) == ReturnCode_t::RETCODE_OK) {
+      status.samples_rejected = count(rejected.total_count);
+    }
+    fdds::RequestedIncompatibleQosStatus incompatible;
+    if (reader_->get_requested_incompatible_qos_status(incompatible) == ReturnCode_t::RETCODE_OK) {
+      status.incompatible_qos = count(incompatible.total_count);
+    }
+    status.alive_writers = alive_.load(std::memory_order_relaxed);
+    status.liveliness_lost = liveliness_lost_.load(std::memory_order_relaxed);
+    status.invalid_samples = invalid_.load(std::memory_order_relaxed);
+    status.received = received_.load(std::memory_order_relaxed);
+    std::lock_guard<std::mutex> lock(reason_mutex_);
+    status.last_invalid_reason = last_invalid_reason_;
+    return status;
+  }
+
+  const std::string& topic() const override { return topic_; }
+
+ private:
+  class Listener final : public fdds::DataReaderListener {
+   public:
+    explicit Listener(FastDdsReader& owner) : owner_(owner) {}
+    void on_data_available(fdds::DataReader* /*reader*/) override { owner_.notify_data(); }
+    void on_liveliness_changed(fdds::DataReader* /*reader*/,
+                               const fdds::LivelinessChangedStatus& status) override {
+      owner_.alive_.store(static_cast<std::uint32_t>(std::max(0, status.alive_count)),
+                          std::memory_order_relaxed);
+      if (status.not_alive_count_change > 0) {
+        owner_.liveliness_lost_.fetch_add(static_cast<std::uint64_t>(status.not_alive_count_change),
+                                          std::memory_order_relaxed);
+      }
+    }
+
+   private:
+    FastDdsReader& owner_;
+  };
+
+  std::shared_ptr<FastDdsParticipant> participant_;
+  std::string topic_;
+  Listener listener_;
+  fdds::DataReader* reader_ = nullptr;
+  std::atomic<std::uint32_t> alive_{0};
+  std::atomic<std::uint64_t> liveliness_lost_{0};
+  std::atomic<std::uint64_t> invalid_{0};
+  std::atomic<std::uint64_t> received_{0};
+  mutable std::mutex reason_mutex_;
+  std::string last_invalid_reason_;
+};
+
+std::unique_ptr<WriterBackend> FastDdsParticipant::make_writer(MessageType type,
+                                                               const std::string& topic,
+                                                               const QosProfile& qos) {
+  auto self = std::static_pointer_cast<FastDdsParticipant>(shared_from_this());
+  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<WriterBackend> {
+    using Msg = typename decltype(tag)::type;
+    return std::make_unique<FastDdsWriter<Msg>>(self, topic, qos);
+  });
+}
+
+std::unique_ptr<ReaderBackend> FastDdsParticipant::make_reader(MessageType type,
+                                                               const std::string& topic,
+                                                               const QosProfile& qos) {
+  auto self = std::static_pointer_cast<FastDdsParticipant>(shared_from_this());
+  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<ReaderBackend> {
+    using Msg = typename decltype(tag)::type;
+    return std::make_unique<FastDdsReader<Msg>>(self, topic, qos);
+  });
+}
+
+}  // namespace
+
+std::shared_ptr<Participant> make_fastdds_participant(int domain_id,
+                                                      const ParticipantOptions& options) {
+  return std::make_shared<FastDdsParticipant>(domain_id, options);
+}
+
+}  // namespace mpcg::dds::detail

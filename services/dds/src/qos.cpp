@@ -1,0 +1,97 @@
+#include "mpcg/dds/qos.hpp"
+
+#include <cmath>
+
+#include "mpcg/common/input_error.hpp"
+
+namespace mpcg::dds {
+
+const char* default_topic(MessageType type) {
+  switch (type) {
+    case MessageType::kNavState:
+      return kTopicNavState;
+    case MessageType::kMission:
+      return kTopicMission;
+    case MessageType::kGuidanceConfig:
+      return kTopicGuidanceConfig;
+    case MessageType::kYawRateReference:
+      return kTopicYawRateReference;
+    case MessageType::kActuatorCommand:
+      return kTopicActuatorCommand;
+    case MessageType::kStatus:
+      return kTopicStatus;
+  }
+  return "";
+}
+
+const char* type_name(MessageType type) {
+  switch (type) {
+    case MessageType::kNavState:
+      return "mpcg::NavState";
+    case MessageType::kMission:
+      return "mpcg::Mission";
+    case MessageType::kGuidanceConfig:
+      return "mpcg::GuidanceConfig";
+    case MessageType::kYawRateReference:
+      return "mpcg::YawRateReference";
+    case MessageType::kActuatorCommand:
+      return "mpcg::ActuatorCommand";
+    case MessageType::kStatus:
+      return "mpcg::Status";
+  }
+  return "";
+}
+
+void validate(const QosTiming& timing) {
+  require_positive("qos.ts", timing.ts);
+  require_non_negative("qos.deadline_periods", timing.deadline_periods);
+  require_non_negative("qos.liveliness_lease", timing.liveliness_lease);
+  require_non_negative("qos.status_deadline", timing.status_deadline);
+}
+
+void validate(const QosProfile& qos) {
+  if (qos.history_depth < 1) {
+    throw InputError("qos.history_depth", "must be >= 1, got " + std::to_string(qos.history_depth));
+  }
+  if (qos.max_instances < 1) {
+    throw InputError("qos.max_instances", "must be >= 1, got " + std::to_string(qos.max_instances));
+  }
+  require_non_negative("qos.deadline", qos.deadline);
+  require_non_negative("qos.liveliness_lease", qos.liveliness_lease);
+  require_non_negative("qos.max_blocking_time", qos.max_blocking_time);
+  // Both vendors keep durations as 32-bit seconds.
+  constexpr double kMaxSeconds = 2.0e9;
+  if (qos.deadline > kMaxSeconds) throw InputError("qos.deadline", "too large");
+  if (qos.liveliness_lease > kMaxSeconds) throw InputError("qos.liveliness_lease", "too large");
+  if (qos.max_blocking_time > kMaxSeconds) throw InputError("qos.max_blocking_time", "too large");
+}
+
+QosProfile default_qos(MessageType type, const QosTiming& timing) {
+  validate(timing);
+  QosProfile qos;
+  qos.reliability = Reliability::kReliable;
+  qos.history_depth = 1;
+  switch (type) {
+    case MessageType::kNavState:
+    case MessageType::kYawRateReference:
+    case MessageType::kActuatorCommand:
+      qos.durability = Durability::kVolatile;
+      qos.deadline = timing.deadline_periods * timing.ts;
+      qos.liveliness_lease = timing.liveliness_lease;
+      break;
+    case MessageType::kMission:
+    case MessageType::kGuidanceConfig:
+      qos.durability = Durability::kTransientLocal;
+      qos.deadline = 0.0;
+      qos.liveliness_lease = 0.0;
+      break;
+    case MessageType::kStatus:
+      qos.durability = Durability::kVolatile;
+      qos.deadline = timing.status_deadline;
+      qos.liveliness_lease = timing.liveliness_lease;
+      break;
+  }
+  return qos;
+}
+
+}  // namespace mpcg::dds

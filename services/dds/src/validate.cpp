@@ -1,0 +1,88 @@
+#include "mpcg/dds/validate.hpp"
+
+#include <cstdint>
+#include <string>
+
+#include "mpcg/common/input_error.hpp"
+
+namespace mpcg::dds {
+namespace {
+
+void check_string(const std::string& field, const std::string& value, std::size_t bound) {
+  if (value.size() > bound) {
+    throw InputError(field, "has " + std::to_string(value.size()) + " characters, at most " +
+                                std::to_string(bound) + " allowed");
+  }
+  if (value.find('\0') != std::string::npos) {
+    throw InputError(field, "must not contain a NUL character");
+  }
+}
+
+template <class Vector>
+void check_sequence(const std::string& field, const Vector& value, std::size_t bound) {
+  if (value.size() > bound) {
+    throw InputError(field, "has " + std::to_string(value.size()) + " elements, at most " +
+                                std::to_string(bound) + " allowed");
+  }
+}
+
+/// `last` is the enum's last enumerator.
+template <class Enum>
+void check_enum(const std::string& field, Enum value, Enum last) {
+  const auto raw = static_cast<std::uint32_t>(value);
+  if (raw > static_cast<std::uint32_t>(last)) {
+    throw InputError(field, "enum value " + std::to_string(raw) + " out of range 0.." +
+                                std::to_string(static_cast<std::uint32_t>(last)));
+  }
+}
+
+void check_time(const std::string& field, const msg::Time& time) {
+  if (time.nanosec > 999999999u) {
+    throw InputError(field + ".nanosec", "must be < 1e9, got " + std::to_string(time.nanosec));
+  }
+}
+
+}  // namespace
+
+void validate_bounds(const msg::NavState& s) {
+  check_string("NavState.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
+  check_time("NavState.stamp", s.stamp);
+  check_enum("NavState.source", s.source, msg::NavSource::kFilter);
+}
+
+void validate_bounds(const msg::Mission& s) {
+  check_string("Mission.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
+  check_enum("Mission.kind", s.kind, msg::MissionKind::kLawnmower);
+  check_sequence("Mission.waypoints", s.waypoints, msg::kMaxWaypoints);
+  check_enum("Mission.guidance_law", s.guidance_law, msg::GuidanceLaw::kIlos);
+}
+
+void validate_bounds(const msg::GuidanceConfig& s) {
+  check_string("GuidanceConfig.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
+  check_enum("GuidanceConfig.horizon_mode", s.horizon_mode, msg::HorizonMode::kControlHorizon);
+  check_enum("GuidanceConfig.model", s.model, msg::PredictionModel::kSin);
+}
+
+void validate_bounds(const msg::YawRateReference& s) {
+  check_string("YawRateReference.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
+  check_time("YawRateReference.stamp", s.stamp);
+  check_enum("YawRateReference.guidance_law", s.guidance_law, msg::GuidanceLaw::kIlos);
+  check_enum("YawRateReference.solver_status", s.solver_status, msg::SolverStatus::kFailed);
+  check_sequence("YawRateReference.horizon", s.horizon, msg::kMaxHorizonPoints);
+}
+
+void validate_bounds(const msg::ActuatorCommand& s) {
+  check_string("ActuatorCommand.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
+  check_time("ActuatorCommand.stamp", s.stamp);
+  check_enum("ActuatorCommand.mode", s.mode, msg::ActuatorMode::kSafeHold);
+}
+
+void validate_bounds(const msg::Status& s) {
+  check_string("Status.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
+  check_string("Status.process", s.process, msg::kProcessNameMax);
+  check_time("Status.stamp", s.stamp);
+  check_enum("Status.state", s.state, msg::ProcessState::kFailed);
+  check_string("Status.text", s.text, msg::kStatusTextMax);
+}
+
+}  // namespace mpcg::dds

@@ -1,0 +1,12 @@
+# tests/dds: the publish/subscribe layer on each vendor and across vendors,
+# loopback only. Each test uses its own DDS domain (ids 100..199, see
+# docs/dds.md), so ctest -j runs them side by side.
+add_executable(test_dds
+  test_dds_basics.cpp
+  test_dds_roundtrip.cpp
+  test_dds_cross_vendor.cpp
+  test_dds_events.cpp)
+target_link_libraries(test_dds PRIVATE mpcg_dds GTest::gtest_main)
+mpcg_set_warnings(test_dds)
+set_target_properties(test_dds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_dds DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dds TIMEOUT 60)
