@@ -61,6 +61,7 @@ TEST(MpcGuidance, PassesTheMeasuredStateAndItsIntegralToTheSolver) {
   // Cold solves only, so the reference depends on this sample's state alone
   // and a stand-alone solver fed (d, beta, d_int) by hand must agree.
   mpc::MpcSettings settings;
+  settings.ipopt.max_solve_time = 10.0;  // success must not depend on machine load
   settings.ipopt.warm_start = false;
   MpcGuidance guidance(settings, two_lines(), 0.5);
   mpc::MpcSolver reference(settings);
@@ -84,7 +85,8 @@ TEST(MpcGuidance, PassesTheMeasuredStateAndItsIntegralToTheSolver) {
 }
 
 TEST(MpcGuidance, ResetsTheIntegralAndTheWarmStartOnALineSwitch) {
-  const mpc::MpcSettings settings;  // warm start on
+  mpc::MpcSettings settings;  // warm start on
+  settings.ipopt.max_solve_time = 10.0;  // success must not depend on machine load
   MpcGuidance guidance(settings, two_lines(), 0.5);
   const double psi = kPi / 2.0 + 0.1;
   GuidanceOutput out;

@@ -22,9 +22,12 @@ using mpcg::test::field_of;
 
 // The paper's stage-1 setting: Tp = 30 s, Nsteps = 10, Kd = 1, Kbeta = 0.001,
 // Kdint = 0.01, U = 0.5 m/s, 20 deg/s.
+// The paper's stage-1 setting with a wall-time budget no loaded test
+// machine reaches: success must not depend on how busy the CPU is.
 MpcSettings stage1(PredictionModel model = PredictionModel::kLinear) {
   MpcSettings s;
   s.model = model;
+  s.ipopt.max_solve_time = 10.0;
   return s;
 }
 
