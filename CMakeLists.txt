@@ -29,7 +29,17 @@ add_subdirectory(guidance_server)      # line geometry, MPC (Ipopt + collocation
 add_subdirectory(services/indices)     # performance indices, scaling and score
 add_subdirectory(idl)
 add_subdirectory(services/dds)
+add_subdirectory(services/navigation)  # position sensors (GPS, USBL) and the navigation filter
 add_subdirectory(services/simulation)  # the in-process closed loop and its run files
+add_subdirectory(services/tuning)      # two-stage MPC tuning: grids, parallel runs, report
+# The DDS system: plain services (no middleware), then the thin processes.
+add_subdirectory(services/checks)                # semantic checks of received messages
+add_subdirectory(guidance_server/service)        # GuidanceService: a fleet's guidance sessions
+add_subdirectory(services/low_level_controller)  # LowLevelService and the low_level_controller process
+add_subdirectory(vehicle_sim/service)            # VehicleSimulator: the simulated vehicle
+add_subdirectory(services/process)               # flags, heartbeat, child processes
+add_subdirectory(guidance_server/server)         # the guidance_server process
+add_subdirectory(vehicle_sim/app)                # the vehicle_sim process
 add_subdirectory(clients)              # the mpcg command-line front end
 
 if(MPCG_BUILD_TESTS)

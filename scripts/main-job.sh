@@ -1,11 +1,20 @@
 #!/usr/bin/env bash
-# The main job: the paper's closed-loop guidance simulation (section IV,
-# Fig. 2a/2b) at its chosen setting, Tp = 30 s, Nsteps = 10, for both
-# initial conditions (d0 = 0 and 5 m, beta0 = pi). Prints the indices and
-# writes log.csv and summary.json under out/.
+# The main job, in two parts:
+# 1. the DDS system: mission client, guidance_server, low_level_controller,
+#    vehicle_sim and a recorder as separate processes on Cyclone DDS
+#    (loopback), in lock-step simulation time, flying the default 4-leg
+#    lawnmower (4 legs of 20 m, 5 m apart); prints the indices per leg and
+#    writes out/system-lawnmower/log.csv and summary.json;
+# 2. the paper's in-process closed-loop simulation (section IV, Fig. 2a/2b)
+#    at Tp = 30 s, Nsteps = 10, for d0 = 0 and 5 m; prints the indices and
+#    writes out/paper-d0-*/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
+# A domain of its own, so the job does not meet a test run on this host.
+./build/bin/mpcg launch --lockstep --dds cyclone --domain "${MPCG_DDS_DOMAIN:-99}" \
+  --out out/system-lawnmower
+echo
 for d0 in 0 5; do
   ./build/bin/mpcg simulate --Tp 30 --Nsteps 10 --Kd 1 --Kbeta 0.001 --Kdint 0.01 \
     --d0 "$d0" --out "out/paper-d0-$d0"

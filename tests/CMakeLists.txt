@@ -19,6 +19,10 @@ mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cp
 mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp LIBS mpcg_path)
 mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp LIBS mpcg_mpc)
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
+mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning mpcg_cli)
+mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_navigation)
+mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
+mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service mpcg_low_level_service)
 add_subdirectory(dds)
 
 # Integration: the closed loop and the command line.
@@ -40,3 +44,21 @@ gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration
 if(MPCG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # speed targets print numbers here; never timed tests
 endif()
+
+# Issue 6: the baselines, the paper's experiments in simulation, mpcg evaluate / compare.
+add_executable(test_experiments integration/test_experiments.cpp)
+target_link_libraries(test_experiments PRIVATE mpcg_simulation mpcg_cli GTest::gtest_main)
+target_include_directories(test_experiments PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_experiments PRIVATE MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mpcg_set_warnings(test_experiments)
+set_target_properties(test_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_experiments DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+
+add_executable(test_cli_experiments integration/test_cli_experiments.cpp)
+target_link_libraries(test_cli_experiments PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli_experiments PRIVATE MPCG_BINARY="$<TARGET_FILE:mpcg>")
+add_dependencies(test_cli_experiments mpcg)
+mpcg_set_warnings(test_cli_experiments)
+set_target_properties(test_cli_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_cli_experiments DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+add_subdirectory(system)  # the DDS processes together (label system)

@@ -1,9 +1,24 @@
 # The command implementations live in a library so the tests can drive them.
-add_library(mpcg_cli scenario_config.cpp simulate_command.cpp bench_command.cpp)
+add_library(mpcg_cli scenario_config.cpp simulate_command.cpp bench_command.cpp tune_command.cpp
+                     compare_command.cpp evaluate_command.cpp)
 target_include_directories(mpcg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpcg_cli PUBLIC mpcg_simulation CLI11::CLI11 yaml-cpp spdlog::spdlog)
+target_link_libraries(mpcg_cli PUBLIC mpcg_simulation mpcg_tuning CLI11::CLI11 yaml-cpp spdlog::spdlog)
 mpcg_set_warnings(mpcg_cli)
+# mpcg compare draws its figures with this script (skipped without matplotlib).
+set_source_files_properties(compare_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  MPCG_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/clients/plot/compare_plots.py")
+# mpcg tune plot draws its figures with this one.
+set_source_files_properties(tune_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  MPCG_TUNE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/clients/plot/tune_plots.py")
+
+# The commands that talk to the DDS system: kept out of mpcg_cli so that
+# the in-process commands and their tests do not link the middleware.
+add_library(mpcg_system_cli mission_command.cpp record_command.cpp monitor_command.cpp
+                            launch_command.cpp)
+target_link_libraries(mpcg_system_cli PUBLIC mpcg_cli mpcg_process mpcg_checks
+                                      nlohmann_json::nlohmann_json)
+mpcg_set_warnings(mpcg_system_cli)
 
 add_executable(mpcg main.cpp)
-target_link_libraries(mpcg PRIVATE mpcg_cli)
+target_link_libraries(mpcg PRIVATE mpcg_cli mpcg_system_cli)
 mpcg_set_warnings(mpcg)

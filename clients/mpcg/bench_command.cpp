@@ -5,9 +5,8 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "mpcg/common/input_error.hpp"
@@ -28,10 +27,14 @@ struct BenchOptions {
 
 nlohmann::json distribution(std::vector<double> times) {
   std::sort(times.begin(), times.end());
-  return {{"samples", times.size()},   {"min_ms", times.front()},
-          {"p05_ms", simulation::percentile(times, 0.05)}, {"p25_ms", simulation::percentile(times, 0.25)},
-          {"median_ms", simulation::percentile(times, 0.50)}, {"p75_ms", simulation::percentile(times, 0.75)},
-          {"p95_ms", simulation::percentile(times, 0.95)}, {"p99_ms", simulation::percentile(times, 0.99)},
+  return {{"samples", times.size()},
+          {"min_ms", times.front()},
+          {"p05_ms", simulation::percentile(times, 0.05)},
+          {"p25_ms", simulation::percentile(times, 0.25)},
+          {"median_ms", simulation::percentile(times, 0.50)},
+          {"p75_ms", simulation::percentile(times, 0.75)},
+          {"p95_ms", simulation::percentile(times, 0.95)},
+          {"p99_ms", simulation::percentile(times, 0.99)},
           {"max_ms", times.back()}};
 }
 
@@ -100,8 +103,7 @@ CommandRunner add_bench_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--Nsteps-list", options->nsteps_values, "control intervals")
       ->capture_default_str();
-  command->add_option("--models", options->models, "prediction models")
-      ->capture_default_str();
+  command->add_option("--models", options->models, "prediction models")->capture_default_str();
   command->add_option("--repeat", options->repeat, "closed-loop runs per cell")
       ->capture_default_str();
   command->add_option("--json", options->json_file, "write the distributions to this JSON file");

@@ -2,9 +2,8 @@
 // returns the function that runs it after parsing.
 #pragma once
 
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace mpcg::cli {
 
@@ -13,6 +12,9 @@ using CommandRunner = std::function<int()>;
 
 CommandRunner add_simulate_command(CLI::App& app);
 CommandRunner add_bench_command(CLI::App& app);
+CommandRunner add_tune_command(CLI::App& app);
+CommandRunner add_compare_command(CLI::App& app);
+CommandRunner add_evaluate_command(CLI::App& app);
 
 /// Exit status for rejected input (bad flag, bad config value).
 inline constexpr int kExitBadInput = 2;

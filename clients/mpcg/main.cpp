@@ -1,18 +1,26 @@
 // mpcg: the command-line front end of the model predictive guidance.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <vector>
 
 #include "commands.hpp"
+#include "system_commands.hpp"
 #include "mpcg/common/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mpcg: model predictive guidance for underactuated marine vehicles"};
   app.require_subcommand(1);
   std::vector<mpcg::cli::CommandRunner> commands = {mpcg::cli::add_simulate_command(app),
-                                                    mpcg::cli::add_bench_command(app)};
+                                                    mpcg::cli::add_bench_command(app),
+                                                    mpcg::cli::add_tune_command(app),
+                                                    mpcg::cli::add_compare_command(app),
+                                                    mpcg::cli::add_evaluate_command(app),
+                                                    mpcg::cli::add_mission_command(app),
+                                                    mpcg::cli::add_record_command(app),
+                                                    mpcg::cli::add_monitor_command(app),
+                                                    mpcg::cli::add_launch_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -23,7 +23,8 @@ double parse_number(const std::string& key, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size()) throw InputError(key, "expected a number, got '" + text + "'");
+  if (used == 0 || used != text.size())
+    throw InputError(key, "expected a number, got '" + text + "'");
   if (!std::isfinite(value)) throw InputError(key, "must be a finite number, got '" + text + "'");
   return value;
 }
@@ -103,56 +104,146 @@ const std::vector<SettingSpec>& scenario_settings() {
   using mpc::HorizonMode;
   static const std::vector<SettingSpec> settings = {
       custom("Tp", "prediction horizon [s]",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Tp = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.Tp = parse_number(k, v);
+             }),
       custom("Nsteps", "control intervals over the horizon",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Nsteps = parse_integer(k, v); }),
-      custom("horizon-mode", "acado (Nsteps intervals of Tp/Nsteps) | control-horizon (Tc = Nsteps*Ts)",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.horizon_mode = mpc::parse_horizon_mode(v, k); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.Nsteps = parse_integer(k, v);
+             }),
+      custom("horizon-mode",
+             "acado (Nsteps intervals of Tp/Nsteps) | control-horizon (Tc = Nsteps*Ts)",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.horizon_mode = mpc::parse_horizon_mode(v, k);
+             }),
       custom("Kd", "weight of d^2",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Kd = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.Kd = parse_number(k, v);
+             }),
       custom("Kbeta", "weight of beta^2",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Kbeta = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.Kbeta = parse_number(k, v);
+             }),
       custom("Kdint", "weight of d_int^2",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.Kdint = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.Kdint = parse_number(k, v);
+             }),
       custom("model", "prediction model: linear | sin",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.model = mpc::parse_model(v, k); }),
-      custom("no-dint", "leave the integral state d_int out of the model",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); },
-             true),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.model = mpc::parse_model(v, k);
+             }),
+      custom(
+          "no-dint", "leave the integral state d_int out of the model",
+          [](Scenario& s, const std::string& k, const std::string& v) {
+            s.mpc.use_dint = !parse_bool(k, v);
+          },
+          true),
       custom("nu-hat", "current estimate across the line fed to the model [m/s]",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.nu_hat = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.nu_hat = parse_number(k, v);
+             }),
       custom("collocation-degree", "Radau IIA points per element (1-5)",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.collocation_degree = parse_integer(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.collocation_degree = parse_integer(k, v);
+             }),
       custom("elements-per-interval", "collocation elements per control interval",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.elements_per_interval = parse_integer(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.elements_per_interval = parse_integer(k, v);
+             }),
       custom("tol", "Ipopt tolerance",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.ipopt.tol = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.ipopt.tol = parse_number(k, v);
+             }),
       custom("max-iter", "Ipopt iteration limit per solve",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.ipopt.max_iter = parse_integer(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.ipopt.max_iter = parse_integer(k, v);
+             }),
       custom("max-solve-time", "wall-time budget per solve [s]",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.ipopt.max_solve_time = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.ipopt.max_solve_time = parse_number(k, v);
+             }),
       number("d0", "initial cross-track error [m]", &Scenario::d0),
       number("beta0", "initial heading error [rad] (pi: pointing backwards)", &Scenario::beta0),
       number("s0", "initial along-track position [m]", &Scenario::s0),
       number("U", "surge speed through the water [m/s]", &Scenario::U),
       custom("current-x", "current, earth x [m/s]",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.current.x = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.current.x = parse_number(k, v);
+             }),
       custom("current-y", "current, earth y [m/s]",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.current.y = parse_number(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.current.y = parse_number(k, v);
+             }),
       custom("rmax-deg", "yaw-rate bound [deg/s]",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.r_max = deg_to_rad(parse_number(k, v)); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.r_max = deg_to_rad(parse_number(k, v));
+             }),
       number("duration", "simulated time [s]", &Scenario::duration),
       number("Ts", "guidance sample time [s]", &Scenario::Ts),
       number("epsilon", "steady-state zone of the indices [m]", &Scenario::epsilon),
-      number("switch-distance", "switch legs this far before a line's end [m]", &Scenario::switch_distance),
+      number("switch-distance", "switch legs this far before a line's end [m]",
+             &Scenario::switch_distance),
       custom("rk4-substeps", "RK4 steps per sample for the vehicle",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.rk4_substeps = parse_integer(k, v); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.rk4_substeps = parse_integer(k, v);
+             }),
       custom("vehicle", "vehicle model: kinematic | dynamic",
-             [](Scenario& s, const std::string& k, const std::string& v) { s.vehicle = simulation::parse_vehicle(v, k); }),
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.vehicle = simulation::parse_vehicle(v, k);
+             }),
       custom("waypoints", "mission waypoints 'x1,y1;x2,y2;...' [m]",
-             [](Scenario& s, const std::string&, const std::string& v) { s.waypoints = parse_waypoints(v); }),
+             [](Scenario& s, const std::string&, const std::string& v) {
+               s.waypoints = parse_waypoints(v);
+             }),
+      // Guidance laws and navigation (issue 6; docs/baselines.md).
+      custom("guidance", "guidance law: mpc | lcf | ilos | los",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.guidance = simulation::parse_guidance(v, k);
+             }),
+      custom("lcf-approach-angle-deg", "LCF approach angle theta_a [deg]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.lcf.approach_angle = deg_to_rad(parse_number(k, v));
+             }),
+      custom("lcf-k-delta", "LCF approach-angle slope k_delta [1/m]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.lcf.k_delta = parse_number(k, v);
+             }),
+      custom("lcf-k-target", "LCF virtual-target gain k1 [1/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.lcf.k_target = parse_number(k, v);
+             }),
+      custom("los-lookahead", "(I)LOS lookahead distance Delta [m]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.ilos.lookahead = parse_number(k, v);
+             }),
+      custom("ilos-sigma", "ILOS integral gain sigma [m/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.ilos.sigma = parse_number(k, v);
+             }),
+      custom("navigation", "position source: ideal | gps | usbl (through the navigation filter)",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.navigation.sensor = navigation::parse_sensor(v, k);
+             }),
+      custom("seed", "seed of the sensor noise",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               const double seed = parse_number(k, v);
+               if (seed < 0.0 || seed != std::floor(seed) || seed > 9007199254740992.0)
+                 throw InputError(k, "expected a whole number >= 0, got '" + v + "'");
+               s.navigation.seed = static_cast<std::uint64_t>(seed);
+             }),
   };
   return settings;
+}
+
+void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::string& source) {
+  if (settings.IsNull()) return;  // an empty file changes nothing
+  if (!settings.IsMap()) throw InputError("config", source + ": expected a mapping of settings");
+  for (const auto& entry : settings) {
+    const std::string key = normalise_key(entry.first.as<std::string>());
+    const SettingSpec* spec = find_setting(key);
+    if (spec == nullptr) throw InputError(key, "unknown setting in " + source);
+    spec->apply(scenario, yaml_scalar_text(key, entry.second));
+  }
 }
 
 void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
@@ -162,14 +253,7 @@ void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
   } catch (const YAML::Exception& error) {
     throw InputError("config", file.string() + ": " + error.what());
   }
-  if (root.IsNull()) return;  // an empty file changes nothing
-  if (!root.IsMap()) throw InputError("config", file.string() + ": expected a mapping of settings");
-  for (const auto& entry : root) {
-    const std::string key = normalise_key(entry.first.as<std::string>());
-    const SettingSpec* spec = find_setting(key);
-    if (spec == nullptr) throw InputError(key, "unknown setting in " + file.string());
-    spec->apply(scenario, yaml_scalar_text(key, entry.second));
-  }
+  apply_yaml_node(scenario, root, file.string());
 }
 
 void ScenarioOptions::add_to(CLI::App& command) {
@@ -189,8 +273,8 @@ simulation::Scenario ScenarioOptions::build(simulation::Scenario scenario) const
   if (!config_file_.empty()) apply_yaml_file(scenario, config_file_);
   for (const SettingSpec& spec : scenario_settings()) {
     if (command_->count("--" + spec.key) == 0) continue;  // not given: keep default/config
-    spec.apply(scenario, spec.is_switch ? (switches_.at(spec.key) ? "true" : "false")
-                                        : values_.at(spec.key));
+    spec.apply(scenario,
+               spec.is_switch ? (switches_.at(spec.key) ? "true" : "false") : values_.at(spec.key));
   }
   simulation::validate(scenario);
   return scenario;

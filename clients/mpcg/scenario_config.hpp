@@ -3,22 +3,23 @@
 // bad value is reported under the same name either way.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "mpcg/simulation/scenario.hpp"
 
 namespace mpcg::cli {
 
 struct SettingSpec {
-  std::string key;   ///< flag name without "--", YAML key
+  std::string key;  ///< flag name without "--", YAML key
   std::string help;
-  bool is_switch;    ///< a flag without a value on the command line (true/false in YAML)
+  bool is_switch;  ///< a flag without a value on the command line (true/false in YAML)
   std::function<void(simulation::Scenario&, const std::string&)> apply;
 };
 
@@ -44,6 +45,11 @@ class ScenarioOptions {
 /// Applies a YAML mapping of settings (keys as on the command line; '_'
 /// may stand for '-'). Throws mpcg::InputError naming the key.
 void apply_yaml_file(simulation::Scenario& scenario, const std::filesystem::path& file);
+
+/// The same for an already parsed mapping (e.g. the `scenario:` part of a
+/// tuning config); `source` names it in messages. A null node changes nothing.
+void apply_yaml_node(simulation::Scenario& scenario, const YAML::Node& settings,
+                     const std::string& source);
 
 /// Parses "x1,y1;x2,y2;..." into waypoints (InputError "waypoints").
 std::vector<path::Point> parse_waypoints(const std::string& text);

@@ -22,17 +22,21 @@ void print_value(const char* name, const std::optional<double>& value, const cha
 
 void print_report(const simulation::Scenario& scenario, const simulation::RunResult& result,
                   const std::filesystem::path& out) {
-  std::printf("mpcg simulate: %s model, Tp = %g s, Nsteps = %d (%s), Kd = %g, Kbeta = %g, Kdint = %g%s\n",
-              mpc::to_string(scenario.mpc.model), scenario.mpc.Tp, scenario.mpc.Nsteps,
-              mpc::to_string(scenario.mpc.horizon_mode), scenario.mpc.Kd, scenario.mpc.Kbeta,
-              scenario.mpc.Kdint, scenario.mpc.use_dint ? "" : ", no d_int");
-  std::printf("  d0 = %g m, beta0 = %g rad, U = %g m/s, current = (%g, %g) m/s, |r| <= %g deg/s, %g s\n",
-              scenario.d0, scenario.beta0, scenario.U, scenario.current.x, scenario.current.y,
-              rad_to_deg(scenario.r_max), scenario.duration);
+  std::printf(
+      "mpcg simulate: %s model, Tp = %g s, Nsteps = %d (%s), Kd = %g, Kbeta = %g, Kdint = %g%s\n",
+      mpc::to_string(scenario.mpc.model), scenario.mpc.Tp, scenario.mpc.Nsteps,
+      mpc::to_string(scenario.mpc.horizon_mode), scenario.mpc.Kd, scenario.mpc.Kbeta,
+      scenario.mpc.Kdint, scenario.mpc.use_dint ? "" : ", no d_int");
+  std::printf(
+      "  d0 = %g m, beta0 = %g rad, U = %g m/s, current = (%g, %g) m/s, |r| <= %g deg/s, %g s\n",
+      scenario.d0, scenario.beta0, scenario.U, scenario.current.x, scenario.current.y,
+      rad_to_deg(scenario.r_max), scenario.duration);
   for (const simulation::LegResult& leg : result.legs) {
     const indices::EpisodeIndices& e = leg.indices;
     std::printf("line %d: %s\n", leg.line,
-                e.settled ? "settled in the zone" : (e.entered_zone ? "entered the zone, left it" : "did not reach the zone"));
+                e.settled
+                    ? "settled in the zone"
+                    : (e.entered_zone ? "entered the zone, left it" : "did not reach the zone"));
     print_value("H_par", e.H_par, "m");
     print_value("H_perp", e.H_perp, "m");
     print_value("A1", e.A1, "m s");
@@ -45,8 +49,10 @@ void print_report(const simulation::Scenario& scenario, const simulation::RunRes
     print_value("dr_mean", e.dr_mean, "deg/s");
   }
   const simulation::SolverStatistics& s = result.solver;
-  std::printf("solver: median %.3f ms, p95 %.3f ms, p99 %.3f ms, max %.3f ms, %d failures in %d solves, %.2f iterations/solve\n",
-              s.median_ms, s.p95_ms, s.p99_ms, s.max_ms, s.failures, s.samples, s.mean_iterations);
+  std::printf(
+      "solver: median %.3f ms, p95 %.3f ms, p99 %.3f ms, max %.3f ms, %d failures in %d solves, "
+      "%.2f iterations/solve\n",
+      s.median_ms, s.p95_ms, s.p99_ms, s.max_ms, s.failures, s.samples, s.mean_iterations);
   std::printf("max |r_ref| = %.4f deg/s; run took %.3f s wall\n", rad_to_deg(result.max_abs_r_ref),
               result.wall_s);
   std::printf("wrote %s and %s\n", (out / "log.csv").c_str(), (out / "summary.json").c_str());

@@ -1,11 +1,18 @@
 # services/dds: the one vendor-neutral publish/subscribe interface
 # (include/mpcg/dds/participant.hpp) and its two implementations, Cyclone DDS
 # (src/cyclone_*) and Fast DDS (src/fastdds_*). Vendor types stay in src/.
+
+# The plain message structs and their bound checks, without any middleware:
+# the components that turn messages into work (guidance_server/service, ...)
+# link only this, so their unit tests need no DDS.
+add_library(mpcg_messages src/messages.cpp src/validate.cpp)
+target_include_directories(mpcg_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mpcg_messages PUBLIC mpcg_common)
+mpcg_set_warnings(mpcg_messages)
+
 add_library(mpcg_dds
   src/backend.cpp
-  src/messages.cpp
   src/qos.cpp
-  src/validate.cpp
   src/vendor.cpp
   src/cyclone_convert.cpp
   src/cyclone_participant.cpp
@@ -13,6 +20,6 @@ add_library(mpcg_dds
   src/fastdds_participant.cpp)
 target_include_directories(mpcg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpcg_dds
-  PUBLIC mpcg_common Threads::Threads
+  PUBLIC mpcg_messages mpcg_common Threads::Threads
   PRIVATE mpcg_idl_cyclone mpcg_idl_fastdds)
 mpcg_set_warnings(mpcg_dds)

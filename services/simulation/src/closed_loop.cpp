@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 
+#include "mpcg/guidance/baseline_guidance.hpp"
 #include "mpcg/guidance/mpc_guidance.hpp"
 #include "mpcg/path/path_follower.hpp"
 #include "mpcg/vehicle/dynamic_model.hpp"
@@ -20,13 +23,79 @@ std::unique_ptr<vehicle::VehicleModel> make_vehicle(const Scenario& scenario) {
   return std::make_unique<vehicle::KinematicModel>(scenario.current);
 }
 
-vehicle::VehicleState initial_state(const Scenario& scenario) {
-  const path::Line first = path::lines_from_waypoints(scenario.waypoints).front();
-  const path::Point p = first.point_at(scenario.s0, scenario.d0);
-  return {p.x, p.y, first.heading() + scenario.beta0, scenario.U, 0.0};
-}
+/// The raw fix of one sample and what the filter made of it.
+struct FixRecord {
+  int outcome = 0;  // LogRow::fix
+  double x = std::numeric_limits<double>::quiet_NaN();
+  double y = std::numeric_limits<double>::quiet_NaN();
+};
 
-LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::GuidanceOutput& out) {
+/// The position guidance sees: the truth, or a sensor's fixes through the
+/// navigation filter (dead reckoning between fixes).
+class NavigationSource {
+ public:
+  explicit NavigationSource(const Scenario& scenario) {
+    if (scenario.navigation.sensor == navigation::SensorKind::kIdeal) return;
+    const navigation::SensorModel model = navigation::sensor_model(scenario.navigation.sensor);
+    sensor_.emplace(model, scenario.navigation.seed);
+    filter_.emplace(scenario.navigation.filter, model.sigma);
+  }
+
+  path::Point observe(double t, const vehicle::VehicleState& truth, FixRecord& record) {
+    if (!sensor_) return {truth.x, truth.y};
+    if (const std::optional<navigation::Fix> fix = sensor_->sample(t, truth.x, truth.y)) {
+      record.outcome = fuse(*fix);
+      record.x = fix->x;
+      record.y = fix->y;
+    }
+    const path::Point estimate{filter_->x(), filter_->y()};
+    const double error = std::hypot(estimate.x - truth.x, estimate.y - truth.y);
+    stats_.max_error = std::max(stats_.max_error, error);
+    squared_error_ += error * error;
+    ++samples_;
+    return estimate;
+  }
+
+  /// Dead reckoning over one sample with the mean water-relative velocity
+  /// from the speed log and the compass.
+  void propagate(double dt, const vehicle::VehicleState& before,
+                 const vehicle::VehicleState& after) {
+    if (!filter_) return;
+    const double vx = 0.5 * (before.u * std::cos(before.psi) + after.u * std::cos(after.psi));
+    const double vy = 0.5 * (before.u * std::sin(before.psi) + after.u * std::sin(after.psi));
+    filter_->predict(dt, vx, vy);
+  }
+
+  NavigationStatistics statistics() const {
+    NavigationStatistics stats = stats_;
+    if (samples_ > 0) stats.rms_error = std::sqrt(squared_error_ / samples_);
+    return stats;
+  }
+
+ private:
+  int fuse(const navigation::Fix& fix) {
+    const navigation::FixOutcome outcome = filter_->update(fix);
+    const bool rejected = outcome == navigation::FixOutcome::kRejected;
+    ++stats_.fixes;
+    stats_.rejected += rejected ? 1 : 0;
+    stats_.outliers += fix.outlier ? 1 : 0;
+    stats_.outliers_rejected += fix.outlier && rejected ? 1 : 0;
+    if (rejected) return 2;
+    return outcome == navigation::FixOutcome::kAccepted ? 1 : 3;
+  }
+
+  std::optional<navigation::PositionSensor> sensor_;
+  std::optional<navigation::NavigationFilter> filter_;
+  NavigationStatistics stats_;
+  double squared_error_ = 0.0;
+  int samples_ = 0;
+};
+
+/// One log row. s, d and beta are the true position's on the line guidance
+/// is following, so the indices grade where the vehicle was, not where its
+/// navigation thought it was.
+LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::GuidanceOutput& out,
+                const path::Line& line, path::Point seen, const FixRecord& fix) {
   LogRow row;
   row.t = t;
   row.x = state.x;
@@ -35,19 +104,32 @@ LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::Gu
   row.u = state.u;
   row.r = state.r;
   row.r_ref = out.r_ref;
-  row.s = out.frame.s;
-  row.d = out.frame.d;
-  row.beta = out.frame.beta;
+  const path::LineFrame truth = line.frame({state.x, state.y}, state.psi);
+  row.s = truth.s;
+  row.d = truth.d;
+  row.beta = truth.beta;
   row.d_int = out.d_int;
   row.line = static_cast<int>(out.line);
   row.solve_ms = out.solve_ms;
   row.solver_status = out.solver_status;
   row.reference_source = out.reference_source;
   row.iterations = out.iterations;
+  row.psi_ref = out.kind == guidance::ReferenceKind::kHeading ? out.heading_ref : 0.0;
+  row.x_nav = seen.x;
+  row.y_nav = seen.y;
+  row.fix = fix.outcome;
+  row.fix_x = fix.x;
+  row.fix_y = fix.y;
   return row;
 }
 
 }  // namespace
+
+vehicle::VehicleState initial_state(const Scenario& scenario) {
+  const path::Line first = path::lines_from_waypoints(scenario.waypoints).front();
+  const path::Point p = first.point_at(scenario.s0, scenario.d0);
+  return {p.x, p.y, first.heading() + scenario.beta0, scenario.U, 0.0};
+}
 
 double percentile(const std::vector<double>& sorted, double fraction) {
   if (sorted.empty()) return 0.0;
@@ -58,8 +140,26 @@ double percentile(const std::vector<double>& sorted, double fraction) {
 
 std::unique_ptr<guidance::GuidanceLaw> make_guidance(const Scenario& scenario) {
   path::PathFollower path(path::lines_from_waypoints(scenario.waypoints), scenario.switch_distance);
+  switch (scenario.guidance) {
+    case GuidanceKind::kLcf:
+      return std::make_unique<guidance::LcfGuidance>(scenario.lcf, std::move(path), scenario.U);
+    case GuidanceKind::kIlos:
+      return std::make_unique<guidance::IlosGuidance>(scenario.ilos, std::move(path), scenario.U);
+    case GuidanceKind::kLos: {
+      guidance::IlosParameters los = scenario.ilos;
+      los.sigma = 0.0;
+      return std::make_unique<guidance::IlosGuidance>(los, std::move(path), scenario.U);
+    }
+    case GuidanceKind::kMpc:
+      break;
+  }
   return std::make_unique<guidance::MpcGuidance>(effective_mpc(scenario), std::move(path),
                                                  scenario.U);
+}
+
+int lines_completed(const RunResult& result) {
+  if (result.log.empty()) return 0;
+  return result.log.back().line + (result.mission_complete ? 1 : 0);
 }
 
 RunResult run_closed_loop(const Scenario& scenario) {
@@ -70,15 +170,19 @@ RunResult run_closed_loop(const Scenario& scenario) {
   control::LowLevelController low_level(vehicle->actuation(), scenario.low_level,
                                         scenario.dynamics);
   vehicle::VehicleState state = initial_state(scenario);
+  const std::vector<path::Line> lines = path::lines_from_waypoints(scenario.waypoints);
+  NavigationSource navigation(scenario);
 
   RunResult result;
   const auto samples = static_cast<long>(std::floor(scenario.duration / scenario.Ts + 1e-9));
   result.log.reserve(static_cast<std::size_t>(samples) + 1);
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * scenario.Ts;  // no drift from repeated sums
+    FixRecord fix;
+    const path::Point seen = navigation.observe(t, state, fix);
     const guidance::GuidanceOutput out =
-        guidance->step({t, state.x, state.y, state.psi, state.u, state.r});
-    result.log.push_back(make_row(t, state, out));
+        guidance->step({t, seen.x, seen.y, state.psi, state.u, state.r});
+    result.log.push_back(make_row(t, state, out, lines.at(out.line), seen, fix));
     result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(out.r_ref));
     result.mission_complete = out.mission_complete;
     if (scenario.stop_when_complete && out.mission_complete) break;
@@ -91,8 +195,11 @@ RunResult run_closed_loop(const Scenario& scenario) {
                                       ? control::YawMode::kHeading
                                       : control::YawMode::kYawRate;
     const vehicle::ActuatorCommand command = low_level.step(reference, mode, state, scenario.Ts);
+    const vehicle::VehicleState before = state;
     state = vehicle->step(state, command, scenario.Ts, scenario.rk4_substeps);
+    navigation.propagate(scenario.Ts, before, state);
   }
+  result.navigation = navigation.statistics();
   result.legs = evaluate_legs(result.log, {scenario.epsilon, scenario.r_max});
   result.solver = solver_statistics(result.log);
   result.wall_s =

@@ -30,7 +30,10 @@ const std::vector<const char*>& log_columns() {
                                                    "d",          "beta",
                                                    "d_int",      "line",
                                                    "solve_ms",   "solver_status",
-                                                   "iterations", "reference_source"};
+                                                   "iterations", "reference_source",
+                                                   "psi_ref",    "x_nav",
+                                                   "y_nav",      "fix",
+                                                   "fix_x",      "fix_y"};
   return columns;
 }
 
@@ -44,10 +47,12 @@ void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>&
     // %.17g keeps every double exact, so a log re-read gives the same indices.
     std::snprintf(
         buffer, sizeof buffer,
-        "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s\n",
+        "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s,"
+        "%.17g,%.17g,%.17g,%d,%.17g,%.17g\n",
         row.t, row.x, row.y, row.psi, row.u, row.r, row.r_ref, row.s, row.d, row.beta, row.d_int,
         row.line, row.solve_ms, row.solver_status.c_str(), row.iterations,
-        row.reference_source.c_str());
+        row.reference_source.c_str(), row.psi_ref, row.x_nav, row.y_nav, row.fix, row.fix_x,
+        row.fix_y);
     out << buffer;
   }
   if (!out) throw std::runtime_error("error writing " + file.string());
@@ -83,20 +88,39 @@ nlohmann::json scenario_json(const Scenario& s) {
           {"duration", s.duration},
           {"epsilon", s.epsilon},
           {"vehicle", to_string(s.vehicle)},
-          {"waypoints", waypoints}};
+          {"waypoints", waypoints},
+          {"guidance", to_string(s.guidance)},
+          {"lcf-approach-angle-deg", rad_to_deg(s.lcf.approach_angle)},
+          {"lcf-k-delta", s.lcf.k_delta},
+          {"lcf-k-target", s.lcf.k_target},
+          {"los-lookahead", s.ilos.lookahead},
+          {"ilos-sigma", s.ilos.sigma},
+          {"navigation", navigation::to_string(s.navigation.sensor)},
+          {"seed", s.navigation.seed}};
 }
 
-nlohmann::json summary_json(const Scenario& scenario, const RunResult& result) {
-  nlohmann::json legs = nlohmann::json::array();
-  for (const LegResult& leg : result.legs) {
+nlohmann::json legs_json(const std::vector<LegResult>& legs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const LegResult& leg : legs) {
     nlohmann::json entry = indices_json(leg.indices);
     entry["line"] = leg.line;
     entry["entered_zone"] = leg.indices.entered_zone;
     entry["settled"] = leg.indices.settled;
     entry["max_abs_r_deg"] = leg.indices.max_abs_r_deg;
     entry["frac_over_bound"] = leg.indices.frac_over_bound;
-    legs.push_back(entry);
+    out.push_back(entry);
   }
+  return out;
+}
+
+nlohmann::json navigation_json(const NavigationStatistics& n) {
+  return {{"fixes", n.fixes},           {"rejected", n.rejected},
+          {"outliers", n.outliers},     {"outliers_rejected", n.outliers_rejected},
+          {"max_error_m", n.max_error}, {"rms_error_m", n.rms_error}};
+}
+
+nlohmann::json summary_json(const Scenario& scenario, const RunResult& result) {
+  const nlohmann::json legs = legs_json(result.legs);
   const SolverStatistics& solver = result.solver;
   return {{"indices", result.legs.empty() ? nlohmann::json(nullptr)
                                           : indices_json(result.legs.front().indices)},
@@ -111,6 +135,8 @@ nlohmann::json summary_json(const Scenario& scenario, const RunResult& result) {
             {"mean_iterations", solver.mean_iterations}}},
           {"max_abs_r_ref_deg", rad_to_deg(result.max_abs_r_ref)},
           {"mission_complete", result.mission_complete},
+          {"lines_completed", lines_completed(result)},
+          {"navigation", navigation_json(result.navigation)},
           {"wall_s", result.wall_s},
           {"scenario", scenario_json(scenario)}};
 }

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/path/line.hpp"
 
@@ -36,6 +37,9 @@ void validate(const Scenario& s) {
   if (s.rk4_substeps < 1) throw InputError("rk4-substeps", "must be >= 1");
   require_positive("epsilon", s.epsilon);
   if (s.vehicle == VehicleKind::kDynamic) vehicle::validate(s.dynamics);
+  guidance::validate(s.lcf);
+  guidance::validate(s.ilos);
+  navigation::validate(s.navigation.filter);
   mpc::validate(effective_mpc(s));
 }
 
@@ -47,6 +51,60 @@ VehicleKind parse_vehicle(const std::string& text, const std::string& field) {
   if (text == "kinematic") return VehicleKind::kKinematic;
   if (text == "dynamic") return VehicleKind::kDynamic;
   throw InputError(field, "must be 'kinematic' or 'dynamic', got '" + text + "'");
+}
+
+const char* to_string(GuidanceKind kind) {
+  switch (kind) {
+    case GuidanceKind::kLcf:
+      return "lcf";
+    case GuidanceKind::kIlos:
+      return "ilos";
+    case GuidanceKind::kLos:
+      return "los";
+    case GuidanceKind::kMpc:
+      break;
+  }
+  return "mpc";
+}
+
+GuidanceKind parse_guidance(const std::string& text, const std::string& field) {
+  for (GuidanceKind kind :
+       {GuidanceKind::kMpc, GuidanceKind::kLcf, GuidanceKind::kIlos, GuidanceKind::kLos}) {
+    if (text == to_string(kind)) return kind;
+  }
+  throw InputError(field, "must be 'mpc', 'lcf', 'ilos' or 'los', got '" + text + "'");
+}
+
+Scenario experiment_scenario(const std::string& name) {
+  navigation::SensorKind sensor;
+  if (name == "surface") {
+    sensor = navigation::SensorKind::kGps;
+  } else if (name == "underwater") {
+    sensor = navigation::SensorKind::kUsbl;
+  } else {
+    throw InputError("scenario",
+                     "expected 'surface', 'underwater' or a YAML file, got '" + name + "'");
+  }
+  Scenario s;
+  // Section V: no d_int, Kbeta = 0.1 (Kd = 1), U = 0.2 m/s, |r| <= 12 deg/s,
+  // negligible current; Tp, Nsteps and the model as chosen in section IV.
+  s.mpc.use_dint = false;
+  s.mpc.Kd = 1.0;
+  s.mpc.Kbeta = 0.1;
+  s.U = 0.2;
+  s.r_max = deg_to_rad(12.0);
+  s.current = {0.0, 0.0};
+  // Ours: 4 legs of 20 m, 5 m apart (7 lines with the cross legs), started
+  // 2 m to the right of the first leg, parallel to it.
+  s.waypoints = path::lawnmower_waypoints({0.0, 0.0}, 0.0, 20.0, 5.0, 4);
+  s.d0 = -2.0;
+  s.beta0 = 0.0;
+  s.duration = 800.0;
+  // The yaw-rate loop (P, Kp = 0.4) and the heading PID act on yaw torque.
+  s.vehicle = VehicleKind::kDynamic;
+  s.navigation.sensor = sensor;
+  s.navigation.seed = 1;
+  return s;
 }
 
 }  // namespace mpcg::simulation

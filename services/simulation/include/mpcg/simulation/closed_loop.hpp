@@ -26,6 +26,12 @@ struct LogRow {
   std::string solver_status;
   std::string reference_source;
   int iterations = 0;
+  // Appended columns (issue 6). s, d and beta above are the true position's
+  // on the active line; guidance saw the navigation estimate below.
+  double psi_ref = 0.0;             ///< heading reference (heading laws), else 0
+  double x_nav = 0.0, y_nav = 0.0;  ///< the position guidance was given
+  int fix = 0;  ///< 0 no fix, 1 accepted, 2 rejected by the gate, 3 (re)initialised
+  double fix_x = 0.0, fix_y = 0.0;  ///< the raw fix (NaN in log.csv when there was none)
 };
 
 struct SolverStatistics {
@@ -36,6 +42,16 @@ struct SolverStatistics {
   int failures = 0;  ///< samples whose solve did not succeed
   int samples = 0;
   double mean_iterations = 0.0;
+};
+
+/// What the position sensor and the navigation filter did over a run.
+struct NavigationStatistics {
+  int fixes = 0;
+  int rejected = 0;           ///< by the innovation gate
+  int outliers = 0;           ///< fixes the sensor displaced (ground truth)
+  int outliers_rejected = 0;  ///< of those, how many the gate threw out
+  double max_error = 0.0;     ///< m, largest |estimate - truth| guidance saw
+  double rms_error = 0.0;     ///< m
 };
 
 struct LegResult {
@@ -50,10 +66,15 @@ struct RunResult {
   double max_abs_r_ref = 0.0;  ///< rad/s
   bool mission_complete = false;
   double wall_s = 0.0;  ///< wall time of the run
+  NavigationStatistics navigation;
 };
 
-/// The guidance law a scenario asks for (the MPC, for now).
+/// The guidance law a scenario asks for (Scenario::guidance).
 std::unique_ptr<guidance::GuidanceLaw> make_guidance(const Scenario& scenario);
+
+/// The vehicle's state at t = 0: d0, beta0, s0 relative to the first line,
+/// surge U, no yaw rate (also what vehicle_sim starts from).
+vehicle::VehicleState initial_state(const Scenario& scenario);
 
 /// Runs the scenario to its duration (or mission end). Throws
 /// mpcg::InputError for an invalid scenario.
@@ -62,6 +83,10 @@ RunResult run_closed_loop(const Scenario& scenario);
 /// Splits a log into episodes by line and computes each one's indices.
 std::vector<LegResult> evaluate_legs(const std::vector<LogRow>& log,
                                      const indices::IndexOptions& options);
+
+/// How many of the mission's lines the vehicle finished: every line it
+/// switched away from, and the last one if the mission is complete.
+int lines_completed(const RunResult& result);
 
 /// The nearest-rank percentile of ascending `sorted` values (0 if empty).
 double percentile(const std::vector<double>& sorted, double fraction);

@@ -17,12 +17,24 @@ void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>&
 /// The indices of one episode as JSON; undefined indices are null.
 nlohmann::json indices_json(const indices::EpisodeIndices& indices);
 
+/// The per-line entries of summary.json's "legs" (mpcg evaluate writes the same).
+nlohmann::json legs_json(const std::vector<LegResult>& legs);
+
 /// summary.json: "indices" (the first leg), "legs", "solver",
 /// "max_abs_r_ref_deg", "mission_complete", "wall_s" and the "scenario".
 nlohmann::json summary_json(const Scenario& scenario, const RunResult& result);
 
 /// The scenario as the flat key/value map that `mpcg simulate --config` reads.
 nlohmann::json scenario_json(const Scenario& scenario);
+
+/// Reads a log.csv back (ours, or a real vehicle's). Needs the columns
+/// t, s, d, r_ref, r and line, in any order; the other LogRow columns are
+/// read when present. Throws mpcg::InputError naming the missing column
+/// ("column 'd'") or the bad cell ("row 12, column 'd'").
+std::vector<LogRow> read_log_csv(const std::filesystem::path& file);
+
+/// The columns read_log_csv needs.
+const std::vector<const char*>& required_log_columns();
 
 /// Writes log.csv and summary.json into `directory` (created if needed).
 void write_run(const std::filesystem::path& directory, const Scenario& scenario,

@@ -3,11 +3,15 @@
 // (section IV, shared/spec/scenarios.md).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "mpcg/control/low_level_controller.hpp"
+#include "mpcg/guidance/baseline_guidance.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/navigation/navigation_filter.hpp"
+#include "mpcg/navigation/position_sensor.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/vehicle/dynamic_model.hpp"
 #include "mpcg/vehicle/vehicle.hpp"
@@ -15,6 +19,20 @@
 namespace mpcg::simulation {
 
 enum class VehicleKind { kKinematic, kDynamic };
+
+/// The guidance law: the paper's MPC (yaw-rate reference), or a heading
+/// baseline (docs/baselines.md), for which the low-level controller runs in
+/// heading mode.
+enum class GuidanceKind { kMpc, kLcf, kIlos, kLos };
+
+/// Where guidance gets its position from: the truth (ideal), or a sensor's
+/// fixes through the navigation filter. Heading, surge speed and yaw rate
+/// always come clean (compass, speed log, gyro).
+struct NavigationSettings {
+  navigation::SensorKind sensor = navigation::SensorKind::kIdeal;
+  std::uint64_t seed = 1;  ///< of the sensor noise: same seed, same run
+  navigation::FilterSettings filter;
+};
 
 /// The MPC defaults for simulated time. The per-solve wall-time budget is
 /// 2 s instead of the real-time 0.1 s: a simulated run must give the same
@@ -47,6 +65,12 @@ struct Scenario {
   double epsilon = 0.1;            ///< m, the steady-state zone of the indices
   bool stop_when_complete = true;  ///< end the run when the last line's end is passed
 
+  GuidanceKind guidance = GuidanceKind::kMpc;
+  guidance::LcfParameters lcf;
+  guidance::IlosParameters ilos;  ///< LOS uses its lookahead with sigma = 0
+
+  NavigationSettings navigation;
+
   VehicleKind vehicle = VehicleKind::kKinematic;
   vehicle::DynamicParameters dynamics;
   control::LowLevelGains low_level;
@@ -60,5 +84,14 @@ void validate(const Scenario& scenario);
 
 const char* to_string(VehicleKind kind);
 VehicleKind parse_vehicle(const std::string& text, const std::string& field = "vehicle");
+
+const char* to_string(GuidanceKind kind);
+/// "mpc" | "lcf" | "ilos" | "los"; throws mpcg::InputError naming `field`.
+GuidanceKind parse_guidance(const std::string& text, const std::string& field = "guidance");
+
+/// The paper's experiments (section V) in simulation, by name: "surface"
+/// (GPS) or "underwater" (USBL); the same as config/experiment-*.yaml.
+/// Throws mpcg::InputError ("scenario") for another name.
+Scenario experiment_scenario(const std::string& name);
 
 }  // namespace mpcg::simulation

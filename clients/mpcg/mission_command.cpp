@@ -1,0 +1,128 @@
+// mpcg mission: publishes a Mission (and with --config, the GuidanceConfig
+// of that scenario) on the transient-local topics, then stays up so that a
+// guidance_server started or restarted later still gets them.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "mpcg/checks/message_checks.hpp"
+#include "mpcg/path/line.hpp"
+#include "mpcg/process/process_options.hpp"
+#include "scenario_config.hpp"
+#include "system_commands.hpp"
+
+namespace mpcg::cli {
+
+namespace {
+
+using namespace std::chrono_literals;
+
+struct MissionOptions {
+  process::ProcessOptions process;
+  std::string vehicle = "asv-1";
+  std::string config;
+  std::string waypoints;
+  double surge = 0.5;
+  std::uint32_t mission_id = 1;
+  double exit_after = -1.0;  // s; < 0: until SIGINT/SIGTERM
+};
+
+msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::Point>& points,
+                              double surge, double switch_distance) {
+  msg::Mission mission;
+  mission.vehicle_id = o.vehicle;
+  mission.mission_id = o.mission_id;
+  mission.kind = msg::MissionKind::kWaypoints;
+  for (const path::Point& p : points) mission.waypoints.push_back({p.x, p.y});
+  mission.surge_speed = surge;
+  mission.switch_distance = switch_distance;
+  return mission;
+}
+
+int run_mission(const MissionOptions& o) {
+  std::optional<msg::GuidanceConfig> config;
+  msg::Mission mission = default_lawnmower_mission(o.vehicle, o.surge);
+  mission.mission_id = o.mission_id;
+  if (!o.config.empty()) {
+    simulation::Scenario scenario;
+    apply_yaml_file(scenario, o.config);
+    simulation::validate(scenario);
+    mission = waypoint_mission(o, scenario.waypoints, scenario.U, scenario.switch_distance);
+    config = checks::to_guidance_config(simulation::effective_mpc(scenario));
+    config->vehicle_id = o.vehicle;
+    config->config_id = o.mission_id;
+  }
+  if (!o.waypoints.empty())
+    mission = waypoint_mission(o, parse_waypoints(o.waypoints), o.surge, 0.0);
+  checks::check(mission);  // refuse to publish what the server would reject
+
+  auto participant = process::make_participant(o.process, "mpcg-mission");
+  auto missions = participant->create_writer<msg::Mission>();
+  missions.write(mission);
+  dds::Writer<msg::GuidanceConfig> configs;
+  if (config) {
+    configs = participant->create_writer<msg::GuidanceConfig>();
+    configs.write(*config);
+  }
+  std::printf(
+      "mpcg mission: vehicle '%s', mission %u (%s, %zu waypoints, %g m/s)%s on %s domain %d\n",
+      mission.vehicle_id.c_str(), mission.mission_id, msg::to_string(mission.kind),
+      checks::mission_waypoints(mission).size(), mission.surge_speed,
+      config ? " + guidance config" : "", o.process.dds.c_str(), o.process.domain);
+  std::fflush(stdout);
+  // Transient-local samples live in this writer: stay up for late joiners.
+  const double start = process::monotonic_seconds();
+  while (!process::stop_requested() &&
+         (o.exit_after < 0 || process::monotonic_seconds() - start < o.exit_after)) {
+    std::this_thread::sleep_for(50ms);
+  }
+  return 0;
+}
+
+}  // namespace
+
+msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double surge_speed) {
+  msg::Mission mission;
+  mission.vehicle_id = vehicle_id;
+  mission.mission_id = 1;
+  mission.kind = msg::MissionKind::kLawnmower;
+  mission.lawnmower = {{0.0, 0.0}, 0.0, 20.0, 5.0, 4};
+  mission.surge_speed = surge_speed;
+  return mission;
+}
+
+simulation::Scenario default_lawnmower_scenario() {
+  simulation::Scenario scenario;
+  scenario.waypoints = path::lawnmower_waypoints({0.0, 0.0}, 0.0, 20.0, 5.0, 4);
+  scenario.duration = 400.0;  // 95 m at 0.5 m/s, turns and current included
+  return scenario;
+}
+
+CommandRunner add_mission_command(CLI::App& app) {
+  CLI::App* command = app.add_subcommand(
+      "mission", "Publish a mission (default: the 4-leg lawnmower) and stay up for late joiners");
+  auto o = std::make_shared<MissionOptions>();
+  process::add_process_flags(*command, o->process);
+  command->add_option("--vehicle", o->vehicle, "vehicle id")->capture_default_str();
+  command
+      ->add_option("--config", o->config,
+                   "scenario YAML: its waypoints, U, switch-distance and MPC settings "
+                   "(published as a GuidanceConfig too)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--waypoints", o->waypoints, "'x1,y1;x2,y2;...' instead of the lawnmower");
+  command->add_option("--surge", o->surge, "surge speed [m/s] (without --config)")
+      ->capture_default_str();
+  command->add_option("--mission-id", o->mission_id, "a new id starts a new mission")
+      ->capture_default_str();
+  command->add_option("--exit-after", o->exit_after, "exit after this many s (default: never)");
+  return [command, o]() {
+    if (!command->parsed()) return -1;
+    process::install_stop_handlers();
+    return run_mission(*o);
+  };
+}
+
+}  // namespace mpcg::cli

@@ -1,0 +1,276 @@
+// mpcg record: subscribes NavState, YawRateReference and ActuatorCommand of
+// one vehicle (plus its Mission and GuidanceConfig) and writes the same
+// log.csv and summary.json as `mpcg simulate`, one row per NavState seq.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "mpcg/checks/message_checks.hpp"
+#include "mpcg/common/angles.hpp"
+#include "mpcg/process/process_options.hpp"
+#include "mpcg/process/wakeup.hpp"
+#include "mpcg/simulation/run_output.hpp"
+#include "scenario_config.hpp"
+#include "system_commands.hpp"
+
+namespace mpcg::cli {
+
+namespace {
+
+using namespace std::chrono_literals;
+
+struct RecordOptions {
+  process::ProcessOptions process;
+  std::string vehicle = "asv-1";
+  std::string config;
+  std::string out = "runs/record";
+  double duration = 120.0;  // s of the run's own time
+  bool until_complete = false;
+  double timeout = 900.0;  // s of wall time, whatever happens
+};
+
+// What the topics said about one seq.
+struct Entry {
+  std::optional<msg::NavState> nav;
+  std::optional<msg::YawRateReference> ref;
+  std::optional<msg::ActuatorCommand> command;
+};
+
+std::pair<const char*, const char*> status_and_source(msg::SolverStatus status) {
+  switch (status) {
+    case msg::SolverStatus::kOk:
+      return {"solved", "optimal"};
+    case msg::SolverStatus::kAcceptable:
+      return {"acceptable", "optimal"};
+    case msg::SolverStatus::kFallbackShifted:
+      return {"failed", "previous_plan"};
+    case msg::SolverStatus::kFallbackSaturated:
+      return {"failed", "fallback_law"};
+    case msg::SolverStatus::kFailed:
+      return {"failed", "safe"};
+    case msg::SolverStatus::kStaleNav:
+      return {"none", "stale_nav"};
+    case msg::SolverStatus::kIdle:
+      return {"none", "idle"};
+    case msg::SolverStatus::kNotUsed:
+      break;
+  }
+  return {"none", "law"};
+}
+
+class Recorder {
+ public:
+  explicit Recorder(const RecordOptions& o) : o_(o) {
+    if (!o.config.empty()) apply_yaml_file(scenario_, o.config);
+    participant_ = process::make_participant(o.process, "mpcg-record");
+    using dds::MessageType;
+    navs_ = participant_->create_reader<msg::NavState>(
+        process::stream_qos(*participant_, MessageType::kNavState, true));
+    refs_ = participant_->create_reader<msg::YawRateReference>(
+        process::stream_qos(*participant_, MessageType::kYawRateReference, true));
+    commands_ = participant_->create_reader<msg::ActuatorCommand>(
+        process::stream_qos(*participant_, MessageType::kActuatorCommand, true));
+    missions_ = participant_->create_reader<msg::Mission>();
+    configs_ = participant_->create_reader<msg::GuidanceConfig>();
+    navs_.set_on_data([this] { wakeup_.notify(); });
+    refs_.set_on_data([this] { wakeup_.notify(); });
+    commands_.set_on_data([this] { wakeup_.notify(); });
+  }
+
+  int run() {
+    const double start = process::monotonic_seconds();
+    while (!process::stop_requested() && !done()) {
+      if (process::monotonic_seconds() - start > o_.timeout) {
+        spdlog::error("mpcg record: timed out after {} s", o_.timeout);
+        break;
+      }
+      wakeup_.wait(20ms);
+      drain();
+    }
+    drain();
+    return write(process::monotonic_seconds() - start);
+  }
+
+ private:
+  void drain() {
+    for (auto& m : missions_.take()) {
+      if (m.vehicle_id == o_.vehicle) mission_ = m;
+    }
+    for (auto& c : configs_.take()) {
+      if (c.vehicle_id == o_.vehicle) config_ = c;
+    }
+    for (auto& n : navs_.take()) {
+      if (n.vehicle_id == o_.vehicle && !entries_[n.seq].nav) entries_[n.seq].nav = n;
+    }
+    for (auto& r : refs_.take()) {
+      if (r.vehicle_id != o_.vehicle || entries_[r.seq].ref) continue;
+      entries_[r.seq].ref = r;
+      if (r.mission_complete && !complete_seq_) complete_seq_ = r.seq;
+    }
+    for (auto& c : commands_.take()) {
+      if (c.vehicle_id == o_.vehicle && !entries_[c.seq].command) entries_[c.seq].command = c;
+    }
+  }
+
+  double t0() const {
+    for (const auto& [seq, e] : entries_) {
+      // Lock-step stamps are simulation time from 0; real-time ones the epoch.
+      if (e.nav) return e.nav->stamp.sec < 1000000000 ? 0.0 : e.nav->stamp.seconds();
+    }
+    return 0.0;
+  }
+
+  bool done() const {
+    if (o_.until_complete && complete_seq_) {
+      const auto found = entries_.find(*complete_seq_);
+      return found != entries_.end() && found->second.nav;
+    }
+    const double origin = t0();
+    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+      if (it->second.nav) return it->second.nav->stamp.seconds() - origin >= o_.duration - 1e-9;
+    }
+    return false;
+  }
+
+  simulation::Scenario scenario() const {
+    simulation::Scenario s = scenario_;
+    if (mission_) {
+      try {
+        s.waypoints = checks::mission_waypoints(*mission_);
+        s.U = mission_->surge_speed;
+        s.switch_distance = mission_->switch_distance;
+      } catch (const std::exception& error) {
+        spdlog::warn("mpcg record: mission not usable: {}", error.what());
+      }
+    }
+    if (config_) {
+      try {
+        s.mpc = checks::to_mpc_settings(*config_, s.mpc, s.U);
+        s.r_max = config_->r_max;
+        s.Ts = config_->Ts;
+      } catch (const std::exception& error) {
+        spdlog::warn("mpcg record: configuration not usable: {}", error.what());
+      }
+    }
+    return s;
+  }
+
+  std::optional<simulation::LogRow> row(const Entry& e, const std::vector<path::Line>& lines,
+                                        double origin, int& line) const {
+    if (!e.nav || (!e.ref && !e.command)) return std::nullopt;
+    simulation::LogRow row;
+    row.t = e.nav->stamp.seconds() - origin;
+    row.x = e.nav->x;
+    row.y = e.nav->y;
+    row.psi = e.nav->psi;
+    row.u = e.nav->u;
+    row.r = e.nav->r;
+    if (e.ref) {
+      row.r_ref = e.ref->r_ref;
+      if (e.ref->active_line >= 0) line = e.ref->active_line;
+      row.solve_ms = e.ref->solve_time * 1e3;
+      row.iterations = e.ref->iterations;
+      std::tie(row.solver_status, row.reference_source) = status_and_source(e.ref->solver_status);
+    } else {
+      row.r_ref = e.command->yaw_rate;
+      row.solver_status = "none";
+      row.reference_source = "safe_hold";
+    }
+    if (e.command && e.command->mode == msg::ActuatorMode::kSafeHold) {
+      // The vehicle got the hold, whatever reference came too late for it.
+      row.r_ref = e.command->yaw_rate;
+      row.solver_status = "none";
+      row.reference_source = "safe_hold";
+    }
+    row.line = line;
+    if (!lines.empty()) {
+      const path::Line& l =
+          lines[std::min<std::size_t>(static_cast<std::size_t>(line), lines.size() - 1)];
+      const path::LineFrame frame = l.frame({row.x, row.y}, row.psi);
+      row.s = frame.s;
+      row.d = frame.d;
+      row.beta = frame.beta;
+    }
+    if (e.ref) row.d_int = e.ref->d_int;
+    return row;
+  }
+
+  int write(double wall_s) {
+    const simulation::Scenario s = scenario();
+    std::vector<path::Line> lines;
+    try {
+      lines = path::lines_from_waypoints(s.waypoints);
+    } catch (const std::exception&) {
+    }
+    simulation::RunResult result;
+    const double origin = t0();
+    int line = 0;
+    for (const auto& [seq, e] : entries_) {
+      if (complete_seq_ && seq > *complete_seq_) break;
+      if (auto r = row(e, lines, origin, line)) {
+        if (r->t > o_.duration + 1e-9) break;
+        result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(r->r_ref));
+        result.log.push_back(std::move(*r));
+      }
+    }
+    result.mission_complete = complete_seq_.has_value();
+    result.legs = simulation::evaluate_legs(result.log, {s.epsilon, s.r_max});
+    result.solver = simulation::solver_statistics(result.log);
+    result.wall_s = wall_s;
+    simulation::write_run(o_.out, s, result);
+    std::printf(
+        "mpcg record: vehicle '%s': %zu rows, %s, max |r_ref| = %.4f deg/s, %zu legs; wrote %s\n",
+        o_.vehicle.c_str(), result.log.size(),
+        result.mission_complete ? "mission complete" : "mission not complete",
+        rad_to_deg(result.max_abs_r_ref), result.legs.size(), o_.out.c_str());
+    return result.log.empty() ? 1 : 0;
+  }
+
+  RecordOptions o_;
+  simulation::Scenario scenario_;
+  std::shared_ptr<dds::Participant> participant_;
+  dds::Reader<msg::NavState> navs_;
+  dds::Reader<msg::YawRateReference> refs_;
+  dds::Reader<msg::ActuatorCommand> commands_;
+  dds::Reader<msg::Mission> missions_;
+  dds::Reader<msg::GuidanceConfig> configs_;
+  process::Wakeup wakeup_;
+  std::map<std::uint64_t, Entry> entries_;
+  std::optional<msg::Mission> mission_;
+  std::optional<msg::GuidanceConfig> config_;
+  std::optional<std::uint64_t> complete_seq_;
+};
+
+}  // namespace
+
+CommandRunner add_record_command(CLI::App& app) {
+  CLI::App* command =
+      app.add_subcommand("record", "Record a vehicle's topics into log.csv and summary.json");
+  auto o = std::make_shared<RecordOptions>();
+  process::add_process_flags(*command, o->process);
+  command->add_option("--vehicle", o->vehicle, "vehicle id")->capture_default_str();
+  command->add_option("--duration", o->duration, "s of run time to record (simulated in lock-step)")
+      ->capture_default_str();
+  command->add_option("--out", o->out, "output directory")->capture_default_str();
+  command->add_flag("--until-complete", o->until_complete,
+                    "stop at the reference that reports the mission complete");
+  command
+      ->add_option("--config", o->config,
+                   "scenario YAML for what the topics do not carry (epsilon, current, ...)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--timeout", o->timeout, "give up after this many s of wall time")
+      ->capture_default_str();
+  return [command, o]() {
+    if (!command->parsed()) return -1;
+    process::install_stop_handlers();
+    Recorder recorder(*o);
+    return recorder.run();
+  };
+}
+
+}  // namespace mpcg::cli

@@ -1,0 +1,30 @@
+// The sub-commands that talk to the DDS system (docs/integration.md):
+// mission, record, monitor, launch. Kept apart from commands.hpp so the
+// in-process commands (and their tests) do not link the middleware.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "mpcg/dds/messages.hpp"
+#include "mpcg/simulation/scenario.hpp"
+
+namespace mpcg::cli {
+
+CommandRunner add_mission_command(CLI::App& app);
+CommandRunner add_record_command(CLI::App& app);
+CommandRunner add_monitor_command(CLI::App& app);
+CommandRunner add_launch_command(CLI::App& app);
+
+/// The default mission (shared/spec/scenarios.md): a lawnmower of 4 legs of
+/// 20 m, 5 m apart, from the origin along +x, at the scenario's U.
+msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double surge_speed);
+
+/// The scenario `mpcg launch` runs by default: `mpcg simulate`'s defaults
+/// with the default lawnmower's waypoints and a duration long enough to
+/// finish it.
+simulation::Scenario default_lawnmower_scenario();
+
+}  // namespace mpcg::cli

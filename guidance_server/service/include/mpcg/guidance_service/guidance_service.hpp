@@ -1,0 +1,95 @@
+// The guidance service of a fleet: missions, configurations and navigation
+// in, yaw-rate references out, one session per vehicle id. No middleware:
+// the guidance_server process feeds it from DDS and publishes what it
+// returns; the unit tests feed it directly.
+//
+// Bad input (a NaN or out-of-range field, a mission with fewer than two
+// distinct waypoints, a configuration mpc::validate refuses, a NavState of a
+// vehicle without a mission) is rejected with a logged reason and counted;
+// the session keeps its previous mission, configuration and solver state.
+//
+// Where a session starts following its mission (documented in
+// docs/integration.md):
+// - the first mission this service sees for a vehicle: the line nearest to
+//   the vehicle's first position (resume_from_position), so a restarted
+//   server picks the mission up where the vehicle is, and a fresh mission
+//   with the vehicle at its start begins at line 0;
+// - a later, different mission for the same vehicle: line 0;
+// - a new configuration, or NavState coming back after going stale: the line
+//   nearest to the vehicle among the current one and those after it (the
+//   solver and d_int restart; progress is never lost).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mpcg/checks/message_checks.hpp"
+#include "mpcg/dds/messages.hpp"
+#include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/service/counters.hpp"
+
+namespace mpcg::guidance_service {
+
+using service::Counters;
+
+struct GuidanceServiceOptions {
+  /// MPC parameters of vehicles without a GuidanceConfig (U comes from the
+  /// mission). Real time: the 0.1 s solve budget; lock-step runs pass
+  /// simulation::simulation_mpc_defaults() so they match `mpcg simulate`.
+  mpc::MpcSettings mpc_defaults;
+  /// s on the caller's clock without a NavState before a vehicle's
+  /// navigation counts as stale (system.md: a few Ts).
+  double stale_after = 0.5;
+  /// Off in lock-step, where the simulation clock stops between samples.
+  bool detect_stale = true;
+  checks::NavLimits nav_limits;
+};
+
+class VehicleSession;
+
+class GuidanceService {
+ public:
+  explicit GuidanceService(GuidanceServiceOptions options = {});
+  ~GuidanceService();
+  GuidanceService(const GuidanceService&) = delete;
+  GuidanceService& operator=(const GuidanceService&) = delete;
+
+  /// A new or repeated mission; false if rejected (previous one kept).
+  bool on_mission(const msg::Mission& mission);
+  /// A new or repeated configuration; false if rejected (previous one kept).
+  bool on_config(const msg::GuidanceConfig& config);
+
+  /// The reference answering `nav` (same vehicle_id, seq and stamp), or
+  /// nothing if `nav` was rejected. `now` is the caller's monotonic clock in
+  /// s (for staleness). A repeat of the NavState just answered (same seq and
+  /// stamp: lock-step republishing) gets the same reference again without a
+  /// new solve, so a repeat never changes the trajectory.
+  std::optional<msg::YawRateReference> on_nav_state(const msg::NavState& nav, double now);
+
+  /// Safe references (r_ref = 0, kStaleNav) for every vehicle whose
+  /// NavState is older than stale_after at `now`; call it once per Ts.
+  std::vector<msg::YawRateReference> stale_references(double now);
+
+  /// Totals over every vehicle and the messages no vehicle could be named for.
+  const Counters& counters() const { return total_; }
+  /// One vehicle's counters (zeros for an unknown id).
+  Counters vehicle_counters(const std::string& vehicle_id) const;
+  std::vector<std::string> vehicle_ids() const;
+  /// Whether any vehicle is on a fallback right now (stale nav, failed solve).
+  bool degraded() const;
+
+ private:
+  VehicleSession& session(const std::string& vehicle_id);
+  void reject(const std::string& vehicle_id, const std::string& what, const std::string& reason);
+
+  GuidanceServiceOptions options_;
+  std::map<std::string, std::unique_ptr<VehicleSession>> sessions_;
+  Counters total_;
+  std::string last_logged_;
+  std::uint64_t repeats_ = 0;
+};
+
+}  // namespace mpcg::guidance_service

@@ -1,0 +1,133 @@
+#include "mpcg/guidance_service/guidance_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "mpcg/common/input_error.hpp"
+#include "vehicle_session.hpp"
+
+namespace mpcg::guidance_service {
+
+GuidanceService::GuidanceService(GuidanceServiceOptions options) : options_(std::move(options)) {
+  mpc::validate(options_.mpc_defaults);
+  require_positive("stale_after", options_.stale_after);
+}
+
+GuidanceService::~GuidanceService() = default;
+
+VehicleSession& GuidanceService::session(const std::string& vehicle_id) {
+  auto& slot = sessions_[vehicle_id];
+  if (!slot) slot = std::make_unique<VehicleSession>(vehicle_id, options_);
+  return *slot;
+}
+
+void GuidanceService::reject(const std::string& vehicle_id, const std::string& what,
+                             const std::string& reason) {
+  const std::string text = what + " rejected: " + reason;
+  ++total_.rejected;
+  total_.last_problem = text;
+  const auto found = sessions_.find(vehicle_id);
+  if (found != sessions_.end()) {
+    ++found->second->counters.rejected;
+    found->second->counters.last_problem = text;
+  }
+  // A sender repeating the same bad message at 8 Hz gets one line, then one
+  // per hundred repeats, not a flood.
+  repeats_ = text == last_logged_ ? repeats_ + 1 : 0;
+  if (repeats_ % 100 == 0) {
+    spdlog::warn("guidance: vehicle '{}': {}{}", vehicle_id, text,
+                 repeats_ ? " (repeated " + std::to_string(repeats_) + " times)" : "");
+  }
+  last_logged_ = text;
+}
+
+bool GuidanceService::on_mission(const msg::Mission& mission) {
+  std::vector<path::Point> waypoints;
+  try {
+    waypoints = checks::mission_waypoints(mission);
+  } catch (const InputError& error) {
+    reject(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id), error.what());
+    return false;
+  }
+  VehicleSession& vehicle = session(mission.vehicle_id);
+  vehicle.set_mission(mission, waypoints);
+  ++vehicle.counters.received;
+  ++total_.received;
+  return true;
+}
+
+bool GuidanceService::on_config(const msg::GuidanceConfig& config) {
+  mpc::MpcSettings settings;
+  try {
+    // U arrives with the mission; any positive value validates the rest.
+    settings = checks::to_mpc_settings(config, options_.mpc_defaults, options_.mpc_defaults.U);
+  } catch (const InputError& error) {
+    reject(config.vehicle_id, "GuidanceConfig " + std::to_string(config.config_id), error.what());
+    return false;
+  }
+  VehicleSession& vehicle = session(config.vehicle_id);
+  vehicle.set_config(config, settings);
+  ++vehicle.counters.received;
+  ++total_.received;
+  return true;
+}
+
+std::optional<msg::YawRateReference> GuidanceService::on_nav_state(const msg::NavState& nav,
+                                                                   double now) {
+  try {
+    checks::check(nav, options_.nav_limits);
+  } catch (const InputError& error) {
+    reject(nav.vehicle_id, "NavState " + std::to_string(nav.seq), error.what());
+    return std::nullopt;
+  }
+  const auto found = sessions_.find(nav.vehicle_id);
+  if (found == sessions_.end() || !found->second->has_mission()) {
+    reject(nav.vehicle_id, "NavState " + std::to_string(nav.seq),
+           "unknown vehicle (no mission for '" + nav.vehicle_id + "')");
+    return std::nullopt;
+  }
+  VehicleSession& vehicle = *found->second;
+  const Counters before = vehicle.counters;
+  msg::YawRateReference ref = vehicle.answer(nav, now);
+  ++vehicle.counters.received;
+  ++total_.received;
+  total_.published += vehicle.counters.published - before.published;
+  total_.solver_failures += vehicle.counters.solver_failures - before.solver_failures;
+  if (vehicle.counters.last_problem != before.last_problem) {
+    total_.last_problem = vehicle.counters.last_problem;
+  }
+  return ref;
+}
+
+std::vector<msg::YawRateReference> GuidanceService::stale_references(double now) {
+  std::vector<msg::YawRateReference> out;
+  for (auto& [id, vehicle] : sessions_) {
+    const Counters before = vehicle->counters;
+    if (auto ref = vehicle->stale_reference(now)) out.push_back(std::move(*ref));
+    total_.deadline_misses += vehicle->counters.deadline_misses - before.deadline_misses;
+    total_.published += vehicle->counters.published - before.published;
+    if (vehicle->counters.last_problem != before.last_problem) {
+      total_.last_problem = vehicle->counters.last_problem;
+    }
+  }
+  return out;
+}
+
+Counters GuidanceService::vehicle_counters(const std::string& vehicle_id) const {
+  const auto found = sessions_.find(vehicle_id);
+  return found == sessions_.end() ? Counters{} : found->second->counters;
+}
+
+std::vector<std::string> GuidanceService::vehicle_ids() const {
+  std::vector<std::string> ids;
+  for (const auto& entry : sessions_) ids.push_back(entry.first);
+  return ids;
+}
+
+bool GuidanceService::degraded() const {
+  for (const auto& entry : sessions_) {
+    if (entry.second->degraded()) return true;
+  }
+  return false;
+}
+
+}  // namespace mpcg::guidance_service

@@ -1,0 +1,196 @@
+#include "vehicle_session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "mpcg/guidance_service/resume.hpp"
+#include "mpcg/path/path_follower.hpp"
+
+namespace mpcg::guidance_service {
+
+namespace {
+
+msg::SolverStatus solver_status(const guidance::GuidanceOutput& out) {
+  if (out.reference_source == "previous_plan") return msg::SolverStatus::kFallbackShifted;
+  if (out.reference_source == "fallback_law") return msg::SolverStatus::kFallbackSaturated;
+  if (out.solver_status == "acceptable") return msg::SolverStatus::kAcceptable;
+  return msg::SolverStatus::kOk;
+}
+
+bool is_fallback(msg::SolverStatus status) {
+  return status == msg::SolverStatus::kFallbackShifted ||
+         status == msg::SolverStatus::kFallbackSaturated || status == msg::SolverStatus::kFailed;
+}
+
+bool same_sample(const msg::NavState& a, const msg::NavState& b) {
+  return a.seq == b.seq && a.stamp == b.stamp;
+}
+
+}  // namespace
+
+VehicleSession::VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options)
+    : vehicle_id_(std::move(vehicle_id)), options_(options) {}
+
+bool VehicleSession::set_mission(const msg::Mission& mission,
+                                 const std::vector<path::Point>& waypoints) {
+  if (mission_ && *mission_ == mission) return false;
+  // A different mission for a vehicle already on one starts from its first
+  // line; the first one this server sees may be a resume after a restart.
+  const Start start = mission_ ? Start::kFirstLine : Start::kNearest;
+  mission_ = mission;
+  lines_ = path::lines_from_waypoints(waypoints);
+  current_line_ = 0;
+  complete_ = false;
+  restart_guidance(start);
+  spdlog::info("guidance: vehicle '{}': mission {} with {} lines at {} m/s", vehicle_id_,
+               mission.mission_id, lines_.size(), mission.surge_speed);
+  return true;
+}
+
+bool VehicleSession::set_config(const msg::GuidanceConfig& config,
+                                const mpc::MpcSettings& settings) {
+  if (config_ && *config_ == config) return false;
+  config_ = config;
+  config_settings_ = settings;
+  // Before the first sample the mission's own start rule still applies.
+  restart_guidance(guidance_ ? Start::kNearestFromCurrent : next_start_);
+  spdlog::info(
+      "guidance: vehicle '{}': configuration {} (Tp {} s, Nsteps {}, Kd {}, Kbeta {}, "
+      "Kdint {})",
+      vehicle_id_, config.config_id, config.Tp, config.Nsteps, config.Kd, config.Kbeta,
+      config.Kdint);
+  return true;
+}
+
+void VehicleSession::restart_guidance(Start start) {
+  guidance_.reset();
+  next_start_ = start;
+  last_nav_.reset();  // a repeat must be answered by the new guidance
+}
+
+double VehicleSession::r_max() const {
+  return config_settings_ ? config_settings_->r_max : options_.mpc_defaults.r_max;
+}
+
+void VehicleSession::build_guidance(path::Point position) {
+  mpc::MpcSettings settings = config_settings_ ? *config_settings_ : options_.mpc_defaults;
+  settings.U = mission_->surge_speed;
+  std::size_t start = 0;
+  if (next_start_ == Start::kNearest) start = nearest_line(lines_, position);
+  if (next_start_ == Start::kNearestFromCurrent)
+    start = nearest_line(lines_, position, current_line_);
+  const std::vector<path::Line> remaining(lines_.begin() + static_cast<std::ptrdiff_t>(start),
+                                          lines_.end());
+  guidance_ = std::make_unique<guidance::MpcGuidance>(
+      settings, path::PathFollower(remaining, mission_->switch_distance), mission_->surge_speed);
+  line_offset_ = start;
+  current_line_ = start;
+  if (start > 0) {
+    spdlog::info("guidance: vehicle '{}': resuming on line {} of {} (nearest to ({:.2f}, {:.2f}))",
+                 vehicle_id_, start, lines_.size(), position.x, position.y);
+  }
+}
+
+msg::YawRateReference VehicleSession::safe_reference(const msg::NavState& nav,
+                                                     msg::SolverStatus status) const {
+  msg::YawRateReference ref;
+  ref.vehicle_id = vehicle_id_;
+  ref.stamp = nav.stamp;
+  ref.seq = nav.seq;
+  ref.mission_id = mission_ ? mission_->mission_id : 0;
+  ref.r_ref = 0.0;
+  // Stale navigation keeps the surge so the vehicle keeps steerage; a
+  // finished mission stops it.
+  ref.u_ref = status == msg::SolverStatus::kIdle ? 0.0 : mission_->surge_speed;
+  ref.active_line = static_cast<std::int32_t>(current_line_);
+  ref.mission_complete = complete_;
+  ref.solver_status = status;
+  return ref;
+}
+
+msg::YawRateReference VehicleSession::answer(const msg::NavState& nav, double now) {
+  if (last_nav_ && same_sample(*last_nav_, nav)) return last_reference_;
+  if (last_nav_ && nav.seq < last_nav_->seq) {
+    spdlog::warn(
+        "guidance: vehicle '{}': NavState seq went back from {} to {}: the source "
+        "restarted, guidance restarts from the vehicle's position",
+        vehicle_id_, last_nav_->seq, nav.seq);
+    restart_guidance(Start::kNearest);
+  }
+  if (stale_) {
+    spdlog::info("guidance: vehicle '{}': NavState is back", vehicle_id_);
+    stale_ = false;
+    restart_guidance(Start::kNearestFromCurrent);
+  }
+  last_nav_time_ = now;
+  msg::YawRateReference ref =
+      complete_ ? safe_reference(nav, msg::SolverStatus::kIdle) : solve(nav);
+  last_nav_ = nav;
+  last_reference_ = ref;
+  ++counters.published;
+  return ref;
+}
+
+msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
+  try {
+    if (!guidance_) build_guidance({nav.x, nav.y});
+    const guidance::GuidanceOutput out =
+        guidance_->step({nav.stamp.seconds(), nav.x, nav.y, nav.psi, nav.u, nav.r});
+    current_line_ = line_offset_ + out.line;
+    complete_ = out.mission_complete;
+    if (complete_) {
+      spdlog::info("guidance: vehicle '{}': mission {} complete", vehicle_id_,
+                   mission_->mission_id);
+      return safe_reference(nav, msg::SolverStatus::kIdle);
+    }
+    msg::YawRateReference ref = safe_reference(nav, solver_status(out));
+    const double bound = r_max();
+    // The MPC never leaves its bound; the clamp guards the contract anyway.
+    ref.r_ref = std::clamp(out.r_ref, -bound, bound);
+    ref.u_ref = out.surge_ref;
+    ref.d = out.frame.d;
+    ref.beta = out.frame.beta;
+    ref.d_int = out.d_int;
+    ref.iterations = out.iterations;
+    ref.solve_time = out.solve_ms * 1e-3;
+    const mpc::MpcSettings& settings = guidance_->solver().settings();
+    for (const mpc::PredictedPoint& point :
+         guidance_->solver().predicted_horizon(settings.Tp / settings.Nsteps)) {
+      if (ref.horizon.size() == msg::kMaxHorizonPoints) break;
+      ref.horizon.push_back({point.t, point.state.d, point.state.beta, point.r});
+    }
+    failing_ = is_fallback(ref.solver_status);
+    if (failing_) {
+      ++counters.solver_failures;
+      counters.last_problem = std::string("solver fell back: ") + msg::to_string(ref.solver_status);
+    }
+    return ref;
+  } catch (const std::exception& error) {
+    // Nothing usable came out: command the safe reference and start afresh.
+    spdlog::error("guidance: vehicle '{}': guidance failed: {}", vehicle_id_, error.what());
+    ++counters.solver_failures;
+    counters.last_problem = std::string("guidance failed: ") + error.what();
+    failing_ = true;
+    restart_guidance(Start::kNearestFromCurrent);
+    return safe_reference(nav, msg::SolverStatus::kFailed);
+  }
+}
+
+std::optional<msg::YawRateReference> VehicleSession::stale_reference(double now) {
+  if (!options_.detect_stale || !mission_ || !last_nav_ || complete_) return std::nullopt;
+  if (now - last_nav_time_ <= options_.stale_after) return std::nullopt;
+  if (!stale_) {
+    stale_ = true;
+    ++counters.deadline_misses;
+    counters.last_problem = "NavState stale";
+    spdlog::warn("guidance: vehicle '{}': no NavState for {:.2f} s: safe reference (r_ref = 0)",
+                 vehicle_id_, now - last_nav_time_);
+  }
+  ++counters.published;
+  return safe_reference(*last_nav_, msg::SolverStatus::kStaleNav);
+}
+
+}  // namespace mpcg::guidance_service

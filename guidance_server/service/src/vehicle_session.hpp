@@ -1,0 +1,61 @@
+// One vehicle's guidance state inside GuidanceService.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mpcg/guidance/mpc_guidance.hpp"
+#include "mpcg/guidance_service/guidance_service.hpp"
+
+namespace mpcg::guidance_service {
+
+class VehicleSession {
+ public:
+  VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options);
+
+  /// Both return false when the message repeats what the session has.
+  bool set_mission(const msg::Mission& mission, const std::vector<path::Point>& waypoints);
+  bool set_config(const msg::GuidanceConfig& config, const mpc::MpcSettings& settings);
+
+  bool has_mission() const { return mission_.has_value(); }
+  /// The reference for a checked NavState of this vehicle (needs a mission).
+  msg::YawRateReference answer(const msg::NavState& nav, double now);
+  /// A safe reference if the NavState has gone stale at `now`.
+  std::optional<msg::YawRateReference> stale_reference(double now);
+  bool degraded() const { return stale_ || failing_; }
+
+  Counters counters;
+
+ private:
+  /// Where the next guidance starts (see guidance_service.hpp).
+  enum class Start { kNearest, kFirstLine, kNearestFromCurrent };
+
+  void build_guidance(path::Point position);
+  msg::YawRateReference solve(const msg::NavState& nav);
+  msg::YawRateReference safe_reference(const msg::NavState& nav, msg::SolverStatus status) const;
+  void restart_guidance(Start start);
+  double r_max() const;
+
+  std::string vehicle_id_;
+  const GuidanceServiceOptions& options_;
+  std::optional<msg::Mission> mission_;
+  std::vector<path::Line> lines_;
+  std::optional<msg::GuidanceConfig> config_;
+  std::optional<mpc::MpcSettings> config_settings_;  // validated, U set at build
+  std::unique_ptr<guidance::MpcGuidance> guidance_;
+  std::size_t line_offset_ = 0;  // lines_ index of the guidance's line 0
+  std::size_t current_line_ = 0;
+  Start next_start_ = Start::kNearest;
+  bool complete_ = false;
+
+  // The NavState answered last: repeats get the same reference.
+  std::optional<msg::NavState> last_nav_;
+  msg::YawRateReference last_reference_;
+  double last_nav_time_ = 0.0;
+  bool stale_ = false;
+  bool failing_ = false;
+};
+
+}  // namespace mpcg::guidance_service

@@ -1,0 +1,55 @@
+// Semantic checks of the messages a process receives, and the conversions
+// from mission and configuration messages to the components' inputs.
+//
+// Each check throws mpcg::InputError naming the first bad field in the
+// message's own terms ("NavState.x", "Mission.waypoints",
+// "GuidanceConfig.Tp"), so the processes can log and count the reason and
+// carry on with their previous state.
+#pragma once
+
+#include <vector>
+
+#include "mpcg/dds/messages.hpp"
+#include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/path/line.hpp"
+
+namespace mpcg::checks {
+
+/// Plausibility limits of a navigation solution. Far beyond any vehicle
+/// mpcg steers; what they catch is a corrupted or unit-confused field.
+struct NavLimits {
+  double max_abs_position = 1.0e6;  ///< m, from the earth-frame origin
+  double max_abs_heading = 1.0e6;   ///< rad (simulators integrate psi freely)
+  double max_abs_surge = 20.0;      ///< m/s
+  double max_abs_yaw_rate = 10.0;   ///< rad/s
+  double max_depth = 12000.0;       ///< m
+};
+
+/// vehicle_id non-empty; every number finite and within `limits`; quality in
+/// (0, 1] (0 means "unusable" in the IDL).
+void check(const msg::NavState& nav, const NavLimits& limits = {});
+
+/// vehicle_id non-empty, surge_speed > 0, switch_distance >= 0, the MPC law,
+/// and a path with at least two distinct finite waypoints.
+void check(const msg::Mission& mission);
+
+/// The mission's waypoints (kWaypoints) or its lawnmower expanded
+/// (mpcg::path::lawnmower_waypoints). Runs check(mission) first.
+std::vector<path::Point> mission_waypoints(const msg::Mission& mission);
+
+/// `base` with every field the configuration carries, checked by
+/// mpc::validate (field names prefixed "GuidanceConfig."). `U` is the model
+/// speed, which comes with the mission rather than the configuration.
+mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSettings base,
+                                 double U);
+/// The configuration that reproduces `settings` (the reverse of the above).
+msg::GuidanceConfig to_guidance_config(const mpc::MpcSettings& settings);
+
+/// Finite fields, |r_ref| <= r_max (the guidance's bound; r_max <= 0 skips
+/// that test), u_ref >= 0.
+void check(const msg::YawRateReference& reference, double r_max = 0.0);
+
+/// Finite fields.
+void check(const msg::ActuatorCommand& command);
+
+}  // namespace mpcg::checks

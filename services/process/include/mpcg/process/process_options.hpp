@@ -1,0 +1,65 @@
+// What every mpcg DDS process and client shares: the --dds, --domain,
+// --lockstep and --log-level flags, the participant they give, a stop flag
+// for SIGINT/SIGTERM, clocks, and the Status heartbeat.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "mpcg/dds/participant.hpp"
+#include "mpcg/service/counters.hpp"
+
+namespace mpcg::process {
+
+struct ProcessOptions {
+  std::string dds = dds::to_string(dds::default_vendor());  ///< cyclone | fastdds
+  int domain = dds::default_domain();
+  bool lockstep = false;  ///< simulated time: answer each seq, no wall-clock deadlines
+  std::string log_level = "info";
+};
+
+/// Registers --dds, --domain, --lockstep and --log-level on `app`.
+void add_process_flags(CLI::App& app, ProcessOptions& options);
+
+/// Applies --log-level and returns the participant the options ask for.
+/// Lock-step switches the wall-clock deadlines off (QosTiming).
+std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
+                                                   const std::string& name);
+
+/// The profile of a streaming topic (NavState, YawRateReference,
+/// ActuatorCommand) for writers, and for readers that must see every sample
+/// (the recorder): keep-last 256 per key in lock-step, so a fast lock-step
+/// run loses nothing to a slower subscriber. Matching ignores the depth.
+dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType type,
+                           bool keep_every_sample);
+
+/// Installs SIGINT/SIGTERM handlers that set the stop flag.
+void install_stop_handlers();
+bool stop_requested();
+void request_stop();
+
+/// s on the monotonic clock (for timeouts and staleness).
+double monotonic_seconds();
+/// The wall clock as a message time (real-time stamps).
+msg::Time wall_time();
+
+/// Publishes a Status about once a second.
+class StatusPublisher {
+ public:
+  StatusPublisher(dds::Participant& participant, std::string process);
+  /// Writes if a second has passed since the last write (or `force`).
+  void publish(const std::string& vehicle_id, const service::Counters& counters,
+               msg::ProcessState state, bool force = false);
+  /// True once per second: call publish() for each key then.
+  bool due() const;
+  void mark_published();
+
+ private:
+  dds::Writer<msg::Status> writer_;
+  std::string process_;
+  double last_ = -1e9;
+};
+
+}  // namespace mpcg::process

@@ -1,0 +1,111 @@
+#include "mpcg/process/process_options.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+
+namespace mpcg::process {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int /*signal*/) {
+  g_stop.store(true);
+}
+
+}  // namespace
+
+void add_process_flags(CLI::App& app, ProcessOptions& options) {
+  app.add_option("--dds", options.dds, "DDS vendor: cyclone | fastdds (default $MPCG_DDS_VENDOR)")
+      ->capture_default_str();
+  app.add_option("--domain", options.domain, "DDS domain 0-232 (default $MPCG_DDS_DOMAIN or 0)")
+      ->capture_default_str();
+  app.add_flag("--lockstep", options.lockstep,
+               "simulated time: each sample waits for the answer to the previous one");
+  app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error|off")
+      ->capture_default_str();
+}
+
+std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
+                                                   const std::string& name) {
+  spdlog::set_level(spdlog::level::from_str(options.log_level));
+  const dds::Vendor vendor = dds::parse_vendor(options.dds, "dds");
+  if (options.domain < 0 || options.domain > dds::kMaxDomainId) {
+    dds::parse_domain(std::to_string(options.domain));  // throws InputError("domain")
+  }
+  dds::ParticipantOptions participant = dds::ParticipantOptions::from_environment();
+  participant.name = name;
+  if (options.lockstep) participant.timing.deadline_periods = 0.0;
+  return dds::make_participant(vendor, options.domain, participant);
+}
+
+dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType type,
+                           bool keep_every_sample) {
+  dds::QosProfile qos = participant.default_qos(type);
+  if (keep_every_sample) {
+    qos.history_depth = 256;
+    qos.max_instances = 64;  // a reader's take buffer is instances x depth
+  }
+  return qos;
+}
+
+void install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+bool stop_requested() {
+  return g_stop.load();
+}
+
+void request_stop() {
+  g_stop.store(true);
+}
+
+double monotonic_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+msg::Time wall_time() {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  return {ns / 1000000000, static_cast<std::uint32_t>(ns % 1000000000)};
+}
+
+StatusPublisher::StatusPublisher(dds::Participant& participant, std::string process)
+    : writer_(participant.create_writer<msg::Status>()), process_(std::move(process)) {}
+
+bool StatusPublisher::due() const {
+  return monotonic_seconds() - last_ >= 1.0;
+}
+
+void StatusPublisher::mark_published() {
+  last_ = monotonic_seconds();
+}
+
+void StatusPublisher::publish(const std::string& vehicle_id, const service::Counters& counters,
+                              msg::ProcessState state, bool force) {
+  if (!force && !due()) return;
+  msg::Status status;
+  status.vehicle_id = vehicle_id;
+  status.process = process_;
+  status.stamp = wall_time();
+  status.state = state;
+  status.rejected_messages = counters.rejected;
+  status.deadline_misses = counters.deadline_misses;
+  status.solver_failures = counters.solver_failures;
+  status.published = counters.published;
+  status.received = counters.received;
+  status.text = counters.last_problem.substr(0, msg::kStatusTextMax);
+  try {
+    writer_.write(status);
+  } catch (const std::exception& error) {
+    spdlog::warn("{}: status not published: {}", process_, error.what());
+  }
+}
+
+}  // namespace mpcg::process

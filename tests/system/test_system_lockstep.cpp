@@ -1,0 +1,89 @@
+// The multi-process system in lock-step: it repeats `mpcg simulate` of the
+// same scenario on each vendor, and completes the lawnmower with the
+// processes on mixed vendors. Domains base + 1..4 (see CMakeLists.txt).
+#include <cmath>
+
+#include "system_test_util.hpp"
+
+namespace mpcg::system_test {
+namespace {
+
+struct LaunchCase {
+  const char* name;
+  int domain;
+  std::vector<std::string> vendors;
+};
+
+int launch(const fs::path& dir, int domain, const std::vector<std::string>& vendor_flags) {
+  std::vector<std::string> argv = {
+      bin("mpcg"), "launch",     "--lockstep", "--domain", std::to_string(domain),
+      "--out",     dir.string(), "--timeout",  "200"};
+  argv.insert(argv.end(), vendor_flags.begin(), vendor_flags.end());
+  return run("launch", argv, dir / "launch.out");
+}
+
+void PrintTo(const LaunchCase& c, std::ostream* out) {
+  *out << c.name << " on domain " << c.domain;
+}
+
+std::string case_name(const ::testing::TestParamInfo<LaunchCase>& param) {
+  return param.param.name;
+}
+
+class SameAsSimulate : public ::testing::TestWithParam<LaunchCase> {};
+
+TEST_P(SameAsSimulate, TrajectoryMatchesTheInProcessRun) {
+  const LaunchCase& c = GetParam();
+  const fs::path dir = scratch(c.name);
+  ASSERT_EQ(launch(dir, c.domain, c.vendors), 0) << file_text(dir / "launch.out");
+  ASSERT_EQ(run("simulate",
+                {bin("mpcg"), "simulate", "--config", (dir / "scenario.yaml").string(), "--out",
+                 (dir / "sim").string()},
+                dir / "simulate.out"),
+            0);
+  const std::vector<Row> system = read_log(dir / "log.csv");
+  const std::vector<Row> simulated = read_log(dir / "sim" / "log.csv");
+  ASSERT_EQ(system.size(), simulated.size());
+  ASSERT_GT(system.size(), 1000u);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < system.size(); ++i) {
+    for (const char* key : {"t", "x", "y", "psi", "d", "beta"}) {
+      worst = std::max(worst, std::abs(number(system[i], key) - number(simulated[i], key)));
+    }
+    EXPECT_EQ(system[i].at("line"), simulated[i].at("line")) << "row " << i;
+  }
+  EXPECT_LE(worst, 1e-6);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Vendors, SameAsSimulate,
+    ::testing::Values(LaunchCase{"cyclone", MPCG_TEST_DOMAIN_BASE + 1, {"--dds", "cyclone"}},
+                      LaunchCase{"fastdds", MPCG_TEST_DOMAIN_BASE + 2, {"--dds", "fastdds"}}),
+    case_name);
+
+class MixedVendors : public ::testing::TestWithParam<LaunchCase> {};
+
+TEST_P(MixedVendors, CompleteTheLawnmower) {
+  const LaunchCase& c = GetParam();
+  const fs::path dir = scratch(c.name);
+  ASSERT_EQ(launch(dir, c.domain, c.vendors), 0) << file_text(dir / "launch.out");
+  const nlohmann::json summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["mission_complete"].get<bool>());
+  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
+  EXPECT_LE(summary["max_abs_r_ref_deg"].get<double>(), 20.0 + 1e-9);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Pairs, MixedVendors,
+    ::testing::Values(LaunchCase{"guidance_cyclone",
+                                 MPCG_TEST_DOMAIN_BASE + 3,
+                                 {"--dds", "fastdds", "--dds-guidance", "cyclone"}},
+                      LaunchCase{"guidance_fastdds",
+                                 MPCG_TEST_DOMAIN_BASE + 4,
+                                 {"--dds", "cyclone", "--dds-guidance", "fastdds"}}),
+    case_name);
+
+}  // namespace
+}  // namespace mpcg::system_test

@@ -1,0 +1,212 @@
+// GuidanceService and LowLevelService without any middleware: missions,
+// validation, staleness, repeats, resume rule, fleet.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "mpcg/guidance_service/guidance_service.hpp"
+#include "mpcg/guidance_service/resume.hpp"
+#include "mpcg/low_level/low_level_service.hpp"
+
+namespace mpcg::guidance_service {
+namespace {
+
+msg::Mission line_mission(const std::string& id,
+                          std::vector<msg::Point2> points = {{0, 0}, {50, 0}}) {
+  msg::Mission m;
+  m.vehicle_id = id;
+  m.mission_id = 1;
+  m.waypoints = std::move(points);
+  m.surge_speed = 0.5;
+  return m;
+}
+
+msg::NavState nav_at(const std::string& id, std::uint64_t seq, double x, double y, double psi) {
+  msg::NavState n;
+  n.vehicle_id = id;
+  n.seq = seq;
+  n.stamp = msg::Time::from_seconds(0.125 * static_cast<double>(seq));
+  n.x = x;
+  n.y = y;
+  n.psi = psi;
+  n.u = 0.5;
+  return n;
+}
+
+TEST(GuidanceService, AnswersANavStateWithinTheBound) {
+  GuidanceService service;
+  ASSERT_TRUE(service.on_mission(line_mission("a")));
+  const auto ref = service.on_nav_state(nav_at("a", 3, 1.0, 2.0, 0.0), 0.0);
+  ASSERT_TRUE(ref.has_value());
+  EXPECT_EQ(ref->seq, 3u);
+  EXPECT_EQ(ref->vehicle_id, "a");
+  EXPECT_EQ(ref->active_line, 0);
+  EXPECT_NEAR(ref->d, 2.0, 1e-12);
+  EXPECT_LE(std::abs(ref->r_ref), mpc::MpcSettings{}.r_max);
+  EXPECT_LT(ref->r_ref, 0.0);  // left of the line: turn right
+  EXPECT_EQ(service.counters().published, 1u);
+}
+
+TEST(GuidanceService, RejectsAndCountsBadInputWithoutLosingState) {
+  GuidanceService service;
+  ASSERT_TRUE(service.on_mission(line_mission("a")));
+  EXPECT_FALSE(service.on_mission(line_mission("b", {})));                // empty
+  EXPECT_FALSE(service.on_mission(line_mission("a", {{1, 1}, {1, 1}})));  // one distinct point
+  msg::NavState nan = nav_at("a", 1, 0, 0, 0);
+  nan.psi = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(service.on_nav_state(nan, 0.0));
+  msg::NavState far = nav_at("a", 1, 1e9, 0, 0);
+  EXPECT_FALSE(service.on_nav_state(far, 0.0));
+  EXPECT_FALSE(service.on_nav_state(nav_at("ghost", 1, 0, 0, 0), 0.0));
+  msg::GuidanceConfig config;
+  config.vehicle_id = "a";
+  config.Tp = -1.0;
+  EXPECT_FALSE(service.on_config(config));
+  EXPECT_EQ(service.counters().rejected, 6u);
+  EXPECT_NE(service.counters().last_problem.find("GuidanceConfig.Tp"), std::string::npos);
+  // The good mission survived all that.
+  EXPECT_TRUE(service.on_nav_state(nav_at("a", 2, 0, 1, 0), 0.0).has_value());
+}
+
+TEST(GuidanceService, RepeatsGetTheSameReferenceWithoutANewSolve) {
+  GuidanceService service;
+  service.on_mission(line_mission("a"));
+  const auto first = service.on_nav_state(nav_at("a", 0, 0, 3, 0), 0.0);
+  const auto again = service.on_nav_state(nav_at("a", 0, 0, 3, 0), 0.01);
+  ASSERT_TRUE(first && again);
+  EXPECT_EQ(*first, *again);
+}
+
+TEST(GuidanceService, StaleNavigationGivesASafeReference) {
+  GuidanceServiceOptions options;
+  options.stale_after = 0.5;
+  GuidanceService service(options);
+  service.on_mission(line_mission("a"));
+  service.on_nav_state(nav_at("a", 0, 0, 3, 0), 10.0);
+  EXPECT_TRUE(service.stale_references(10.4).empty());
+  const auto stale = service.stale_references(10.6);
+  ASSERT_EQ(stale.size(), 1u);
+  EXPECT_EQ(stale[0].solver_status, msg::SolverStatus::kStaleNav);
+  EXPECT_EQ(stale[0].r_ref, 0.0);
+  EXPECT_EQ(service.counters().deadline_misses, 1u);
+  EXPECT_TRUE(service.degraded());
+  const auto back = service.on_nav_state(nav_at("a", 1, 0.1, 3, 0), 10.7);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NE(back->solver_status, msg::SolverStatus::kStaleNav);
+}
+
+TEST(GuidanceService, MissionCompleteIsIdle) {
+  GuidanceService service;
+  service.on_mission(line_mission("a", {{0, 0}, {10, 0}}));
+  const auto ref = service.on_nav_state(nav_at("a", 0, 11, 0, 0), 0.0);
+  ASSERT_TRUE(ref.has_value());
+  EXPECT_TRUE(ref->mission_complete);
+  EXPECT_EQ(ref->solver_status, msg::SolverStatus::kIdle);
+  EXPECT_EQ(ref->r_ref, 0.0);
+}
+
+TEST(GuidanceService, ResumesOnTheLineNearestTheVehicle) {
+  GuidanceService service;
+  // A restarted server: the first mission it sees, the vehicle on line 2.
+  service.on_mission(line_mission("a", {{0, 0}, {20, 0}, {20, 5}, {0, 5}}));
+  const auto ref = service.on_nav_state(nav_at("a", 100, 10, 5.2, 3.1), 0.0);
+  ASSERT_TRUE(ref.has_value());
+  EXPECT_EQ(ref->active_line, 2);
+  // A new mission for the same vehicle starts at its line 0.
+  msg::Mission next = line_mission("a", {{0, 0}, {20, 0}, {20, 5}, {0, 5}});
+  next.mission_id = 2;
+  service.on_mission(next);
+  EXPECT_EQ(service.on_nav_state(nav_at("a", 101, 10, 5.2, 3.1), 0.0)->active_line, 0);
+}
+
+TEST(GuidanceService, ServesAFleetByKey) {
+  GuidanceService service;
+  service.on_mission(line_mission("a"));
+  service.on_mission(line_mission("b", {{0, 0}, {0, 50}}));
+  const auto a = service.on_nav_state(nav_at("a", 0, 0, 1, 0), 0.0);
+  const auto b = service.on_nav_state(nav_at("b", 0, 1, 0, 1.5707963267948966), 0.0);
+  ASSERT_TRUE(a && b);
+  EXPECT_NEAR(a->d, 1.0, 1e-12);
+  EXPECT_NEAR(b->d, -1.0, 1e-12);
+  EXPECT_EQ(service.vehicle_ids().size(), 2u);
+}
+
+TEST(NearestLine, TiesGoToTheEarlierLine) {
+  const std::vector<path::Line> lines = path::lines_from_waypoints({{0, 0}, {10, 0}, {10, 10}});
+  EXPECT_EQ(nearest_line(lines, {10, 0}), 0u);
+  EXPECT_EQ(nearest_line(lines, {11, 6}), 1u);
+  EXPECT_EQ(nearest_line(lines, {2, 0}, 1), 1u);
+}
+
+}  // namespace
+}  // namespace mpcg::guidance_service
+
+namespace mpcg::low_level {
+namespace {
+
+msg::YawRateReference reference(std::uint64_t seq, double r_ref) {
+  msg::YawRateReference ref;
+  ref.vehicle_id = "a";
+  ref.seq = seq;
+  ref.r_ref = r_ref;
+  ref.u_ref = 0.5;
+  ref.solver_status = msg::SolverStatus::kOk;
+  return ref;
+}
+
+msg::NavState nav(std::uint64_t seq) {
+  msg::NavState n;
+  n.vehicle_id = "a";
+  n.seq = seq;
+  n.u = 0.5;
+  return n;
+}
+
+TEST(LowLevelService, HoldsSafelyWhenReferencesStop) {
+  LowLevelServiceOptions options;
+  options.stale_after = 0.5;
+  LowLevelService service(options);
+  service.on_nav_state(nav(0), 0.0);
+  const auto tracked = service.on_reference(reference(0, 0.2), 0.0);
+  ASSERT_TRUE(tracked.has_value());
+  EXPECT_EQ(tracked->yaw_rate, 0.2);
+  EXPECT_EQ(tracked->mode, msg::ActuatorMode::kTracking);
+  EXPECT_TRUE(service.poll(0.4).empty());
+  const auto held = service.poll(0.6);
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].mode, msg::ActuatorMode::kSafeHold);
+  EXPECT_EQ(held[0].yaw_rate, 0.0);
+  EXPECT_EQ(held[0].surge_speed, 0.5);
+  EXPECT_EQ(service.counters().deadline_misses, 1u);
+}
+
+TEST(LowLevelService, LockstepAnswersEachSeqOnceItsNavStateIsThere) {
+  LowLevelServiceOptions options;
+  options.lockstep = true;
+  options.reference_timeout = 0.1;
+  LowLevelService service(options);
+  EXPECT_FALSE(service.on_reference(reference(0, 0.1), 0.0));  // waits for NavState 0
+  const auto command = service.on_nav_state(nav(0), 0.0);
+  ASSERT_TRUE(command.has_value());
+  EXPECT_EQ(command->seq, 0u);
+  EXPECT_EQ(*service.on_nav_state(nav(0), 0.01), *command);  // a repeat: the same answer
+  service.on_nav_state(nav(1), 0.02);
+  EXPECT_TRUE(service.poll(0.05).empty());
+  const auto held = service.poll(0.2);  // no reference for seq 1: hold
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].seq, 1u);
+  EXPECT_EQ(held[0].mode, msg::ActuatorMode::kSafeHold);
+}
+
+TEST(LowLevelService, RejectsReferencesOutsideTheBound) {
+  LowLevelServiceOptions options;
+  options.r_max = 0.35;
+  LowLevelService service(options);
+  EXPECT_FALSE(service.on_reference(reference(0, 0.5), 0.0));
+  EXPECT_FALSE(service.on_reference(reference(0, std::nan("")), 0.0));
+  EXPECT_EQ(service.counters().rejected, 2u);
+}
+
+}  // namespace
+}  // namespace mpcg::low_level

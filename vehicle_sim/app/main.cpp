@@ -1,0 +1,190 @@
+// vehicle_sim: the DDS adapter around VehicleSimulator. Publishes NavState,
+// integrates the vehicle with the latest ActuatorCommand.
+//
+// Real time: one sample every Ts of wall clock, stamped with the wall clock.
+// Lock-step: NavState seq k (stamp k Ts) is republished every few ms until
+// the ActuatorCommand answering seq k arrives; then the vehicle advances Ts
+// and k + 1 goes out. The scenario (initial state, current, vehicle model,
+// Ts, duration) comes from the same keys as `mpcg simulate` (--config).
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "mpcg/common/input_error.hpp"
+#include "mpcg/process/process_options.hpp"
+#include "mpcg/process/wakeup.hpp"
+#include "mpcg/vehicle_service/vehicle_simulator.hpp"
+#include "scenario_config.hpp"
+
+namespace {
+
+using namespace mpcg;
+using namespace std::chrono_literals;
+
+struct SimOptions {
+  process::ProcessOptions process;
+  std::string vehicle = "asv-1";
+  std::string config;
+  unsigned wait_readers = 2;  // guidance_server and low_level_controller
+  double republish_ms = 5.0;
+  double start_timeout = 30.0;
+};
+
+class VehicleSim {
+ public:
+  VehicleSim(const SimOptions& options, const simulation::Scenario& scenario)
+      : options_(options),
+        scenario_(scenario),
+        participant_(process::make_participant(options.process, "vehicle_sim")),
+        sim_(scenario, options.vehicle, options.process.lockstep),
+        navs_(participant_->create_writer<msg::NavState>(process::stream_qos(
+            *participant_, dds::MessageType::kNavState, options.process.lockstep))),
+        commands_(participant_->create_reader<msg::ActuatorCommand>()),
+        status_(*participant_, "vehicle_sim") {
+    commands_.set_on_data([this] { wakeup_.notify(); });
+  }
+
+  int run() {
+    spdlog::info("vehicle_sim: '{}' on {} domain {}, {}, {} s", options_.vehicle,
+                 options_.process.dds, options_.process.domain,
+                 options_.process.lockstep ? "lock-step" : "real time", scenario_.duration);
+    if (!wait_for_peers()) return 1;
+    const auto last =
+        static_cast<std::uint64_t>(std::floor(scenario_.duration / scenario_.Ts + 1e-9));
+    if (options_.process.lockstep) {
+      run_lockstep(last);
+    } else {
+      run_real_time(last);
+    }
+    publish_status(true);
+    spdlog::info("vehicle_sim: '{}' stopped at t = {:.3f} s (seq {})", options_.vehicle,
+                 sim_.time(), sim_.seq());
+    return 0;
+  }
+
+ private:
+  // In lock-step the first samples should reach every subscriber: wait for
+  // them to match, then a little more so they match us too (docs/dds.md).
+  bool wait_for_peers() {
+    if (!options_.process.lockstep) return true;  // real time: the vehicle runs regardless
+    const double deadline = process::monotonic_seconds() + options_.start_timeout;
+    while (navs_.matched_readers() < options_.wait_readers || commands_.matched_writers() < 1) {
+      if (process::stop_requested()) return false;
+      if (process::monotonic_seconds() > deadline) {
+        spdlog::error("vehicle_sim: only {} NavState readers and {} command writers after {} s",
+                      navs_.matched_readers(), commands_.matched_writers(), options_.start_timeout);
+        return false;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    std::this_thread::sleep_for(300ms);
+    return true;
+  }
+
+  void run_lockstep(std::uint64_t last) {
+    const std::chrono::duration<double, std::milli> republish(options_.republish_ms);
+    while (!process::stop_requested() && sim_.seq() <= last) {
+      const msg::NavState nav = sim_.nav_state(sim_.simulation_stamp());
+      write(nav);
+      double written = process::monotonic_seconds();
+      while (!sim_.answered() && !process::stop_requested()) {
+        wakeup_.wait(std::chrono::duration_cast<std::chrono::nanoseconds>(republish));
+        take_commands();
+        if (!sim_.answered() &&
+            process::monotonic_seconds() - written >= republish.count() * 1e-3) {
+          write(nav);  // volatile topics can lose a sample: ask again
+          written = process::monotonic_seconds();
+        }
+        publish_status(false);
+      }
+      if (sim_.answered()) sim_.step();
+    }
+  }
+
+  void run_real_time(std::uint64_t last) {
+    auto next = std::chrono::steady_clock::now();
+    const auto ts = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(scenario_.Ts));
+    while (!process::stop_requested() && sim_.seq() <= last) {
+      write(sim_.nav_state(process::wall_time()));
+      next += ts;
+      while (std::chrono::steady_clock::now() < next && !process::stop_requested()) {
+        wakeup_.wait(next - std::chrono::steady_clock::now());
+        take_commands();
+      }
+      publish_status(false);
+      sim_.step();
+    }
+  }
+
+  void take_commands() {
+    for (const msg::ActuatorCommand& command : commands_.take()) sim_.apply(command);
+  }
+
+  void write(const msg::NavState& nav) {
+    try {
+      navs_.write(nav);
+      ++published_;
+    } catch (const std::exception& error) {
+      spdlog::error("vehicle_sim: NavState not published: {}", error.what());
+    }
+  }
+
+  void publish_status(bool stopping) {
+    if (!stopping && !status_.due()) return;
+    service::Counters counters = sim_.counters();
+    counters.published = published_;
+    counters.rejected += commands_.status().invalid_samples;
+    counters.deadline_misses = commands_.status().deadline_missed;
+    status_.publish(options_.vehicle, counters,
+                    stopping ? msg::ProcessState::kStopping : msg::ProcessState::kRunning, true);
+    status_.mark_published();
+  }
+
+  SimOptions options_;
+  simulation::Scenario scenario_;
+  std::shared_ptr<dds::Participant> participant_;
+  vehicle_service::VehicleSimulator sim_;
+  dds::Writer<msg::NavState> navs_;
+  dds::Reader<msg::ActuatorCommand> commands_;
+  process::StatusPublisher status_;
+  process::Wakeup wakeup_;
+  std::uint64_t published_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vehicle_sim: a simulated vehicle publishing NavState over DDS"};
+  SimOptions options;
+  process::add_process_flags(app, options.process);
+  app.add_option("--vehicle", options.vehicle, "vehicle id (the DDS key)")->capture_default_str();
+  app.add_option("--config", options.config,
+                 "scenario YAML (the keys of mpcg simulate: waypoints, d0, beta0, U, current-x, "
+                 "vehicle, Ts, duration, ...)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--wait-readers", options.wait_readers,
+                 "NavState readers to wait for before the first sample")
+      ->capture_default_str();
+  app.add_option("--republish-ms", options.republish_ms,
+                 "lock-step: republish an unanswered NavState after this many ms")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  process::install_stop_handlers();
+  try {
+    simulation::Scenario scenario;
+    if (!options.config.empty()) cli::apply_yaml_file(scenario, options.config);
+    simulation::validate(scenario);
+    VehicleSim sim(options, scenario);
+    return sim.run();
+  } catch (const InputError& error) {
+    std::fprintf(stderr, "vehicle_sim: invalid input: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "vehicle_sim: error: %s\n", error.what());
+    return 1;
+  }
+}
