@@ -12,6 +12,23 @@ function(mpcg_add_unit_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
+# mpcg_add_integration_test(NAME SOURCE LIBS ... [RUNS_MPCG] [DEFINITIONS ...]):
+# RUNS_MPCG builds the mpcg binary first and tells the test where it is.
+function(mpcg_add_integration_test name source)
+  cmake_parse_arguments(ARG "RUNS_MPCG" "" "LIBS;DEFINITIONS" ${ARGN})
+  add_executable(${name} integration/${source})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
+  target_compile_definitions(${name} PRIVATE ${ARG_DEFINITIONS})
+  if(ARG_RUNS_MPCG)
+    target_compile_definitions(${name} PRIVATE MPCG_BINARY="$<TARGET_FILE:mpcg>")
+    add_dependencies(${name} mpcg)
+  endif()
+  mpcg_set_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+endfunction()
+
 mpcg_add_unit_test(test_common SOURCES unit/test_angles.cpp unit/test_input_error.cpp LIBS mpcg_common)
 mpcg_add_unit_test(test_vehicle SOURCES unit/test_kinematic_model.cpp unit/test_dynamic_model.cpp LIBS mpcg_vehicle)
 mpcg_add_unit_test(test_control SOURCES unit/test_pid.cpp unit/test_low_level_controller.cpp LIBS mpcg_control)
@@ -25,40 +42,16 @@ mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cp
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service mpcg_low_level_service)
 add_subdirectory(dds)
 
-# Integration: the closed loop and the command line.
-add_executable(test_closed_loop integration/test_closed_loop.cpp)
-target_link_libraries(test_closed_loop PRIVATE mpcg_simulation GTest::gtest_main)
-target_include_directories(test_closed_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-mpcg_set_warnings(test_closed_loop)
-set_target_properties(test_closed_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_closed_loop DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+# Integration: the closed loop, the command line, the paper's experiments.
+mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simulation)
+mpcg_add_integration_test(test_cli test_cli.cpp LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
+mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simulation mpcg_cli
+                          DEFINITIONS MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mpcg_add_integration_test(test_cli_experiments test_cli_experiments.cpp
+                          LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
 
-add_executable(test_cli integration/test_cli.cpp)
-target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_cli PRIVATE MPCG_BINARY="$<TARGET_FILE:mpcg>")
-add_dependencies(test_cli mpcg)
-mpcg_set_warnings(test_cli)
-set_target_properties(test_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+add_subdirectory(system)  # the DDS processes together (label system)
 
 if(MPCG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # speed targets print numbers here; never timed tests
 endif()
-
-# Issue 6: the baselines, the paper's experiments in simulation, mpcg evaluate / compare.
-add_executable(test_experiments integration/test_experiments.cpp)
-target_link_libraries(test_experiments PRIVATE mpcg_simulation mpcg_cli GTest::gtest_main)
-target_include_directories(test_experiments PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_experiments PRIVATE MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-mpcg_set_warnings(test_experiments)
-set_target_properties(test_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_experiments DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
-
-add_executable(test_cli_experiments integration/test_cli_experiments.cpp)
-target_link_libraries(test_cli_experiments PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_cli_experiments PRIVATE MPCG_BINARY="$<TARGET_FILE:mpcg>")
-add_dependencies(test_cli_experiments mpcg)
-mpcg_set_warnings(test_cli_experiments)
-set_target_properties(test_cli_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_cli_experiments DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
-add_subdirectory(system)  # the DDS processes together (label system)

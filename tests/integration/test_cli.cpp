@@ -1,6 +1,5 @@
 // The mpcg command line as a user runs it: exit codes, messages and files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,26 +8,14 @@
 #include <sstream>
 #include <string>
 
+#include "support/run_mpcg.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome run_mpcg(const std::string& arguments) {
-  const std::string command = std::string(MPCG_BINARY) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) outcome.output += buffer;
-  const int raw = pclose(pipe);
-  outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return outcome;
-}
+using mpcg::test::Outcome;
+using mpcg::test::run_mpcg;
 
 fs::path fresh_directory(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("mpcg_test_cli_" + name);

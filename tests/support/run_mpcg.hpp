@@ -1,0 +1,30 @@
+// Test helper: runs the mpcg binary (MPCG_BINARY, set by CMake) as a user
+// would and captures its exit status and output.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace mpcg::test {
+
+struct Outcome {
+  int status = -1;     ///< exit status; -1 if it did not exit normally
+  std::string output;  ///< stdout and stderr together
+};
+
+/// `arguments` go through the shell: quote what it must not split.
+inline Outcome run_mpcg(const std::string& arguments) {
+  const std::string command = std::string(MPCG_BINARY) + " " + arguments + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) outcome.output += buffer;
+  const int raw = pclose(pipe);
+  outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return outcome;
+}
+
+}  // namespace mpcg::test
