@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "mpcg/checks/message_checks.hpp"
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "scenario_config.hpp"
@@ -28,6 +29,7 @@ struct MissionOptions {
   double surge = 0.5;
   std::uint32_t mission_id = 1;
   double exit_after = -1.0;  // s; < 0: until SIGINT/SIGTERM
+  std::string guidance;      // overrides the config's; "" keeps it (default mpc)
 };
 
 msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::Point>& points,
@@ -42,6 +44,21 @@ msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::P
   return mission;
 }
 
+// The laws the Mission topic can name; plain LOS is an in-process baseline only.
+msg::GuidanceLaw mission_law(simulation::GuidanceKind kind) {
+  switch (kind) {
+    case simulation::GuidanceKind::kLcf:
+      return msg::GuidanceLaw::kLcf;
+    case simulation::GuidanceKind::kIlos:
+      return msg::GuidanceLaw::kIlos;
+    case simulation::GuidanceKind::kMpc:
+      return msg::GuidanceLaw::kMpc;
+    case simulation::GuidanceKind::kLos:
+      break;
+  }
+  throw InputError("guidance", "'los' is not served over DDS (mpc, lcf or ilos)");
+}
+
 int run_mission(const MissionOptions& o) {
   std::optional<msg::GuidanceConfig> config;
   msg::Mission mission = default_lawnmower_mission(o.vehicle, o.surge);
@@ -51,12 +68,15 @@ int run_mission(const MissionOptions& o) {
     apply_yaml_file(scenario, o.config);
     simulation::validate(scenario);
     mission = waypoint_mission(o, scenario.waypoints, scenario.U, scenario.switch_distance);
+    mission.guidance_law = mission_law(scenario.guidance);
     config = checks::to_guidance_config(simulation::effective_mpc(scenario));
     config->vehicle_id = o.vehicle;
     config->config_id = o.mission_id;
   }
   if (!o.waypoints.empty())
     mission = waypoint_mission(o, parse_waypoints(o.waypoints), o.surge, 0.0);
+  if (!o.guidance.empty())
+    mission.guidance_law = mission_law(simulation::parse_guidance(o.guidance));
   checks::check(mission);  // refuse to publish what the server would reject
 
   auto participant = process::make_participant(o.process, "mpcg-mission");
@@ -117,6 +137,8 @@ CommandRunner add_mission_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--mission-id", o->mission_id, "a new id starts a new mission")
       ->capture_default_str();
+  command->add_option("--guidance", o->guidance,
+                      "guidance law: mpc | lcf | ilos (default: the config's, else mpc)");
   command->add_option("--exit-after", o->exit_after, "exit after this many s (default: never)");
   return [command, o]() {
     if (!command->parsed()) return -1;

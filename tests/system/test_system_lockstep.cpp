@@ -87,3 +87,48 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace mpcg::system_test
+
+namespace mpcg::system_test {
+namespace {
+
+// The baselines are served over DDS too: a lock-step LCF and an ILOS mission
+// repeat `mpcg simulate --guidance ...` of the same scenario, the low-level
+// controller tracking the heading reference. One domain, run in turn.
+TEST(BaselinesOverDds, RepeatTheInProcessRun) {
+  for (const char* law : {"lcf", "ilos"}) {
+    SCOPED_TRACE(law);
+    const fs::path dir = scratch(std::string("baseline-") + law);
+    const fs::path config = dir / "baseline.yaml";
+    write_file(config.string(),
+               std::string("guidance: ") + law +
+                   "\nduration: 400\nwaypoints: [[0, 0], [20, 0], [20, 5], [0, 5], [0, 10], "
+                   "[20, 10]]\n");
+    ASSERT_EQ(run("launch",
+                  {bin("mpcg"), "launch", "--lockstep", "--dds", "cyclone", "--domain",
+                   std::to_string(MPCG_TEST_DOMAIN_BASE + 9), "--config", config.string(), "--out",
+                   dir.string(), "--timeout", "200"},
+                  dir / "launch.out"),
+              0)
+        << file_text(dir / "launch.out");
+    ASSERT_EQ(
+        run("simulate",
+            {bin("mpcg"), "simulate", "--config", config.string(), "--out", (dir / "sim").string()},
+            dir / "simulate.out"),
+        0);
+    const std::vector<Row> system = read_log(dir / "log.csv");
+    const std::vector<Row> simulated = read_log(dir / "sim" / "log.csv");
+    ASSERT_EQ(system.size(), simulated.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < system.size(); ++i) {
+      for (const char* key : {"x", "y", "psi", "d"}) {
+        worst = std::max(worst, std::abs(number(system[i], key) - number(simulated[i], key)));
+      }
+    }
+    EXPECT_LE(worst, 1e-6);
+    EXPECT_TRUE(read_json(dir / "summary.json")["mission_complete"].get<bool>());
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+  }
+}
+
+}  // namespace
+}  // namespace mpcg::system_test

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 
+#include "mpcg/guidance/baseline_guidance.hpp"
 #include "mpcg/guidance_service/resume.hpp"
 #include "mpcg/path/path_follower.hpp"
 
@@ -14,6 +15,7 @@ namespace mpcg::guidance_service {
 namespace {
 
 msg::SolverStatus solver_status(const guidance::GuidanceOutput& out) {
+  if (out.solver_status == "none") return msg::SolverStatus::kNotUsed;  // a baseline law
   if (out.reference_source == "previous_plan") return msg::SolverStatus::kFallbackShifted;
   if (out.reference_source == "fallback_law") return msg::SolverStatus::kFallbackSaturated;
   if (out.solver_status == "acceptable") return msg::SolverStatus::kAcceptable;
@@ -84,8 +86,24 @@ void VehicleSession::build_guidance(path::Point position) {
     start = nearest_line(lines_, position, current_line_);
   const std::vector<path::Line> remaining(lines_.begin() + static_cast<std::ptrdiff_t>(start),
                                           lines_.end());
-  guidance_ = std::make_unique<guidance::MpcGuidance>(
-      settings, path::PathFollower(remaining, mission_->switch_distance), mission_->surge_speed);
+  path::PathFollower follower(remaining, mission_->switch_distance);
+  mpc_ = nullptr;
+  switch (mission_->guidance_law) {
+    case msg::GuidanceLaw::kLcf:
+      guidance_ = std::make_unique<guidance::LcfGuidance>(
+          guidance::LcfParameters{}, std::move(follower), mission_->surge_speed);
+      break;
+    case msg::GuidanceLaw::kIlos:
+      guidance_ = std::make_unique<guidance::IlosGuidance>(
+          guidance::IlosParameters{}, std::move(follower), mission_->surge_speed);
+      break;
+    default: {
+      auto mpc = std::make_unique<guidance::MpcGuidance>(settings, std::move(follower),
+                                                         mission_->surge_speed);
+      mpc_ = mpc.get();
+      guidance_ = std::move(mpc);
+    }
+  }
   line_offset_ = start;
   current_line_ = start;
   if (start > 0) {
@@ -151,16 +169,20 @@ msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
     // The MPC never leaves its bound; the clamp guards the contract anyway.
     ref.r_ref = std::clamp(out.r_ref, -bound, bound);
     ref.u_ref = out.surge_ref;
+    ref.guidance_law = mission_->guidance_law;
+    ref.psi_ref = out.heading_ref;  // what a heading law asks the low-level controller for
     ref.d = out.frame.d;
     ref.beta = out.frame.beta;
     ref.d_int = out.d_int;
     ref.iterations = out.iterations;
     ref.solve_time = out.solve_ms * 1e-3;
-    const mpc::MpcSettings& settings = guidance_->solver().settings();
-    for (const mpc::PredictedPoint& point :
-         guidance_->solver().predicted_horizon(settings.Tp / settings.Nsteps)) {
-      if (ref.horizon.size() == msg::kMaxHorizonPoints) break;
-      ref.horizon.push_back({point.t, point.state.d, point.state.beta, point.r});
+    if (mpc_ != nullptr) {
+      const mpc::MpcSettings& settings = mpc_->solver().settings();
+      for (const mpc::PredictedPoint& point :
+           mpc_->solver().predicted_horizon(settings.Tp / settings.Nsteps)) {
+        if (ref.horizon.size() == msg::kMaxHorizonPoints) break;
+        ref.horizon.push_back({point.t, point.state.d, point.state.beta, point.r});
+      }
     }
     failing_ = is_fallback(ref.solver_status);
     if (failing_) {

@@ -60,9 +60,10 @@ std::vector<path::Point> mission_waypoints(const msg::Mission& mission) {
   require_id("Mission", mission.vehicle_id);
   require_positive("Mission.surge_speed", mission.surge_speed);
   require_non_negative("Mission.switch_distance", mission.switch_distance);
-  if (mission.guidance_law != msg::GuidanceLaw::kMpc) {
-    throw InputError("Mission.guidance_law", std::string("only MPC is served, got ") +
-                                                 msg::to_string(mission.guidance_law));
+  if (mission.guidance_law != msg::GuidanceLaw::kMpc &&
+      mission.guidance_law != msg::GuidanceLaw::kLcf &&
+      mission.guidance_law != msg::GuidanceLaw::kIlos) {
+    throw InputError("Mission.guidance_law", "must be MPC, LCF or ILOS");
   }
   std::vector<path::Point> points;
   if (mission.kind == msg::MissionKind::kWaypoints) {

@@ -95,7 +95,11 @@ msg::ActuatorCommand LowLevelService::track(Vehicle& v, const msg::YawRateRefere
     reference.surge_speed = ref.u_ref;
     reference.yaw_rate = ref.r_ref;
     reference.heading = ref.psi_ref;
-    command = v.controller.step(reference, control::YawMode::kYawRate, measured(v), options_.ts);
+    // MPC sends a yaw rate; the baselines (LCF, ILOS) a heading to hold.
+    const control::YawMode yaw_mode = ref.guidance_law == msg::GuidanceLaw::kMpc
+                                          ? control::YawMode::kYawRate
+                                          : control::YawMode::kHeading;
+    command = v.controller.step(reference, yaw_mode, measured(v), options_.ts);
   }
   msg::ActuatorCommand out{
       ref.vehicle_id,      ref.stamp,          ref.seq, command.surge_speed, command.yaw_rate,
