@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(MPCG_BUILD_TESTS "Build the unit and integration tests" ON)
 option(MPCG_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(MPCG_DOCKER_TESTS "Build images and run docker-compose with Podman (root, slow)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(MpcgWarnings)
