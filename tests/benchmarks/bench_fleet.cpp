@@ -287,16 +287,21 @@ int main(int argc, char** argv) {
   print_header();
   int best = 0, failed = 0;
   int d = domain;
-  for (int n : steps) {
-    if (d > 232) break;
+  // One step on the next domain, printed; a step that throws is a failed row.
+  auto measure = [&](int n, double step_seconds) {
     StepResult r;
     try {
-      r = run_step(n, seconds, d++, burst, logs);
+      r = run_step(n, step_seconds, d++, burst, logs);
     } catch (const std::exception& error) {
       r.vehicles = n;
       r.error = error.what();
     }
     print_row(r);
+    return r;
+  };
+  for (int n : steps) {
+    if (d > 232) break;
+    const StepResult r = measure(n, seconds);
     if (!r.pass()) {
       failed = n;
       break;
@@ -307,27 +312,13 @@ int main(int argc, char** argv) {
   // remain (one is kept for the confirmation).
   while (best > 0 && failed > best + 5 && d < 232) {
     const int n = (best + failed) / 2;
-    StepResult r;
-    try {
-      r = run_step(n, seconds, d++, burst, logs);
-    } catch (const std::exception& error) {
-      r.vehicles = n;
-      r.error = error.what();
-    }
-    print_row(r);
+    const StepResult r = measure(n, seconds);
     (r.pass() ? best : failed) = n;
   }
   if (best > 0 && d <= 232) {
     std::printf("\nconfirmation at N = %d over %.0f s:\n", best, confirm);
     print_header();
-    StepResult r;
-    try {
-      r = run_step(best, confirm, d++, burst, logs);
-    } catch (const std::exception& error) {
-      r.vehicles = best;
-      r.error = error.what();
-    }
-    print_row(r);
+    const StepResult r = measure(best, confirm);
     std::printf("\nlargest fleet served with no deadline miss: %s\n",
                 r.pass() ? std::to_string(best).c_str() : "not confirmed (see the row above)");
   } else {
