@@ -126,28 +126,32 @@ for _ in $(seq 100); do [[ -S $tmp/podman.sock ]] && break; sleep 0.1; done
 [[ -S $tmp/podman.sock ]] || fail "podman system service did not start"
 export DOCKER_HOST=unix://$tmp/podman.sock
 
-# 6. The mixed-vendor composition, until the recorder exits.
-mkdir -p "$tmp/out"
-export MPCG_IMAGE=$image MPCG_OUT=$tmp/out MPCG_DDS_DOMAIN=$domain \
-  MPCG_RECORD_TIMEOUT=$((compose_timeout - 30))
-log "docker-compose up (mixed vendors, domain $domain, limit ${compose_timeout} s)"
-set +e
-timeout "$compose_timeout" "${compose[@]}" up --no-color --abort-on-container-exit --exit-code-from recorder \
-  2>&1 | tee "$tmp/compose.log"
-compose_status=${PIPESTATUS[0]}
-set -e
-finished=$(date +%s)
-log "composition ran $((finished - built)) s, docker-compose exit status $compose_status"
+# 6-7. One run of the mixed-vendor composition until the recorder exits,
+# then the checks: nobody left early, the mission finished, the bounds held.
+#   compose_run NAME NETWORK    (NETWORK: loopback | default)
+compose_run() {
+  local name=$1 network=$2 out=$tmp/out-$1 began status first_exit
+  mkdir -p "$out"
+  export MPCG_IMAGE=$image MPCG_OUT=$out MPCG_DDS_DOMAIN=$domain MPCG_DDS_NETWORK=$network \
+    MPCG_RECORD_TIMEOUT=$((compose_timeout - 30))
+  log "[$name] docker-compose up (mixed vendors, network $network, domain $domain, limit ${compose_timeout} s)"
+  began=$(date +%s)
+  set +e
+  timeout "$compose_timeout" "${compose[@]}" up --no-color --abort-on-container-exit \
+    --exit-code-from recorder 2>&1 | tee "$tmp/compose-$name.log"
+  status=${PIPESTATUS[0]}
+  set -e
+  log "[$name] composition ran $(($(date +%s) - began)) s, docker-compose exit status $status"
+  timeout 60 "${compose[@]}" down --remove-orphans --timeout 5 >/dev/null 2>&1 || true
 
-# 7. Checks: nobody left early, the mission finished, the bounds held.
-((compose_status != 124)) || fail "the mission did not finish within ${compose_timeout} s"
-first_exit=$(grep -m1 -E 'exited with code [0-9]+' "$tmp/compose.log" || true)
-[[ -n $first_exit ]] || fail "no service exited (see the log above)"
-[[ $first_exit =~ ${project}_recorder_[0-9]+\ exited\ with\ code\ 0 ]] \
-  || fail "a service exited before the recorder finished: $first_exit"
-((compose_status == 0)) || fail "the recorder exited with $compose_status"
-[[ -s $tmp/out/summary.json && -s $tmp/out/log.csv ]] || fail "no summary.json / log.csv"
-python3 - "$tmp/out/summary.json" <<'PY' || fail "summary.json does not meet the bounds"
+  ((status != 124)) || fail "[$name] the mission did not finish within ${compose_timeout} s"
+  first_exit=$(grep -m1 -E 'exited with code [0-9]+' "$tmp/compose-$name.log" || true)
+  [[ -n $first_exit ]] || fail "[$name] no service exited (see the log above)"
+  [[ $first_exit =~ ${project}_recorder_[0-9]+\ exited\ with\ code\ 0 ]] \
+    || fail "[$name] a service exited before the recorder finished: $first_exit"
+  ((status == 0)) || fail "[$name] the recorder exited with $status"
+  [[ -s $out/summary.json && -s $out/log.csv ]] || fail "[$name] no summary.json / log.csv"
+  python3 - "$out/summary.json" <<'PY' || fail "[$name] summary.json does not meet the bounds"
 import json, sys
 s = json.load(open(sys.argv[1]))
 legs = s.get("legs", [])
@@ -174,5 +178,12 @@ for problem in problems:
     print("  " + problem)
 sys.exit(1 if problems else 0)
 PY
+  log "[$name] PASS"
+}
 
-log "PASS: mixed-vendor composition completed the mission (wall time $(($(date +%s) - started)) s)"
+# The processes' built-in loopback set-up, then the vendors' own XML files
+# (docker/cyclonedds.xml, docker/fastdds.xml: UDP only, no shared memory).
+compose_run loopback loopback
+compose_run vendor-files default
+
+log "PASS: the mixed-vendor composition completed the mission on both network set-ups (wall time $(($(date +%s) - started)) s)"

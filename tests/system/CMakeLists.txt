@@ -10,7 +10,8 @@ string(MD5 build_hash "${PROJECT_BINARY_DIR}")
 string(SUBSTRING "${build_hash}" 0 2 build_hash_byte)
 math(EXPR domain_base "10 + (0x${build_hash_byte} % 8) * 10")
 target_compile_definitions(test_system PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
-                                               MPCG_TEST_DOMAIN_BASE=${domain_base})
+                                               MPCG_TEST_DOMAIN_BASE=${domain_base}
+                                               MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_system mpcg guidance_server low_level_controller vehicle_sim nav_feeder)
 mpcg_set_warnings(test_system)
 set_target_properties(test_system PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

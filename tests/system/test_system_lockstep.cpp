@@ -1,7 +1,11 @@
 // The multi-process system in lock-step: it repeats `mpcg simulate` of the
 // same scenario on each vendor, and completes the lawnmower with the
-// processes on mixed vendors. Domains base + 1..4 (see CMakeLists.txt).
+// processes on mixed vendors, also from the vendors' XML files. Domains
+// base + 0..4 (see CMakeLists.txt).
 #include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <utility>
 
 #include "system_test_util.hpp"
 
@@ -84,6 +88,48 @@ INSTANTIATE_TEST_SUITE_P(
                                  MPCG_TEST_DOMAIN_BASE + 4,
                                  {"--dds", "cyclone", "--dds-guidance", "fastdds"}}),
     case_name);
+
+// The vendors' own configuration files, as the containers use them
+// (MPCG_DDS_NETWORK=default with docker/cyclonedds.xml and docker/fastdds.xml):
+// every hop of the loop crosses vendors. Domain base + 0.
+class EnvironmentOverride {
+ public:
+  void set(const char* name, const std::string& value) {
+    const char* old = std::getenv(name);
+    saved_.emplace_back(name, old ? std::optional<std::string>(old) : std::nullopt);
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~EnvironmentOverride() {
+    for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {
+      if (it->second) {
+        ::setenv(it->first.c_str(), it->second->c_str(), 1);
+      } else {
+        ::unsetenv(it->first.c_str());
+      }
+    }
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+};
+
+TEST(VendorConfigurationFiles, MixedVendorsCompleteTheLawnmower) {
+  const fs::path docker = fs::path(MPCG_SOURCE_DIR) / "docker";
+  EnvironmentOverride environment;  // inherited by launch and its children
+  environment.set("MPCG_DDS_NETWORK", "default");
+  environment.set("CYCLONEDDS_URI", "file://" + (docker / "cyclonedds.xml").string());
+  environment.set("FASTRTPS_DEFAULT_PROFILES_FILE", (docker / "fastdds.xml").string());
+  const fs::path dir = scratch("vendor_files");
+  ASSERT_EQ(launch(dir, MPCG_TEST_DOMAIN_BASE + 0,
+                   {"--dds", "cyclone", "--dds-guidance", "fastdds", "--dds-vehicle", "fastdds"}),
+            0)
+      << file_text(dir / "launch.out");
+  const nlohmann::json summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["mission_complete"].get<bool>());
+  EXPECT_EQ(summary["legs"].size(), 7u);
+  EXPECT_LE(summary["max_abs_r_ref_deg"].get<double>(), 20.0 + 1e-9);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace mpcg::system_test

@@ -153,6 +153,10 @@ class FastDdsParticipant final : public Participant {
   FastDdsParticipant(int domain_id, const ParticipantOptions& options)
       : Participant(domain_id, options) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
+    // The XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE) are read lazily, by
+    // the first create_participant(): load them first, or the default QoS
+    // copied here would silently lack the user's transports.
+    factory->load_profiles();
     fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(options.name);
     if (options.network == Network::kLoopback) {
@@ -181,7 +185,11 @@ class FastDdsParticipant final : public Participant {
       }
     }
     std::lock_guard<std::mutex> lock(creation_mutex());
-    if (options.network == Network::kLoopback) {
+    // Under kVendorDefault too, unless the XML profile fixes an id: Fast DDS's
+    // own choice does not see the ports Cyclone participants hold, so a Fast
+    // DDS participant could share a discovery port with a Cyclone one on the
+    // same host and neither would hear the other.
+    if (options.network == Network::kLoopback || qos.wire_protocol().participant_id < 0) {
       qos.wire_protocol().participant_id = free_participant_index(domain_id);
     }
     participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
