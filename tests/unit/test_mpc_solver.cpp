@@ -1,14 +1,17 @@
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/mpc/detail/quiet_cpu_timers.hpp"
 #include "mpcg/mpc/mpc_solver.hpp"
 #include "support/field_of.hpp"
 
@@ -405,3 +408,45 @@ TEST(MpcSolver, ControlHorizonModeSolvesAndStaysBounded) {
 
 }  // namespace
 }  // namespace mpcg::mpc
+
+namespace {
+
+double user_cpu_seconds() {
+  rusage usage{};
+  EXPECT_EQ(getrusage(RUSAGE_SELF, &usage), 0);
+  return static_cast<double>(usage.ru_utime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec);
+}
+
+}  // namespace
+
+// getrusage is interposed (quiet_cpu_timers.hpp): zeros inside a solver
+// scope on its thread, the kernel's figures everywhere else.
+TEST(QuietCpuTimers, ZeroOnlyInsideTheScopeAndOnlyOnItsThread) {
+  volatile double sink = 0.0;
+  for (int i = 0; i < 20'000'000; ++i) sink = sink + std::sqrt(static_cast<double>(i));
+  const double before = user_cpu_seconds();
+  EXPECT_GT(before, 0.0);
+  {
+    const mpcg::mpc::detail::QuietCpuTimers quiet;
+    EXPECT_EQ(user_cpu_seconds(), 0.0);
+    double elsewhere = 0.0;
+    std::thread([&] { elsewhere = user_cpu_seconds(); }).join();
+    EXPECT_GE(elsewhere, before);
+    rusage thread_usage{};
+    EXPECT_EQ(getrusage(RUSAGE_THREAD, &thread_usage), 0);
+    EXPECT_GT(thread_usage.ru_utime.tv_sec * 1'000'000 + thread_usage.ru_utime.tv_usec, 0);
+  }
+  EXPECT_GE(user_cpu_seconds(), before);
+}
+
+// A solve still succeeds, and the CPU figures Ipopt sees are the zeros.
+TEST(QuietCpuTimers, SolvesStillSucceed) {
+  mpcg::mpc::MpcSolver solver(mpcg::mpc::stage1());
+  for (int step = 0; step < 3; ++step) {
+    const mpcg::mpc::MpcSolution solution = solver.solve({2.0, 0.3, 0.0});
+    EXPECT_TRUE(mpcg::mpc::succeeded(solution.status));
+    EXPECT_GT(solution.solve_ms, 0.0);
+  }
+  EXPECT_FALSE(mpcg::mpc::detail::QuietCpuTimers::active());
+}

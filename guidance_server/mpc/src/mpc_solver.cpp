@@ -12,6 +12,7 @@
 
 #include "mpc_nlp.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/mpc/detail/quiet_cpu_timers.hpp"
 
 namespace mpcg::mpc {
 
@@ -227,7 +228,10 @@ MpcSolution MpcSolver::solve(const ModelState& state) {
   prepare_guess(state);
   ipopt_->nlp->start_clock(settings().ipopt.max_solve_time);
   MpcSolution solution;
-  solution.status = (warm ? ipopt_->warm : ipopt_->cold).run(ipopt_->nlp, solution.iterations);
+  {
+    const detail::QuietCpuTimers quiet;  // Ipopt's own CPU timers: see quiet_cpu_timers.hpp
+    solution.status = (warm ? ipopt_->warm : ipopt_->cold).run(ipopt_->nlp, solution.iterations);
+  }
 
   const std::vector<double>& z = ipopt_->nlp->primal();
   const double first_control = z[transcription_.control_index(0)];
