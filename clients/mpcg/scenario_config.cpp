@@ -142,6 +142,11 @@ const std::vector<SettingSpec>& scenario_settings() {
              [](Scenario& s, const std::string& k, const std::string& v) {
                s.mpc.nu_hat = parse_number(k, v);
              }),
+      custom("d-int-zone",
+             "anti-windup: integrate d into d_int only while |d| < this [m]; 0 = always",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.mpc.d_int_zone = parse_number(k, v);
+             }),
       custom("collocation-degree", "Radau IIA points per element (1-5)",
              [](Scenario& s, const std::string& k, const std::string& v) {
                s.mpc.collocation_degree = parse_integer(k, v);

@@ -145,10 +145,18 @@ compose_run() {
   timeout 60 "${compose[@]}" down --remove-orphans --timeout 5 >/dev/null 2>&1 || true
 
   ((status != 124)) || fail "[$name] the mission did not finish within ${compose_timeout} s"
-  first_exit=$(grep -m1 -E 'exited with code [0-9]+' "$tmp/compose-$name.log" || true)
-  [[ -n $first_exit ]] || fail "[$name] no service exited (see the log above)"
-  [[ $first_exit =~ ${project}_recorder_[0-9]+\ exited\ with\ code\ 0 ]] \
-    || fail "[$name] a service exited before the recorder finished: $first_exit"
+  # An early exit: any service that ends before the recorder has the whole
+  # mission, or with a non-zero status. (vehicle_sim may reach the end of its
+  # configured duration, status 0, while the recorder writes its files.)
+  early_exit=$(awk -v recorder="${project}_recorder_" '
+    /recorder_1 *\| .*mission complete/ && !complete { complete = NR }
+    /exited with code [0-9]+/ {
+      if (index($0, recorder)) exit
+      if (!complete || $NF != 0) { print; exit }
+    }' "$tmp/compose-$name.log")
+  [[ -z $early_exit ]] || fail "[$name] a service exited before the recorder finished: $early_exit"
+  grep -qE "${project}_recorder_[0-9]+ exited with code 0" "$tmp/compose-$name.log" \
+    || fail "[$name] the recorder did not exit with 0 (see the log above)"
   ((status == 0)) || fail "[$name] the recorder exited with $status"
   [[ -s $out/summary.json && -s $out/log.csv ]] || fail "[$name] no summary.json / log.csv"
   python3 - "$out/summary.json" <<'PY' || fail "[$name] summary.json does not meet the bounds"

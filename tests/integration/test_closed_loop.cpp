@@ -2,6 +2,7 @@
 // simulator with the MPC, the kinematic vehicle and the indices.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -93,6 +94,43 @@ TEST(PaperScenario, SteadyStateCrabsAgainstTheCurrent) {
 }
 
 // For small heading errors sin(beta) ~ beta: the two models fly the same path.
+// docs/mpc.md's known limit of the linear model and its remedy: 2.9 m
+// downstream of a line across the 0.2 m/s current, pointing across it
+// (what a guidance blackout at a lawnmower corner leaves), d_int winds up
+// and the vehicle never reaches the line; with the anti-windup zone it
+// settles on the line and completes the mission.
+Scenario blackout_start(double d_int_zone) {
+  Scenario scenario;
+  scenario.waypoints = {{20.0, 0.0}, {20.0, 5.0}, {0.0, 5.0}};
+  scenario.d0 = -2.92;
+  scenario.beta0 = -1.527;
+  scenario.s0 = 0.09;
+  scenario.duration = 300.0;
+  scenario.mpc.d_int_zone = d_int_zone;
+  return scenario;
+}
+
+TEST(AntiWindup, LinearModelReachesTheLineOnlyWithTheIntegrationZone) {
+  const RunResult wound_up = run_closed_loop(blackout_start(0.0));
+  EXPECT_FALSE(wound_up.mission_complete);
+  EXPECT_EQ(lines_completed(wound_up), 0);
+  double largest_d_int = 0.0;
+  for (const LogRow& row : wound_up.log)
+    largest_d_int = std::max(largest_d_int, std::abs(row.d_int));
+  EXPECT_GT(largest_d_int, 50.0);  // m s
+
+  const RunResult held = run_closed_loop(blackout_start(1.0));
+  EXPECT_TRUE(held.mission_complete);
+  EXPECT_EQ(lines_completed(held), 2);
+  for (const LogRow& row : held.log) {
+    EXPECT_LE(std::abs(row.r_ref), deg_to_rad(20.0) + 1e-12);
+    // Outside the zone d_int holds still: it can only have grown near the line.
+    EXPECT_LT(std::abs(row.d_int), 10.0) << "at t = " << row.t;
+  }
+  ASSERT_EQ(held.legs.size(), 2u);
+  EXPECT_TRUE(held.legs.back().indices.settled);
+}
+
 TEST(Models, LinearAndSinAgreeForSmallBeta) {
   Scenario linear;
   linear.d0 = 0.3;

@@ -1,5 +1,7 @@
 #include "mpcg/guidance/mpc_guidance.hpp"
 
+#include <cmath>
+
 #include "mpcg/common/input_error.hpp"
 
 namespace mpcg::guidance {
@@ -8,6 +10,11 @@ MpcGuidance::MpcGuidance(const mpc::MpcSettings& settings, path::PathFollower pa
                          double surge_speed)
     : solver_(settings), path_(std::move(path)), surge_speed_(surge_speed) {
   require_positive("surge_speed", surge_speed);
+}
+
+bool MpcGuidance::inside_integration_zone(double d) const {
+  const double zone = solver_.settings().d_int_zone;
+  return zone <= 0.0 || std::abs(d) < zone;
 }
 
 GuidanceOutput MpcGuidance::step(const Navigation& navigation) {
@@ -23,7 +30,9 @@ GuidanceOutput MpcGuidance::step(const Navigation& navigation) {
     has_previous_ = false;
   }
   if (has_previous_) {
-    d_int_ += 0.5 * (navigation.t - previous_t_) * (previous_d_ + out.frame.d);
+    if (inside_integration_zone(previous_d_) && inside_integration_zone(out.frame.d)) {
+      d_int_ += 0.5 * (navigation.t - previous_t_) * (previous_d_ + out.frame.d);
+    }
   } else {
     d_int_ = 0.0;
   }

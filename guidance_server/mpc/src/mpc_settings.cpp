@@ -21,6 +21,7 @@ void validate(const MpcSettings& s) {
   require_positive("r_max", s.r_max);
   require_positive("beta_bound", s.beta_bound);
   require_finite("nu_hat", s.nu_hat);
+  require_non_negative("d_int_zone", s.d_int_zone);
   if (s.collocation_degree < RadauCollocation::kMinDegree ||
       s.collocation_degree > RadauCollocation::kMaxDegree) {
     throw InputError("collocation_degree",

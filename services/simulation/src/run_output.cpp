@@ -77,6 +77,7 @@ nlohmann::json scenario_json(const Scenario& s) {
           {"model", mpc::to_string(s.mpc.model)},
           {"no-dint", !s.mpc.use_dint},
           {"nu-hat", s.mpc.nu_hat},
+          {"d-int-zone", s.mpc.d_int_zone},
           {"collocation-degree", s.mpc.collocation_degree},
           {"d0", s.d0},
           {"beta0", s.beta0},

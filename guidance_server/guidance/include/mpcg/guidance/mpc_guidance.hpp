@@ -11,7 +11,9 @@ namespace mpcg::guidance {
 /// d_int) in the line's frame, solve the MPC and return its first control.
 ///
 /// d_int integrates the measured d with the trapezoidal rule and restarts at
-/// 0 on every new line, as the paper's d_int0 = 0; the MPC's warm start is
+/// 0 on every new line, as the paper's d_int0 = 0; with settings.d_int_zone
+/// > 0 it holds its value while |d| is outside the zone (conditional
+/// integration, the classic anti-windup). The MPC's warm start is
 /// dropped on a switch, since the old plan belongs to another line.
 class MpcGuidance final : public GuidanceLaw {
  public:
@@ -26,6 +28,8 @@ class MpcGuidance final : public GuidanceLaw {
   const path::PathFollower& path() const { return path_; }
 
  private:
+  bool inside_integration_zone(double d) const;
+
   mpc::MpcSolver solver_;
   path::PathFollower path_;
   double surge_speed_;

@@ -54,6 +54,10 @@ struct MpcSettings {
   double r_max = deg_to_rad(20.0);  ///< rad/s, |r| <= r_max (eq. 9)
   double beta_bound = kPi;          ///< rad, |beta| <= beta_bound (eq. 8)
   double nu_hat = 0.0;              ///< m/s, current estimate across the line
+  /// m, anti-windup of d_int: the guidance integrates d only while |d| is
+  /// below this (0: always, the paper's eq. 3). Far from the line the linear
+  /// model's d' = U beta is wrong and d_int would wind up (docs/mpc.md).
+  double d_int_zone = 0.0;
   int collocation_degree = 3;       ///< Radau IIA points per element, 1..5
   int elements_per_interval = 1;    ///< collocation elements per control interval
   IpoptSettings ipopt;
