@@ -170,6 +170,8 @@ class Recorder {
     row.psi = e.nav->psi;
     row.u = e.nav->u;
     row.r = e.nav->r;
+    row.x_nav = e.nav->x;  // what guidance was given: the NavState itself
+    row.y_nav = e.nav->y;
     if (e.ref) {
       row.r_ref = e.ref->r_ref;
       if (e.ref->active_line >= 0) line = e.ref->active_line;

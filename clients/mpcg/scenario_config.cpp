@@ -231,6 +231,23 @@ const std::vector<SettingSpec>& scenario_settings() {
                  throw InputError(k, "expected a whole number >= 0, got '" + v + "'");
                s.navigation.seed = static_cast<std::uint64_t>(seed);
              }),
+      // White Gaussian noise on what the sensors report (default 0: off).
+      custom("position-noise", "noise on the reported position, sigma per axis [m]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.navigation.position_sigma = parse_number(k, v);
+             }),
+      custom("heading-noise-deg", "noise on the reported heading, sigma [deg]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.navigation.heading_sigma = deg_to_rad(parse_number(k, v));
+             }),
+      custom("yaw-rate-noise-deg", "noise on the reported yaw rate, sigma [deg/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.navigation.yaw_rate_sigma = deg_to_rad(parse_number(k, v));
+             }),
+      custom("surge-noise", "noise on the reported surge speed, sigma [m/s]",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               s.navigation.surge_sigma = parse_number(k, v);
+             }),
   };
   return settings;
 }
@@ -256,11 +273,13 @@ void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
   apply_yaml_node(scenario, root, file.string());
 }
 
-void ScenarioOptions::add_to(CLI::App& command) {
+void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& only) {
   command_ = &command;
   command.add_option("--config", config_file_, "YAML file with any of the settings below")
       ->check(CLI::ExistingFile);
   for (const SettingSpec& spec : scenario_settings()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), spec.key) == only.end()) continue;
+    registered_.push_back(spec.key);
     if (spec.is_switch) {
       command.add_flag("--" + spec.key, switches_[spec.key], spec.help);
     } else {
@@ -272,6 +291,7 @@ void ScenarioOptions::add_to(CLI::App& command) {
 simulation::Scenario ScenarioOptions::build(simulation::Scenario scenario) const {
   if (!config_file_.empty()) apply_yaml_file(scenario, config_file_);
   for (const SettingSpec& spec : scenario_settings()) {
+    if (std::find(registered_.begin(), registered_.end(), spec.key) == registered_.end()) continue;
     if (command_->count("--" + spec.key) == 0) continue;  // not given: keep default/config
     spec.apply(scenario,
                spec.is_switch ? (switches_.at(spec.key) ? "true" : "false") : values_.at(spec.key));

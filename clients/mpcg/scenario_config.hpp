@@ -29,8 +29,9 @@ const std::vector<SettingSpec>& scenario_settings();
 /// Collects scenario settings from the command line and a --config file.
 class ScenarioOptions {
  public:
-  /// Registers --config and every setting's flag on `command`.
-  void add_to(CLI::App& command);
+  /// Registers --config and every setting's flag on `command` (or only the
+  /// settings named in `only`, for a process that takes a few of them).
+  void add_to(CLI::App& command, const std::vector<std::string>& only = {});
   /// The scenario: defaults, then the config file, then the flags given.
   /// Throws mpcg::InputError naming the key for any bad value.
   simulation::Scenario build(simulation::Scenario defaults = {}) const;
@@ -39,6 +40,7 @@ class ScenarioOptions {
   std::string config_file_;
   std::map<std::string, std::string> values_;
   std::map<std::string, bool> switches_;
+  std::vector<std::string> registered_;
   CLI::App* command_ = nullptr;
 };
 

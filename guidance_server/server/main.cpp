@@ -1,7 +1,8 @@
 // guidance_server: the DDS adapter around GuidanceService. Subscribes
 // Mission, GuidanceConfig (transient-local) and NavState; answers each
-// NavState with the YawRateReference of the same seq; in real time also
-// sends safe references for vehicles whose NavState went stale; Status
+// NavState with the YawRateReference of the same seq; sends safe references
+// for vehicles whose NavState went stale (wall clock, also in lock-step,
+// where the vehicle republishes an unanswered NavState every few ms); Status
 // about once a second (process-wide under vehicle_id "", and per vehicle).
 #include <spdlog/spdlog.h>
 
@@ -20,10 +21,16 @@ namespace {
 using namespace mpcg;
 using namespace std::chrono_literals;
 
+// Real time: 4 Ts. Lock-step: longer, so a loaded machine never takes a
+// slow sample for a dead vehicle (that would restart the solver and the run
+// would no longer repeat `mpcg simulate`).
+constexpr double kStaleAfterRealTime = 0.5;
+constexpr double kStaleAfterLockstep = 2.0;
+
 struct ServerOptions {
   process::ProcessOptions process;
-  std::string vehicle;  // empty: every vehicle
-  double stale_after = 0.5;
+  std::string vehicle;        // empty: every vehicle
+  double stale_after = -1.0;  // < 0: the mode's default (kStaleAfter*)
   double ts = 0.125;
 };
 
@@ -50,6 +57,9 @@ class GuidanceServer {
     double next_tick = process::monotonic_seconds() + options_.ts;
     while (!process::stop_requested()) {
       wakeup_.wait(10ms);
+      // Staleness is judged at the time before this round's solves: a long
+      // solve must not make its own vehicle look silent.
+      const double round_start = process::monotonic_seconds();
       for (const msg::Mission& m : missions_.take()) {
         if (serves(m.vehicle_id)) service_.on_mission(m);
       }
@@ -61,9 +71,11 @@ class GuidanceServer {
         if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) write(*ref);
       }
       const double now = process::monotonic_seconds();
-      if (!options_.process.lockstep && now >= next_tick) {
+      if (now >= next_tick) {
         next_tick += options_.ts * std::ceil((now - next_tick) / options_.ts + 1e-9);
-        for (const msg::YawRateReference& ref : service_.stale_references(now)) write(ref);
+        for (const msg::YawRateReference& ref : service_.stale_references(round_start)) {
+          write(ref);
+        }
       }
       publish_status(false);
     }
@@ -76,8 +88,10 @@ class GuidanceServer {
     // Simulated time gets the simulator's solve budget, so a lock-step run
     // solves exactly what `mpcg simulate` solves however loaded the machine.
     if (o.process.lockstep) s.mpc_defaults = simulation::simulation_mpc_defaults();
-    s.detect_stale = !o.process.lockstep;
-    s.stale_after = o.stale_after;
+    s.detect_stale = true;
+    s.stale_after = o.stale_after >= 0.0
+                        ? o.stale_after
+                        : (o.process.lockstep ? kStaleAfterLockstep : kStaleAfterRealTime);
     return s;
   }
 
@@ -128,8 +142,8 @@ int main(int argc, char** argv) {
   process::add_process_flags(app, options.process);
   app.add_option("--vehicle", options.vehicle, "serve only this vehicle id (default: every one)");
   app.add_option("--stale-after", options.stale_after,
-                 "s without NavState before a safe reference (real time)")
-      ->capture_default_str();
+                 "s of wall time without NavState before safe references (default 0.5, "
+                 "lock-step 2)");
   CLI11_PARSE(app, argc, argv);
   process::install_stop_handlers();
   try {

@@ -88,6 +88,9 @@ inline msg::GuidanceConfig sample_guidance_config(const std::string& vehicle = "
   s.collocation_degree = 4;
   s.elements_per_interval = 2;
   s.max_solve_time = 0.05;
+  s.tol = 1e-7;
+  s.acceptable_tol = 3e-5;
+  s.max_iter = 37;
   return s;
 }
 

@@ -2,8 +2,10 @@
 # test uses its own DDS domain, bounds every wait, and ends every child it
 # started, also on failure. The domains are base + 0..9, the base one of
 # 10, 20, ..., 80 picked from the build directory, so two build trees on one
-# host running their suites at once rarely meet (tests/dds has 100-199).
-add_executable(test_system test_system_lockstep.cpp test_system_faults.cpp)
+# host running their suites at once rarely meet (tests/dds has 100-171).
+# test_system_vehicle_faults.cpp uses the fixed domains 172..176.
+add_executable(test_system test_system_lockstep.cpp test_system_faults.cpp
+                           test_system_vehicle_faults.cpp)
 target_link_libraries(test_system PRIVATE mpcg_process nlohmann_json::nlohmann_json
                                           GTest::gtest_main)
 string(MD5 build_hash "${PROJECT_BINARY_DIR}")

@@ -79,6 +79,14 @@ inline int run(const std::string& name, const std::vector<std::string>& argv, co
   return *status;
 }
 
+inline std::vector<std::string> with_dds(std::vector<std::string> argv, int domain) {
+  argv.insert(argv.end(), {"--dds", "cyclone", "--domain", std::to_string(domain)});
+  return argv;
+}
+
+/// The yaw-rate bound of the scenarios here (the default 20 deg/s).
+constexpr double kRmax = 20.0 * 3.14159265358979323846 / 180.0;
+
 inline std::string file_text(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream text;

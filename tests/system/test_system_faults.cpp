@@ -14,13 +14,6 @@ namespace {
 using namespace std::chrono_literals;
 using process::ChildProcess;
 
-std::vector<std::string> with_dds(std::vector<std::string> argv, int domain) {
-  argv.insert(argv.end(), {"--dds", "cyclone", "--domain", std::to_string(domain)});
-  return argv;
-}
-
-constexpr double kRmax = 20.0 * 3.14159265358979323846 / 180.0;
-
 TEST(GuidanceRestart, MissionResumesAndTheControllerHeldSafely) {
   const int domain = MPCG_TEST_DOMAIN_BASE + 5;
   const fs::path dir = scratch("restart");

@@ -96,6 +96,55 @@ TEST(GuidanceService, StaleNavigationGivesASafeReference) {
   EXPECT_NE(back->solver_status, msg::SolverStatus::kStaleNav);
 }
 
+TEST(GuidanceService, RepeatsKeepTheVehicleAlive) {
+  // Lock-step: an unanswered NavState comes again every few ms; that is a
+  // sign of life, however long ago its seq first arrived.
+  GuidanceServiceOptions options;
+  options.stale_after = 0.5;
+  GuidanceService service(options);
+  service.on_mission(line_mission("a"));
+  service.on_nav_state(nav_at("a", 0, 0, 3, 0), 10.0);
+  service.on_nav_state(nav_at("a", 0, 0, 3, 0), 10.4);
+  EXPECT_TRUE(service.stale_references(10.8).empty());
+  EXPECT_EQ(service.stale_references(11.0).size(), 1u);
+}
+
+TEST(GuidanceService, SolverLimitsComeFromTheConfiguration) {
+  GuidanceService service;
+  service.on_mission(line_mission("a"));
+  msg::GuidanceConfig config;
+  config.vehicle_id = "a";
+  config.config_id = 1;
+  const auto bad = [&](auto change, const std::string& field) {
+    msg::GuidanceConfig c = config;
+    change(c);
+    const std::uint64_t before = service.counters().rejected;
+    EXPECT_FALSE(service.on_config(c)) << field;
+    EXPECT_EQ(service.counters().rejected, before + 1) << field;
+    EXPECT_NE(service.counters().last_problem.find(field + ":"), std::string::npos)
+        << service.counters().last_problem;
+  };
+  bad([](msg::GuidanceConfig& c) { c.tol = -1e-6; }, "GuidanceConfig.tol");
+  bad([](msg::GuidanceConfig& c) { c.tol = std::numeric_limits<double>::quiet_NaN(); },
+      "GuidanceConfig.tol");
+  bad([](msg::GuidanceConfig& c) { c.acceptable_tol = 0.0; }, "GuidanceConfig.acceptable_tol");
+  bad([](msg::GuidanceConfig& c) { c.max_iter = 0; }, "GuidanceConfig.max_iter");
+  bad([](msg::GuidanceConfig& c) { c.max_solve_time = 0.0; }, "GuidanceConfig.max_solve_time");
+  // The defaults: a cold first solve takes several iterations.
+  const auto first = service.on_nav_state(nav_at("a", 0, 0, 3, 0.5), 0.0);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_GT(first->iterations, 1);
+  config.max_iter = 1;
+  ASSERT_TRUE(service.on_config(config));
+  for (std::uint64_t seq = 1; seq <= 5; ++seq) {
+    const auto ref = service.on_nav_state(nav_at("a", seq, 0, 3, 0.5), 0.0);
+    ASSERT_TRUE(ref.has_value());
+    EXPECT_EQ(ref->iterations, 1) << "seq " << seq;
+    EXPECT_LE(std::abs(ref->r_ref), config.r_max);
+  }
+  EXPECT_GT(service.counters().solver_failures, 0u);  // one iteration does not converge
+}
+
 TEST(GuidanceService, MissionCompleteIsIdle) {
   GuidanceService service;
   service.on_mission(line_mission("a", {{0, 0}, {10, 0}}));

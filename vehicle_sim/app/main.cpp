@@ -5,7 +5,10 @@
 // Lock-step: NavState seq k (stamp k Ts) is republished every few ms until
 // the ActuatorCommand answering seq k arrives; then the vehicle advances Ts
 // and k + 1 goes out. The scenario (initial state, current, vehicle model,
-// Ts, duration) comes from the same keys as `mpcg simulate` (--config).
+// Ts, duration, sensor noise) comes from the same keys as `mpcg simulate`
+// (--config; the noise keys also as flags). Commands going stale get the
+// safe command (VehicleSimulator); --state-file lets a restarted vehicle_sim
+// resume where the vehicle was.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -27,11 +30,17 @@ using namespace std::chrono_literals;
 struct SimOptions {
   process::ProcessOptions process;
   std::string vehicle = "asv-1";
-  std::string config;
   unsigned wait_readers = 2;  // guidance_server and low_level_controller
   double republish_ms = 5.0;
   double start_timeout = 30.0;
+  double command_timeout = 1.0;
+  std::string state_file;
 };
+
+// The sensor settings vehicle_sim takes as flags too (docs/integration.md).
+const std::vector<std::string> kNoiseKeys = {"navigation",         "seed",
+                                             "position-noise",     "heading-noise-deg",
+                                             "yaw-rate-noise-deg", "surge-noise"};
 
 class VehicleSim {
  public:
@@ -39,7 +48,7 @@ class VehicleSim {
       : options_(options),
         scenario_(scenario),
         participant_(process::make_participant(options.process, "vehicle_sim")),
-        sim_(scenario, options.vehicle, options.process.lockstep),
+        sim_(scenario, options.vehicle, options.process.lockstep, options.command_timeout),
         navs_(participant_->create_writer<msg::NavState>(process::stream_qos(
             *participant_, dds::MessageType::kNavState, options.process.lockstep))),
         commands_(participant_->create_reader<msg::ActuatorCommand>()),
@@ -51,6 +60,7 @@ class VehicleSim {
     spdlog::info("vehicle_sim: '{}' on {} domain {}, {}, {} s", options_.vehicle,
                  options_.process.dds, options_.process.domain,
                  options_.process.lockstep ? "lock-step" : "real time", scenario_.duration);
+    if (!options_.state_file.empty()) sim_.resume(options_.state_file);
     if (!wait_for_peers()) return 1;
     const auto last =
         static_cast<std::uint64_t>(std::floor(scenario_.duration / scenario_.Ts + 1e-9));
@@ -60,8 +70,9 @@ class VehicleSim {
       run_real_time(last);
     }
     publish_status(true);
-    spdlog::info("vehicle_sim: '{}' stopped at t = {:.3f} s (seq {})", options_.vehicle,
-                 sim_.time(), sim_.seq());
+    spdlog::info(
+        "vehicle_sim: '{}' stopped at t = {:.3f} s (seq {}), {} samples on the safe command",
+        options_.vehicle, sim_.time(), sim_.seq(), sim_.safe_steps());
     return 0;
   }
 
@@ -90,7 +101,9 @@ class VehicleSim {
       const msg::NavState nav = sim_.nav_state(sim_.simulation_stamp());
       write(nav);
       double written = process::monotonic_seconds();
-      while (!sim_.answered() && !process::stop_requested()) {
+      sim_.published(written);
+      while (!sim_.answered() && !sim_.command_stale(process::monotonic_seconds()) &&
+             !process::stop_requested()) {
         wakeup_.wait(std::chrono::duration_cast<std::chrono::nanoseconds>(republish));
         take_commands();
         if (!sim_.answered() &&
@@ -100,7 +113,9 @@ class VehicleSim {
         }
         publish_status(false);
       }
-      if (sim_.answered()) sim_.step();
+      if (process::stop_requested()) break;
+      sim_.step(process::monotonic_seconds());
+      save_state();
     }
   }
 
@@ -116,12 +131,24 @@ class VehicleSim {
         take_commands();
       }
       publish_status(false);
-      sim_.step();
+      sim_.step(process::monotonic_seconds());
+      save_state();
+    }
+  }
+
+  void save_state() {
+    if (options_.state_file.empty()) return;
+    try {
+      sim_.save(options_.state_file);
+    } catch (const std::exception& error) {
+      spdlog::error("vehicle_sim: state not saved: {}", error.what());
     }
   }
 
   void take_commands() {
-    for (const msg::ActuatorCommand& command : commands_.take()) sim_.apply(command);
+    for (const msg::ActuatorCommand& command : commands_.take()) {
+      sim_.apply(command, process::monotonic_seconds());
+    }
   }
 
   void write(const msg::NavState& nav) {
@@ -138,9 +165,11 @@ class VehicleSim {
     service::Counters counters = sim_.counters();
     counters.published = published_;
     counters.rejected += commands_.status().invalid_samples;
-    counters.deadline_misses = commands_.status().deadline_missed;
-    status_.publish(options_.vehicle, counters,
-                    stopping ? msg::ProcessState::kStopping : msg::ProcessState::kRunning, true);
+    counters.deadline_misses += commands_.status().deadline_missed;
+    msg::ProcessState state =
+        sim_.holding() ? msg::ProcessState::kDegraded : msg::ProcessState::kRunning;
+    if (stopping) state = msg::ProcessState::kStopping;
+    status_.publish(options_.vehicle, counters, state, true);
     status_.mark_published();
   }
 
@@ -162,10 +191,15 @@ int main(int argc, char** argv) {
   SimOptions options;
   process::add_process_flags(app, options.process);
   app.add_option("--vehicle", options.vehicle, "vehicle id (the DDS key)")->capture_default_str();
-  app.add_option("--config", options.config,
-                 "scenario YAML (the keys of mpcg simulate: waypoints, d0, beta0, U, current-x, "
-                 "vehicle, Ts, duration, ...)")
-      ->check(CLI::ExistingFile);
+  // --config: the scenario YAML (the keys of mpcg simulate: waypoints, d0,
+  // beta0, U, current-x, vehicle, Ts, duration, navigation, ...).
+  cli::ScenarioOptions scenario_options;
+  scenario_options.add_to(app, kNoiseKeys);
+  app.add_option("--command-timeout", options.command_timeout,
+                 "s of wall time without an ActuatorCommand before the safe command")
+      ->capture_default_str();
+  app.add_option("--state-file", options.state_file,
+                 "save the state here every step, and resume from it at start if it exists");
   app.add_option("--wait-readers", options.wait_readers,
                  "NavState readers to wait for before the first sample")
       ->capture_default_str();
@@ -175,9 +209,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   process::install_stop_handlers();
   try {
-    simulation::Scenario scenario;
-    if (!options.config.empty()) cli::apply_yaml_file(scenario, options.config);
-    simulation::validate(scenario);
+    const simulation::Scenario scenario = scenario_options.build();
     VehicleSim sim(options, scenario);
     return sim.run();
   } catch (const InputError& error) {

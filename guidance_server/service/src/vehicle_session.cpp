@@ -61,9 +61,9 @@ bool VehicleSession::set_config(const msg::GuidanceConfig& config,
   restart_guidance(guidance_ ? Start::kNearestFromCurrent : next_start_);
   spdlog::info(
       "guidance: vehicle '{}': configuration {} (Tp {} s, Nsteps {}, Kd {}, Kbeta {}, "
-      "Kdint {})",
+      "Kdint {}, tol {}, max_iter {}, budget {} s)",
       vehicle_id_, config.config_id, config.Tp, config.Nsteps, config.Kd, config.Kbeta,
-      config.Kdint);
+      config.Kdint, config.tol, config.max_iter, config.max_solve_time);
   return true;
 }
 
@@ -130,7 +130,11 @@ msg::YawRateReference VehicleSession::safe_reference(const msg::NavState& nav,
 }
 
 msg::YawRateReference VehicleSession::answer(const msg::NavState& nav, double now) {
-  if (last_nav_ && same_sample(*last_nav_, nav)) return last_reference_;
+  if (last_nav_ && same_sample(*last_nav_, nav)) {
+    // A lock-step repeat: the vehicle is alive, waiting for its command.
+    last_nav_time_ = now;
+    return last_reference_;
+  }
   if (last_nav_ && nav.seq < last_nav_->seq) {
     spdlog::warn(
         "guidance: vehicle '{}': NavState seq went back from {} to {}: the source "

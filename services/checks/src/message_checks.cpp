@@ -112,10 +112,21 @@ mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSett
   base.collocation_degree = config.collocation_degree;
   base.elements_per_interval = config.elements_per_interval;
   base.ipopt.max_solve_time = config.max_solve_time;
+  // The solver's own limits are named as the message spells them
+  // ("GuidanceConfig.tol", not mpc::validate's "ipopt.tol").
+  require_positive("GuidanceConfig.max_solve_time", config.max_solve_time);
+  require_positive("GuidanceConfig.tol", config.tol);
+  require_positive("GuidanceConfig.acceptable_tol", config.acceptable_tol);
+  if (config.max_iter < 1) {
+    throw InputError("GuidanceConfig.max_iter",
+                     "must be >= 1, got " + std::to_string(config.max_iter));
+  }
+  base.ipopt.tol = config.tol;
+  base.ipopt.acceptable_tol = config.acceptable_tol;
+  base.ipopt.max_iter = config.max_iter;
   base.U = U;
   relabel("GuidanceConfig.", [&] {
     mpc::validate(base);
-    require_positive("max_solve_time", base.ipopt.max_solve_time);
     return 0;
   });
   return base;
@@ -141,6 +152,9 @@ msg::GuidanceConfig to_guidance_config(const mpc::MpcSettings& s) {
   config.collocation_degree = s.collocation_degree;
   config.elements_per_interval = s.elements_per_interval;
   config.max_solve_time = s.ipopt.max_solve_time;
+  config.tol = s.ipopt.tol;
+  config.acceptable_tol = s.ipopt.acceptable_tol;
+  config.max_iter = s.ipopt.max_iter;
   return config;
 }
 

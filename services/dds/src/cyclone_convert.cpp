@@ -153,6 +153,9 @@ void to_c(const msg::GuidanceConfig& in, mpcg_GuidanceConfig& out, CycloneScratc
   out.collocation_degree = in.collocation_degree;
   out.elements_per_interval = in.elements_per_interval;
   out.max_solve_time = in.max_solve_time;
+  out.tol = in.tol;
+  out.acceptable_tol = in.acceptable_tol;
+  out.max_iter = in.max_iter;
 }
 
 void from_c(const mpcg_GuidanceConfig& in, msg::GuidanceConfig& out) {
@@ -173,6 +176,9 @@ void from_c(const mpcg_GuidanceConfig& in, msg::GuidanceConfig& out) {
   out.collocation_degree = in.collocation_degree;
   out.elements_per_interval = in.elements_per_interval;
   out.max_solve_time = in.max_solve_time;
+  out.tol = in.tol;
+  out.acceptable_tol = in.acceptable_tol;
+  out.max_iter = in.max_iter;
 }
 
 void to_c(const msg::YawRateReference& in, mpcg_YawRateReference& out, CycloneScratch& scratch) {

@@ -157,6 +157,9 @@ void to_fast(const msg::GuidanceConfig& in, ::mpcg::GuidanceConfig& out) {
   out.collocation_degree(in.collocation_degree);
   out.elements_per_interval(in.elements_per_interval);
   out.max_solve_time(in.max_solve_time);
+  out.tol(in.tol);
+  out.acceptable_tol(in.acceptable_tol);
+  out.max_iter(in.max_iter);
 }
 
 void from_fast(const ::mpcg::GuidanceConfig& in, msg::GuidanceConfig& out) {
@@ -177,6 +180,9 @@ void from_fast(const ::mpcg::GuidanceConfig& in, msg::GuidanceConfig& out) {
   out.collocation_degree = in.collocation_degree();
   out.elements_per_interval = in.elements_per_interval();
   out.max_solve_time = in.max_solve_time();
+  out.tol = in.tol();
+  out.acceptable_tol = in.acceptable_tol();
+  out.max_iter = in.max_iter();
 }
 
 void to_fast(const msg::YawRateReference& in, ::mpcg::YawRateReference& out) {

@@ -51,7 +51,9 @@ bool operator==(const GuidanceConfig& a, const GuidanceConfig& b) {
          a.model == b.model && a.use_dint == b.use_dint && a.Kd == b.Kd && a.Kbeta == b.Kbeta &&
          a.Kdint == b.Kdint && a.r_max == b.r_max && a.beta_bound == b.beta_bound &&
          a.nu_hat == b.nu_hat && a.collocation_degree == b.collocation_degree &&
-         a.elements_per_interval == b.elements_per_interval && a.max_solve_time == b.max_solve_time;
+         a.elements_per_interval == b.elements_per_interval &&
+         a.max_solve_time == b.max_solve_time && a.tol == b.tol &&
+         a.acceptable_tol == b.acceptable_tol && a.max_iter == b.max_iter;
 }
 
 bool operator==(const YawRateReference& a, const YawRateReference& b) {

@@ -9,6 +9,7 @@
 #include "mpcg/guidance/baseline_guidance.hpp"
 #include "mpcg/guidance/mpc_guidance.hpp"
 #include "mpcg/path/path_follower.hpp"
+#include "mpcg/simulation/navigation_source.hpp"
 #include "mpcg/vehicle/dynamic_model.hpp"
 #include "mpcg/vehicle/kinematic_model.hpp"
 
@@ -22,74 +23,6 @@ std::unique_ptr<vehicle::VehicleModel> make_vehicle(const Scenario& scenario) {
   }
   return std::make_unique<vehicle::KinematicModel>(scenario.current);
 }
-
-/// The raw fix of one sample and what the filter made of it.
-struct FixRecord {
-  int outcome = 0;  // LogRow::fix
-  double x = std::numeric_limits<double>::quiet_NaN();
-  double y = std::numeric_limits<double>::quiet_NaN();
-};
-
-/// The position guidance sees: the truth, or a sensor's fixes through the
-/// navigation filter (dead reckoning between fixes).
-class NavigationSource {
- public:
-  explicit NavigationSource(const Scenario& scenario) {
-    if (scenario.navigation.sensor == navigation::SensorKind::kIdeal) return;
-    const navigation::SensorModel model = navigation::sensor_model(scenario.navigation.sensor);
-    sensor_.emplace(model, scenario.navigation.seed);
-    filter_.emplace(scenario.navigation.filter, model.sigma);
-  }
-
-  path::Point observe(double t, const vehicle::VehicleState& truth, FixRecord& record) {
-    if (!sensor_) return {truth.x, truth.y};
-    if (const std::optional<navigation::Fix> fix = sensor_->sample(t, truth.x, truth.y)) {
-      record.outcome = fuse(*fix);
-      record.x = fix->x;
-      record.y = fix->y;
-    }
-    const path::Point estimate{filter_->x(), filter_->y()};
-    const double error = std::hypot(estimate.x - truth.x, estimate.y - truth.y);
-    stats_.max_error = std::max(stats_.max_error, error);
-    squared_error_ += error * error;
-    ++samples_;
-    return estimate;
-  }
-
-  /// Dead reckoning over one sample with the mean water-relative velocity
-  /// from the speed log and the compass.
-  void propagate(double dt, const vehicle::VehicleState& before,
-                 const vehicle::VehicleState& after) {
-    if (!filter_) return;
-    const double vx = 0.5 * (before.u * std::cos(before.psi) + after.u * std::cos(after.psi));
-    const double vy = 0.5 * (before.u * std::sin(before.psi) + after.u * std::sin(after.psi));
-    filter_->predict(dt, vx, vy);
-  }
-
-  NavigationStatistics statistics() const {
-    NavigationStatistics stats = stats_;
-    if (samples_ > 0) stats.rms_error = std::sqrt(squared_error_ / samples_);
-    return stats;
-  }
-
- private:
-  int fuse(const navigation::Fix& fix) {
-    const navigation::FixOutcome outcome = filter_->update(fix);
-    const bool rejected = outcome == navigation::FixOutcome::kRejected;
-    ++stats_.fixes;
-    stats_.rejected += rejected ? 1 : 0;
-    stats_.outliers += fix.outlier ? 1 : 0;
-    stats_.outliers_rejected += fix.outlier && rejected ? 1 : 0;
-    if (rejected) return 2;
-    return outcome == navigation::FixOutcome::kAccepted ? 1 : 3;
-  }
-
-  std::optional<navigation::PositionSensor> sensor_;
-  std::optional<navigation::NavigationFilter> filter_;
-  NavigationStatistics stats_;
-  double squared_error_ = 0.0;
-  int samples_ = 0;
-};
 
 /// One log row. s, d and beta are the true position's on the line guidance
 /// is following, so the indices grade where the vehicle was, not where its
@@ -178,11 +111,12 @@ RunResult run_closed_loop(const Scenario& scenario) {
   result.log.reserve(static_cast<std::size_t>(samples) + 1);
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * scenario.Ts;  // no drift from repeated sums
-    FixRecord fix;
-    const path::Point seen = navigation.observe(t, state, fix);
-    const guidance::GuidanceOutput out =
-        guidance->step({t, seen.x, seen.y, state.psi, state.u, state.r});
-    result.log.push_back(make_row(t, state, out, lines.at(out.line), seen, fix));
+    // Guidance and the low-level controller both act on what the sensors
+    // report (the truth unless the scenario adds a sensor or noise).
+    const Measurement seen = navigation.observe(t, state);
+    const vehicle::VehicleState& m = seen.state;
+    const guidance::GuidanceOutput out = guidance->step({t, m.x, m.y, m.psi, m.u, m.r});
+    result.log.push_back(make_row(t, state, out, lines.at(out.line), {m.x, m.y}, seen.fix));
     result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(out.r_ref));
     result.mission_complete = out.mission_complete;
     if (scenario.stop_when_complete && out.mission_complete) break;
@@ -194,7 +128,7 @@ RunResult run_closed_loop(const Scenario& scenario) {
     const control::YawMode mode = out.kind == guidance::ReferenceKind::kHeading
                                       ? control::YawMode::kHeading
                                       : control::YawMode::kYawRate;
-    const vehicle::ActuatorCommand command = low_level.step(reference, mode, state, scenario.Ts);
+    const vehicle::ActuatorCommand command = low_level.step(reference, mode, m, scenario.Ts);
     const vehicle::VehicleState before = state;
     state = vehicle->step(state, command, scenario.Ts, scenario.rk4_substeps);
     navigation.propagate(scenario.Ts, before, state);

@@ -40,6 +40,10 @@ void validate(const Scenario& s) {
   guidance::validate(s.lcf);
   guidance::validate(s.ilos);
   navigation::validate(s.navigation.filter);
+  require_non_negative("position-noise", s.navigation.position_sigma);
+  require_non_negative("heading-noise-deg", s.navigation.heading_sigma);
+  require_non_negative("yaw-rate-noise-deg", s.navigation.yaw_rate_sigma);
+  require_non_negative("surge-noise", s.navigation.surge_sigma);
   mpc::validate(effective_mpc(s));
 }
 

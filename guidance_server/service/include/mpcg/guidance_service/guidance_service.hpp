@@ -43,7 +43,8 @@ struct GuidanceServiceOptions {
   /// s on the caller's clock without a NavState before a vehicle's
   /// navigation counts as stale (system.md: a few Ts).
   double stale_after = 0.5;
-  /// Off in lock-step, where the simulation clock stops between samples.
+  /// On in both modes; `now` is wall time (lock-step vehicles republish an
+  /// unanswered NavState every few ms, and a repeat counts as a sign of life).
   bool detect_stale = true;
   checks::NavLimits nav_limits;
 };

@@ -110,7 +110,10 @@ struct GuidanceConfig {
   double nu_hat = 0.0;                    ///< m/s
   std::int32_t collocation_degree = 3;
   std::int32_t elements_per_interval = 1;
-  double max_solve_time = 0.1;  ///< s, solver budget per sample
+  double max_solve_time = 0.1;   ///< s, solver budget per sample
+  double tol = 1e-6;             ///< Ipopt "tol"
+  double acceptable_tol = 1e-4;  ///< Ipopt "acceptable_tol"
+  std::int32_t max_iter = 100;   ///< Ipopt "max_iter" per solve
 };
 
 // -------------------------------------------------------- YawRateReference

@@ -25,13 +25,18 @@ enum class VehicleKind { kKinematic, kDynamic };
 /// heading mode.
 enum class GuidanceKind { kMpc, kLcf, kIlos, kLos };
 
-/// Where guidance gets its position from: the truth (ideal), or a sensor's
-/// fixes through the navigation filter. Heading, surge speed and yaw rate
-/// always come clean (compass, speed log, gyro).
+/// What the vehicle's sensors report (simulation::NavigationSource): the
+/// position from the truth (ideal) or a sensor's fixes through the
+/// navigation filter; on top, optional white Gaussian noise per sample
+/// (sigmas, default 0: off) on position, heading, yaw rate and surge.
 struct NavigationSettings {
   navigation::SensorKind sensor = navigation::SensorKind::kIdeal;
   std::uint64_t seed = 1;  ///< of the sensor noise: same seed, same run
   navigation::FilterSettings filter;
+  double position_sigma = 0.0;  ///< m per axis
+  double heading_sigma = 0.0;   ///< rad
+  double yaw_rate_sigma = 0.0;  ///< rad/s
+  double surge_sigma = 0.0;     ///< m/s
 };
 
 /// The MPC defaults for simulated time. The per-solve wall-time budget is
