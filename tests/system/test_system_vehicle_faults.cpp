@@ -1,6 +1,7 @@
 // The vehicle side failing, sensor noise, the solver limits of GuidanceConfig
 // over DDS, and `mpcg monitor`. Fixed domains 172..176: outside tests/dds
 // (100..171) and the hashed bases of the other system tests (10..89).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,6 +41,10 @@ class Processes {
     throw std::runtime_error("no child " + name);
   }
   std::string log(const std::string& name) const { return file_text(dir_ / (name + ".log")); }
+  /// Ends every child, the last started first (before its files are removed).
+  void stop_all() {
+    for (auto it = children_.rbegin(); it != children_.rend(); ++it) it->stop();
+  }
 
  private:
   fs::path dir_;
@@ -171,6 +176,7 @@ TEST(VehicleRestart, GuidanceMarksNavStaleAndTheMissionResumes) {
     line = std::stoi(log[i].at("line"));
   }
   EXPECT_TRUE(read_json(dir / "summary.json")["mission_complete"].get<bool>());
+  p.stop_all();
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
@@ -224,6 +230,7 @@ TEST(ControllerRestart, TheVehicleGoesStraightOnAndTheMissionCompletes) {
   }
   EXPECT_GE(safe_steps, 5u);
   EXPECT_TRUE(read_json(dir / "summary.json")["mission_complete"].get<bool>());
+  p.stop_all();
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
@@ -235,10 +242,12 @@ int launch(const fs::path& out, int domain, const std::string& config) {
       out.string() + ".out");
 }
 
+// Over the first `rows` rows (default: all both have).
 double max_difference(const std::vector<Row>& a, const std::string& key_a,
-                      const std::vector<Row>& b, const std::string& key_b) {
+                      const std::vector<Row>& b, const std::string& key_b,
+                      std::size_t rows = std::numeric_limits<std::size_t>::max()) {
   double worst = 0.0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+  for (std::size_t i = 0; i < std::min({a.size(), b.size(), rows}); ++i) {
     worst = std::max(worst, std::abs(number(a[i], key_a) - number(b[i], key_b)));
   }
   return worst;
@@ -284,7 +293,9 @@ TEST(SensorNoise, ALockstepRunCompletesRepeatsWithItsSeedAndMatchesSimulate) {
   ASSERT_EQ(a.size(), sim.size());
   EXPECT_LE(max_difference(a, "x", sim, "x_nav"), 1e-6);
   EXPECT_LE(max_difference(a, "y", sim, "y_nav"), 1e-6);
-  EXPECT_LE(max_difference(a, "r_ref", sim, "r_ref"), 1e-6);
+  // (The last row is the one that completes the mission: the server answers
+  // it with an idle reference, simulate logs what guidance computed.)
+  EXPECT_LE(max_difference(a, "r_ref", sim, "r_ref", a.size() - 1), 1e-6);
   // ... and there is noise: the position and heading seen are not the truth,
   // and another seed steers differently.
   EXPECT_GT(max_difference(sim, "x_nav", sim, "x"), 0.02);
