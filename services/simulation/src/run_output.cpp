@@ -96,7 +96,11 @@ nlohmann::json scenario_json(const Scenario& s) {
           {"los-lookahead", s.ilos.lookahead},
           {"ilos-sigma", s.ilos.sigma},
           {"navigation", navigation::to_string(s.navigation.sensor)},
-          {"seed", s.navigation.seed}};
+          {"seed", s.navigation.seed},
+          {"position-noise", s.navigation.position_sigma},
+          {"heading-noise-deg", rad_to_deg(s.navigation.heading_sigma)},
+          {"yaw-rate-noise-deg", rad_to_deg(s.navigation.yaw_rate_sigma)},
+          {"surge-noise", s.navigation.surge_sigma}};
 }
 
 nlohmann::json legs_json(const std::vector<LegResult>& legs) {
