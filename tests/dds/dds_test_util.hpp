@@ -91,6 +91,7 @@ inline msg::GuidanceConfig sample_guidance_config(const std::string& vehicle = "
   s.tol = 1e-7;
   s.acceptable_tol = 3e-5;
   s.max_iter = 37;
+  s.d_int_zone = 1.5;
   return s;
 }
 

@@ -130,6 +130,7 @@ TEST(GuidanceService, SolverLimitsComeFromTheConfiguration) {
   bad([](msg::GuidanceConfig& c) { c.acceptable_tol = 0.0; }, "GuidanceConfig.acceptable_tol");
   bad([](msg::GuidanceConfig& c) { c.max_iter = 0; }, "GuidanceConfig.max_iter");
   bad([](msg::GuidanceConfig& c) { c.max_solve_time = 0.0; }, "GuidanceConfig.max_solve_time");
+  bad([](msg::GuidanceConfig& c) { c.d_int_zone = -1.0; }, "GuidanceConfig.d_int_zone");
   // The defaults: a cold first solve takes several iterations.
   const auto first = service.on_nav_state(nav_at("a", 0, 0, 3, 0.5), 0.0);
   ASSERT_TRUE(first.has_value());

@@ -27,13 +27,17 @@ namespace {
 using namespace mpcg;
 using namespace std::chrono_literals;
 
+// Above low_level_controller's lock-step reference timeout (1 s), so its
+// safe hold comes first when a reference is late.
+constexpr double kLockstepCommandTimeout = 2.0;
+
 struct SimOptions {
   process::ProcessOptions process;
   std::string vehicle = "asv-1";
   unsigned wait_readers = 2;  // guidance_server and low_level_controller
   double republish_ms = 5.0;
   double start_timeout = 30.0;
-  double command_timeout = 1.0;
+  double command_timeout = 1.0;  // real time; lock-step: kLockstepCommandTimeout
   std::string state_file;
 };
 
@@ -196,7 +200,7 @@ int main(int argc, char** argv) {
   cli::ScenarioOptions scenario_options;
   scenario_options.add_to(app, kNoiseKeys);
   app.add_option("--command-timeout", options.command_timeout,
-                 "s of wall time without an ActuatorCommand before the safe command")
+                 "s of wall time without an ActuatorCommand before the safe command (lock-step: 2)")
       ->capture_default_str();
   app.add_option("--state-file", options.state_file,
                  "save the state here every step, and resume from it at start if it exists");
@@ -207,6 +211,9 @@ int main(int argc, char** argv) {
                  "lock-step: republish an unanswered NavState after this many ms")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (options.process.lockstep && app.count("--command-timeout") == 0) {
+    options.command_timeout = kLockstepCommandTimeout;
+  }
   process::install_stop_handlers();
   try {
     const simulation::Scenario scenario = scenario_options.build();

@@ -109,6 +109,7 @@ mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSett
   base.r_max = config.r_max;
   base.beta_bound = config.beta_bound;
   base.nu_hat = config.nu_hat;
+  base.d_int_zone = config.d_int_zone;
   base.collocation_degree = config.collocation_degree;
   base.elements_per_interval = config.elements_per_interval;
   base.ipopt.max_solve_time = config.max_solve_time;
@@ -149,6 +150,7 @@ msg::GuidanceConfig to_guidance_config(const mpc::MpcSettings& s) {
   config.r_max = s.r_max;
   config.beta_bound = s.beta_bound;
   config.nu_hat = s.nu_hat;
+  config.d_int_zone = s.d_int_zone;
   config.collocation_degree = s.collocation_degree;
   config.elements_per_interval = s.elements_per_interval;
   config.max_solve_time = s.ipopt.max_solve_time;

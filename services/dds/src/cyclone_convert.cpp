@@ -156,6 +156,7 @@ void to_c(const msg::GuidanceConfig& in, mpcg_GuidanceConfig& out, CycloneScratc
   out.tol = in.tol;
   out.acceptable_tol = in.acceptable_tol;
   out.max_iter = in.max_iter;
+  out.d_int_zone = in.d_int_zone;
 }
 
 void from_c(const mpcg_GuidanceConfig& in, msg::GuidanceConfig& out) {
@@ -179,6 +180,7 @@ void from_c(const mpcg_GuidanceConfig& in, msg::GuidanceConfig& out) {
   out.tol = in.tol;
   out.acceptable_tol = in.acceptable_tol;
   out.max_iter = in.max_iter;
+  out.d_int_zone = in.d_int_zone;
 }
 
 void to_c(const msg::YawRateReference& in, mpcg_YawRateReference& out, CycloneScratch& scratch) {

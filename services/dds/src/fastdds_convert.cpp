@@ -160,6 +160,7 @@ void to_fast(const msg::GuidanceConfig& in, ::mpcg::GuidanceConfig& out) {
   out.tol(in.tol);
   out.acceptable_tol(in.acceptable_tol);
   out.max_iter(in.max_iter);
+  out.d_int_zone(in.d_int_zone);
 }
 
 void from_fast(const ::mpcg::GuidanceConfig& in, msg::GuidanceConfig& out) {
@@ -183,6 +184,7 @@ void from_fast(const ::mpcg::GuidanceConfig& in, msg::GuidanceConfig& out) {
   out.tol = in.tol();
   out.acceptable_tol = in.acceptable_tol();
   out.max_iter = in.max_iter();
+  out.d_int_zone = in.d_int_zone();
 }
 
 void to_fast(const msg::YawRateReference& in, ::mpcg::YawRateReference& out) {

@@ -24,7 +24,10 @@ struct ControllerOptions {
   process::ProcessOptions process;
   std::string vehicle;  // empty: every vehicle
   double stale_after = 0.5;
-  double reference_timeout = 0.25;
+  // Lock-step: a hold here breaks the run's repeatability, so it waits long
+  // enough for a slow solve on a busy machine (0.25 s did not, once in a
+  // loaded CI run); vehicle_sim's command timeout (2 s) stays above it.
+  double reference_timeout = 1.0;
 };
 
 low_level::LowLevelServiceOptions service_options(const ControllerOptions& o,

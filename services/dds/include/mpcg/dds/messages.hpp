@@ -114,6 +114,7 @@ struct GuidanceConfig {
   double tol = 1e-6;             ///< Ipopt "tol"
   double acceptable_tol = 1e-4;  ///< Ipopt "acceptable_tol"
   std::int32_t max_iter = 100;   ///< Ipopt "max_iter" per solve
+  double d_int_zone = 0.0;       ///< m, anti-windup zone of d_int (0: always integrate)
 };
 
 // -------------------------------------------------------- YawRateReference
