@@ -61,6 +61,7 @@ class Launch {
          {"mission", "guidance_server", "low_level_controller", "vehicle_sim", "recorder"}) {
       fs::remove(fs::path(o_.out) / (std::string(name) + ".log"));
     }
+    check_security();
     config_ = o_.config.empty() ? write_default_scenario(o_.out) : o_.config;
     const std::string mpcg = (bin_dir() / "mpcg").string();
     start("mission", {mpcg, "mission", "--config", config_, "--vehicle", o_.vehicle},
@@ -88,8 +89,27 @@ class Launch {
     argv.insert(argv.end(), {"--dds", vendor, "--domain", std::to_string(o_.process.domain),
                              "--log-level", o_.process.log_level});
     if (o_.process.lockstep) argv.push_back("--lockstep");
+    // Each child finds its own identity in the directory (its process name).
+    if (!o_.process.secure.empty()) {
+      argv.insert(argv.end(), {"--secure", fs::absolute(o_.process.secure).string()});
+    }
     std::printf("mpcg launch: %s on %s\n", name.c_str(), vendor.c_str());
     children_.emplace_back(name, argv, (fs::path(o_.out) / (name + ".log")).string());
+  }
+
+  /// A missing security file of any child is reported before anything starts
+  /// (InputError "secure" naming the file).
+  void check_security() const {
+    if (o_.process.secure.empty()) return;
+    const std::pair<const char*, const std::string*> children[] = {
+        {"mission", &o_.dds_mission},          {"guidance_server", &o_.dds_guidance},
+        {"low_level_controller", &o_.dds_controller}, {"record", &o_.dds_recorder},
+        {"vehicle_sim", &o_.dds_vehicle}};
+    for (const auto& [identity, dds] : children) {
+      const std::string vendor = dds->empty() ? o_.process.dds : *dds;
+      dds::SecurityFiles::from_directory(o_.process.secure, identity,
+                                         dds::parse_vendor(vendor, "dds"), "secure");
+    }
   }
 
   int wait_for_recorder() {

@@ -13,6 +13,7 @@ mpcg_set_warnings(mpcg_messages)
 add_library(mpcg_dds
   src/backend.cpp
   src/qos.cpp
+  src/security.cpp
   src/vendor.cpp
   src/cyclone_convert.cpp
   src/cyclone_participant.cpp
@@ -23,3 +24,12 @@ target_link_libraries(mpcg_dds
   PUBLIC mpcg_messages mpcg_common Threads::Threads
   PRIVATE mpcg_idl_cyclone mpcg_idl_fastdds)
 mpcg_set_warnings(mpcg_dds)
+
+# Cyclone's DDS Security plugins: Debian keeps them off the loader's path,
+# in libddsc0debian/. Found here; security.cpp also looks in the usual places.
+find_library(MPCG_CYCLONE_SECURITY_AUTH dds_security_auth PATH_SUFFIXES libddsc0debian)
+if(MPCG_CYCLONE_SECURITY_AUTH)
+  get_filename_component(mpcg_cyclone_security_dir "${MPCG_CYCLONE_SECURITY_AUTH}" DIRECTORY)
+  target_compile_definitions(mpcg_dds PRIVATE
+                             MPCG_CYCLONE_SECURITY_DIR="${mpcg_cyclone_security_dir}")
+endif()

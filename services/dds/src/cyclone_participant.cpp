@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -76,6 +77,24 @@ class DomainRegistry {
   std::map<int, Entry> domains_;
 };
 
+/// The configuration for dds_create_domain: the given one, else the
+/// loopback one (kLoopback) or CYCLONEDDS_URI (kVendorDefault), and the
+/// <Security> block after it (Cyclone merges comma-separated sources).
+/// Empty: let Cyclone create the domain from CYCLONEDDS_URI itself.
+std::string domain_config(const ParticipantOptions& options) {
+  std::string config = options.cyclone_config;
+  if (config.empty() && options.network == Network::kLoopback) {
+    config = cyclone_loopback_config();
+  }
+  if (!options.security.enabled()) return config;
+  if (config.empty()) {
+    const char* uri = std::getenv("CYCLONEDDS_URI");
+    if (uri != nullptr) config = uri;
+  }
+  const std::string security = cyclone_security_config(options.security);
+  return config.empty() ? security : config + "," + security;
+}
+
 // --------------------------------------------------------------------- QoS
 
 struct QosDeleter {
@@ -116,10 +135,7 @@ class CycloneParticipant final : public Participant {
  public:
   CycloneParticipant(int domain_id, const ParticipantOptions& options)
       : Participant(domain_id, options) {
-    std::string config = options.cyclone_config;
-    if (config.empty() && options.network == Network::kLoopback) {
-      config = cyclone_loopback_config();
-    }
+    const std::string config = domain_config(options);
     if (!config.empty()) {
       DomainRegistry::instance().acquire(domain_id, config);
       registered_ = true;

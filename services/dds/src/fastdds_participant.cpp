@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -146,6 +147,27 @@ fdds::DataReaderQos reader_qos(fdds::Subscriber* subscriber, const QosProfile& p
   return qos;
 }
 
+/// DDS Security through the builtin plugins' participant properties.
+void apply_security(const SecurityFiles& security, fdds::DomainParticipantQos& qos) {
+  auto uri = [](const std::string& path) {
+    return "file:" + std::filesystem::absolute(path).lexically_normal().string();
+  };
+  const std::pair<const char*, std::string> properties[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", uri(security.identity_ca)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(security.identity_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", uri(security.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(security.permissions_ca)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", uri(security.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", uri(security.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+  for (const auto& [name, value] : properties) {
+    qos.properties().properties().emplace_back(name, value);
+  }
+}
+
 // ------------------------------------------------------------- participant
 
 class FastDdsParticipant final : public Participant {
@@ -180,6 +202,7 @@ class FastDdsParticipant final : public Participant {
         peers.push_back(locator);
       }
     }
+    if (options.security.enabled()) apply_security(options.security, qos);
     std::lock_guard<std::mutex> lock(creation_mutex());
     if (options.network == Network::kLoopback) {
       qos.wire_protocol().participant_id = free_participant_index(domain_id);

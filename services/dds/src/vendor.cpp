@@ -107,6 +107,7 @@ std::shared_ptr<Participant> make_participant(Vendor vendor, int domain_id,
   }
   validate(options.timing);
   if (options.name.empty()) throw InputError("participant.name", "must not be empty");
+  if (options.security.enabled()) options.security.check("secure");
   switch (vendor) {
     case Vendor::kCyclone:
       return detail::make_cyclone_participant(domain_id, options);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 
 namespace mpcg::process {
 
@@ -27,6 +28,23 @@ void add_process_flags(CLI::App& app, ProcessOptions& options) {
                "simulated time: each sample waits for the answer to the previous one");
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error|off")
       ->capture_default_str();
+  app.add_option("--secure", options.secure,
+                 "DDS Security: directory with identity_ca.pem, permissions_ca.pem, "
+                 "governance.p7s, <identity>.{cert,key}, permissions-<identity>.p7s "
+                 "(default $MPCG_DDS_SECURITY; docs/security.md)");
+  app.add_option("--secure-identity", options.secure_identity,
+                 "identity in the --secure directory (default: this process's name)");
+}
+
+std::string ProcessOptions::default_security_dir() {
+  const char* value = std::getenv("MPCG_DDS_SECURITY");
+  return value != nullptr ? value : "";
+}
+
+std::string identity_name(const std::string& participant_name) {
+  const std::string prefix = "mpcg-";
+  return participant_name.rfind(prefix, 0) == 0 ? participant_name.substr(prefix.size())
+                                                 : participant_name;
 }
 
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
@@ -39,6 +57,12 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
   dds::ParticipantOptions participant = dds::ParticipantOptions::from_environment();
   participant.name = name;
   if (options.lockstep) participant.timing.deadline_periods = 0.0;
+  if (!options.secure.empty()) {
+    const std::string identity =
+        options.secure_identity.empty() ? identity_name(name) : options.secure_identity;
+    participant.security =
+        dds::SecurityFiles::from_directory(options.secure, identity, vendor, "secure");
+  }
   return dds::make_participant(vendor, options.domain, participant);
 }
 

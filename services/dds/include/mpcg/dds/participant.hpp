@@ -71,6 +71,33 @@ enum class Network {
 Network parse_network(const std::string& text, const std::string& field = "dds-network");
 const char* to_string(Network network);
 
+/// DDS Security with the OMG builtin plugins (PKI-DH authentication,
+/// permissions access control, AES-GCM-GMAC encryption) on either vendor.
+/// Paths to PEM certificates and keys and to S/MIME-signed XML
+/// (`openssl smime -sign -text`); relative paths are taken from the working
+/// directory. All empty: security off. docs/security.md has the set-up.
+struct SecurityFiles {
+  std::string identity_ca;           ///< the CA that issued every identity
+  std::string identity_certificate;  ///< this participant's, issued by identity_ca
+  std::string private_key;           ///< its key, unencrypted PEM
+  std::string permissions_ca;        ///< the CA that signed governance and permissions
+  std::string governance;            ///< signed governance document (.p7s)
+  std::string permissions;           ///< signed permissions with a grant for the subject
+
+  bool enabled() const { return !identity_ca.empty(); }
+  /// Every file exists and is readable; else InputError(field) naming the
+  /// missing one.
+  void check(const std::string& field = "secure") const;
+
+  /// The layout `--secure DIR` reads: DIR/identity_ca.pem,
+  /// DIR/permissions_ca.pem, DIR/governance.p7s,
+  /// DIR/permissions-<identity>.p7s and DIR/<identity>.<vendor>.{cert,key}
+  /// ("cyclone"/"fastdds") if that certificate exists, else
+  /// DIR/<identity>.{cert,key}. Checked as check(field) does.
+  static SecurityFiles from_directory(const std::string& dir, const std::string& identity,
+                                      Vendor vendor, const std::string& field = "secure");
+};
+
 struct ParticipantOptions {
   std::string name = "mpcg";  ///< participant name, shown by discovery tools
   Network network = Network::kLoopback;
@@ -82,6 +109,10 @@ struct ParticipantOptions {
   /// generated loopback one, or CYCLONEDDS_URI under kVendorDefault.
   std::string cyclone_config;
   QosTiming timing;  ///< for the default per-topic QoS
+  /// DDS Security; off unless security.enabled(). Cyclone: a <Security>
+  /// block in the domain configuration (one per domain and process, like the
+  /// rest of it); Fast DDS: dds.sec.* participant properties.
+  SecurityFiles security;
 
   /// Defaults, with the network from $MPCG_DDS_NETWORK if set.
   static ParticipantOptions from_environment();
@@ -89,6 +120,10 @@ struct ParticipantOptions {
 
 /// The Cyclone configuration kLoopback uses (a CYCLONEDDS_URI-style XML).
 std::string cyclone_loopback_config();
+/// The Cyclone configuration fragment of `security` (a <CycloneDDS> document
+/// with only the <Security> block), to merge after another configuration.
+/// Throws InputError("secure") if the plugins cannot be found.
+std::string cyclone_security_config(const SecurityFiles& security);
 /// How many participants per domain and host loopback discovery reaches.
 inline constexpr int kMaxLocalParticipants = 32;
 

@@ -18,13 +18,27 @@ struct ProcessOptions {
   int domain = dds::default_domain();
   bool lockstep = false;  ///< simulated time: answer each seq, no wall-clock deadlines
   std::string log_level = "info";
+  /// DDS Security directory (dds::SecurityFiles::from_directory's layout);
+  /// empty: security off. Default $MPCG_DDS_SECURITY.
+  std::string secure = default_security_dir();
+  /// The identity in `secure` (its certificate, key, permissions); empty:
+  /// the process's own (identity_name()).
+  std::string secure_identity;
+
+  static std::string default_security_dir();
 };
 
-/// Registers --dds, --domain, --lockstep and --log-level on `app`.
+/// Registers --dds, --domain, --lockstep, --log-level, --secure and
+/// --secure-identity on `app`.
 void add_process_flags(CLI::App& app, ProcessOptions& options);
 
+/// The security identity of a participant name: "mpcg-mission" -> "mission",
+/// "guidance_server" -> "guidance_server".
+std::string identity_name(const std::string& participant_name);
+
 /// Applies --log-level and returns the participant the options ask for.
-/// Lock-step switches the wall-clock deadlines off (QosTiming).
+/// Lock-step switches the wall-clock deadlines off (QosTiming); --secure
+/// turns DDS Security on (InputError("secure") naming a missing file).
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
                                                    const std::string& name);
 
