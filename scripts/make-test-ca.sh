@@ -90,7 +90,7 @@ new_key() {  # FILE
 new_ca() {  # KEY CERT "CN"
   new_key "$1"
   openssl req -x509 -new -key "$1" -out "$2" -days 3650 -sha256 -subj "/C=HR/O=mpcg/CN=$3" \
-    -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign"
+    -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign,digitalSignature"
 }
 
 # issue CA_KEY CA_CERT NAME VENDOR OUTPREFIX: a key and certificate whose
@@ -137,7 +137,7 @@ not_after="$(date -u -d '+10 years' +%Y-%m-%dT%H:%M:%S)"
 permissions() {
   local name="$1" publish="$2" subscribe="$3" cert rule
   shift 3
-  rule="<domains><id_range><min>0</min><max>232</max></id_range></domains>"
+  rule="<domains><id_range><min>0</min><max>230</max></id_range></domains>"
   [[ "$publish" != "-" ]] && rule+="<publish><topics>$(topics_xml "$publish")</topics></publish>"
   [[ "$subscribe" != "-" ]] && rule+="<subscribe><topics>$(topics_xml "$subscribe")</topics></subscribe>"
   echo '<?xml version="1.0" encoding="UTF-8"?>'

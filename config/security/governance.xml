@@ -4,13 +4,15 @@
      Every domain: only authenticated participants with permissions for the
      domain join; discovery, liveliness and every RTPS message are encrypted;
      every mpcg topic is access-controlled and its data encrypted.
-     Element order matters (the XSD is a sequence; Fast DDS enforces it). -->
+     Element order matters (the XSD is a sequence; Fast DDS enforces it).
+     Domains 0-230: Cyclone 0.10 rejects a governance or permissions file
+     that names a domain id above 230. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>
     <domain_rule>
       <domains>
-        <id_range><min>0</min><max>232</max></id_range>
+        <id_range><min>0</min><max>230</max></id_range>
       </domains>
       <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
       <enable_join_access_control>true</enable_join_access_control>

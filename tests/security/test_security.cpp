@@ -12,6 +12,7 @@
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/participant.hpp"
+#include "mpcg/process/process_options.hpp"
 #include "system_test_util.hpp"
 
 namespace mpcg::system_test {
@@ -40,7 +41,7 @@ bool ends_with(const std::string& text, const std::string& suffix) {
 
 TEST(SecurityCa, EveryCycloneIdentityHashesBelowEveryFastDdsOne) {
   std::vector<std::string> cyclone, fastdds;
-  for (const fs::path dir : {kCa, kCa / "foreign"}) {
+  for (const fs::path& dir : {kCa, kCa / "foreign"}) {
     for (const auto& entry : fs::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
       const bool is_cyclone = ends_with(name, ".cyclone.cert");

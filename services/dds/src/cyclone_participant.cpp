@@ -146,7 +146,11 @@ class CycloneParticipant final : public Participant {
         dds_create_participant(static_cast<dds_domainid_t>(domain_id), qos.get(), nullptr);
     if (participant_ < 0) {
       if (registered_) DomainRegistry::instance().release(domain_id);
-      fail("cannot create a participant on domain " + std::to_string(domain_id), participant_);
+      // With DDS Security, Cyclone logs the plugin's reason (a bad
+      // signature, no grant for the subject, ...) and returns only "Error".
+      fail("cannot create a participant on domain " + std::to_string(domain_id) +
+               (options.security.enabled() ? " (DDS Security refused it, see the log above)" : ""),
+           participant_);
     }
   }
 

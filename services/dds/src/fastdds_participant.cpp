@@ -150,7 +150,8 @@ fdds::DataReaderQos reader_qos(fdds::Subscriber* subscriber, const QosProfile& p
 /// DDS Security through the builtin plugins' participant properties.
 void apply_security(const SecurityFiles& security, fdds::DomainParticipantQos& qos) {
   auto uri = [](const std::string& path) {
-    return "file:" + std::filesystem::absolute(path).lexically_normal().string();
+    // Fast DDS 2.9 takes only file:// URIs (Cyclone takes file:PATH).
+    return "file://" + std::filesystem::absolute(path).lexically_normal().string();
   };
   const std::pair<const char*, std::string> properties[] = {
       {"dds.sec.auth.plugin", "builtin.PKI-DH"},
