@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  openssl libssl-dev
   python3 python3-matplotlib python3-numpy
 )
 

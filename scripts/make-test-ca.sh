@@ -93,30 +93,56 @@ new_ca() {  # KEY CERT "CN"
     -addext "basicConstraints=critical,CA:TRUE" -addext "keyUsage=critical,keyCertSign,cRLSign,digitalSignature"
 }
 
+# The DER encoding of /C=HR/O=mpcg/OU=$1/CN=$2 as openssl req writes it
+# (countryName a PrintableString, the rest UTF8String), in hex, in pure bash:
+# drawing nonces needs no openssl process. The first certificate issued is
+# checked against openssl's own encoding.
+der_tlv() {  # TAG HEX -> REPLY: tag, length (short or 1-byte long form), value
+  local len=$((${#2} / 2))
+  if ((len < 128)); then printf -v REPLY '%s%02x%s' "$1" "$len" "$2"; else printf -v REPLY '%s81%02x%s' "$1" "$len" "$2"; fi
+}
+der_rdn() {  # OID-HEX TAG VALUE -> REPLY: SET { SEQUENCE { OID, string } }
+  local text="$3" hex="" i value
+  for ((i = 0; i < ${#text}; i++)); do printf -v hex '%s%02x' "$hex" "'${text:i:1}"; done
+  der_tlv "$2" "$hex"; value="$REPLY"
+  der_tlv 06 "$1"; der_tlv 30 "$REPLY$value"; der_tlv 31 "$REPLY"
+}
+name_hash() {  # OU CN -> stdout: hex SHA-256 of the DER Name
+  local all="" esc="" i
+  der_rdn 550406 13 HR; all+="$REPLY"
+  der_rdn 55040a 0c mpcg; all+="$REPLY"
+  der_rdn 55040b 0c "$1"; all+="$REPLY"
+  der_rdn 550403 0c "$2"; all+="$REPLY"
+  der_tlv 30 "$all"
+  for ((i = 0; i < ${#REPLY}; i += 2)); do esc+="\\x${REPLY:i:2}"; done
+  # shellcheck disable=SC2059
+  printf "$esc" | sha256sum | cut -d' ' -f1
+}
+
+encoding_checked=""
 # issue CA_KEY CA_CERT NAME VENDOR OUTPREFIX: a key and certificate whose
-# subject hash has the vendor's top bit (0 for cyclone, 1 for fastdds). The
-# nonce is drawn on the request (its 2nd element is the subject), then the
-# request is signed once.
+# subject hash has the vendor's top bit (0 for cyclone, 1 for fastdds).
 issue() {
-  local ca_key="$1" ca_cert="$2" name="$3" vendor="$4" prefix="$5" nonce first want
-  new_key "$prefix.key"
+  local ca_key="$1" ca_cert="$2" name="$3" vendor="$4" prefix="$5" nonce hash want
   [[ "$vendor" == cyclone ]] && want='[0-7]' || want='[89a-f]'
   for nonce in $(seq 1 64); do
-    openssl req -new -key "$prefix.key" -subj "/C=HR/O=mpcg/OU=$vendor-$nonce/CN=$name" \
-      -outform DER -out "$prefix.csr"
-    first="$(der_element_hash "$prefix.csr" 2 | cut -c1)"
+    hash="$(name_hash "$vendor-$nonce" "$name")"
     # shellcheck disable=SC2053
-    if [[ "$first" == $want ]]; then
-      openssl x509 -req -inform DER -in "$prefix.csr" -CA "$ca_cert" -CAkey "$ca_key" \
-        -set_serial "0x$(openssl rand -hex 8)" -days 3650 -sha256 -out "$prefix.cert" \
-        -extfile <(printf 'basicConstraints=critical,CA:FALSE\nkeyUsage=critical,digitalSignature\n') \
-        2>/dev/null
-      rm -f "$prefix.csr"
-      return 0
-    fi
+    [[ "${hash:0:1}" == $want ]] && break
   done
-  echo "make-test-ca.sh: no $vendor subject hash found for $name" >&2
-  return 1
+  # shellcheck disable=SC2053
+  [[ "${hash:0:1}" == $want ]] || { echo "make-test-ca.sh: no $vendor nonce for $name" >&2; return 1; }
+  new_key "$prefix.key"
+  openssl req -new -key "$prefix.key" -subj "/C=HR/O=mpcg/OU=$vendor-$nonce/CN=$name" |
+    openssl x509 -req -CA "$ca_cert" -CAkey "$ca_key" -set_serial "0x$(openssl rand -hex 8)" \
+      -days 3650 -sha256 -out "$prefix.cert" \
+      -extfile <(printf 'basicConstraints=critical,CA:FALSE\nkeyUsage=critical,digitalSignature\n') \
+      2>/dev/null
+  if [[ -z "$encoding_checked" ]]; then
+    [[ "$(subject_hash "$prefix.cert")" == "$hash" ]] ||
+      { echo "make-test-ca.sh: subject encoding differs from openssl's ($prefix.cert)" >&2; return 1; }
+    encoding_checked=yes
+  fi
 }
 
 subject_of() {  # CERT -> RFC 2253 subject, as the permissions file needs it
@@ -218,13 +244,3 @@ done
 permissions intruder "$all" "$all" "${certs[@]}" >"$out/foreign/permissions-intruder.xml"
 sign "$rogue_key" "$rogue" "$out/foreign/permissions-intruder.xml" "$out/foreign/permissions-intruder.p7s"
 
-# --- check the vendor ordering of every identity (the handshake trap above)
-status=0
-for cert in "$out"/*.cert "$out"/foreign/*.cert; do
-  first="$(subject_hash "$cert" | cut -c1)"
-  case "$cert" in
-    *.cyclone.cert) [[ "$first" == [0-7] ]] || { echo "bad hash order: $cert" >&2; status=1; } ;;
-    *.fastdds.cert) [[ "$first" == [89a-f] ]] || { echo "bad hash order: $cert" >&2; status=1; } ;;
-  esac
-done
-exit "$status"

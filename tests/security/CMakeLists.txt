@@ -14,15 +14,15 @@ target_link_libraries(security_probe PRIVATE mpcg_process CLI11::CLI11 nlohmann_
 mpcg_set_warnings(security_probe)
 set_target_properties(security_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 
+find_package(OpenSSL REQUIRED)  # the certificates' subject hashes
 add_executable(test_security test_security.cpp)
 target_link_libraries(test_security PRIVATE mpcg_process nlohmann_json::nlohmann_json
-                                            GTest::gtest_main)
+                                            OpenSSL::Crypto GTest::gtest_main)
 target_include_directories(test_security PRIVATE ${PROJECT_SOURCE_DIR}/tests/system)
 target_compile_definitions(test_security PRIVATE
   MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
   MPCG_PROBE="$<TARGET_FILE:security_probe>"
-  MPCG_SECURITY_CA="${security_ca}"
-  MPCG_MAKE_TEST_CA="${PROJECT_SOURCE_DIR}/scripts/make-test-ca.sh")
+  MPCG_SECURITY_CA="${security_ca}")
 add_dependencies(test_security mpcg guidance_server low_level_controller vehicle_sim security_probe)
 mpcg_set_warnings(test_security)
 set_target_properties(test_security PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

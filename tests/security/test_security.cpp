@@ -3,6 +3,10 @@
 // same domain get nothing in and nothing out, cross-vendor secure runs, and
 // the cross-vendor handshake direction (the trap of dds-interop.md).
 // Domains 200-205 (CMakeLists.txt).
+#include <openssl/evp.h>
+#include <openssl/pem.h>
+#include <openssl/x509.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <functional>
@@ -22,14 +26,27 @@ using namespace std::chrono_literals;
 
 const fs::path kCa = MPCG_SECURITY_CA;
 
-/// Output of a shell command (the script's --subject-hash).
-std::string command_output(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
-  std::string out;
-  char buffer[256];
-  while (pipe && std::fgets(buffer, sizeof buffer, pipe.get()) != nullptr) out += buffer;
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
+/// SHA-256 of the DER-encoded subject name of a PEM certificate, in hex,
+/// computed as Fast DDS does (X509_NAME_digest); Cyclone hashes the same
+/// bytes. The script draws these through its own encoding; this checks them.
+std::string subject_hash(const fs::path& file) {
+  std::unique_ptr<FILE, int (*)(FILE*)> in(std::fopen(file.c_str(), "r"), std::fclose);
+  if (!in) return "";
+  std::unique_ptr<X509, void (*)(X509*)> cert(PEM_read_X509(in.get(), nullptr, nullptr, nullptr),
+                                             X509_free);
+  if (!cert) return "";
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (X509_NAME_digest(X509_get_subject_name(cert.get()), EVP_sha256(), digest, &length) != 1) {
+    return "";
+  }
+  std::string hex;
+  char byte[3];
+  for (unsigned int i = 0; i < length; ++i) {
+    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
+    hex += byte;
+  }
+  return hex;
 }
 
 bool ends_with(const std::string& text, const std::string& suffix) {
@@ -47,8 +64,7 @@ TEST(SecurityCa, EveryCycloneIdentityHashesBelowEveryFastDdsOne) {
       const bool is_cyclone = ends_with(name, ".cyclone.cert");
       const bool is_fastdds = ends_with(name, ".fastdds.cert");
       if (!is_cyclone && !is_fastdds) continue;
-      const std::string hash = command_output(std::string("'") + MPCG_MAKE_TEST_CA +
-                                              "' --subject-hash '" + entry.path().string() + "'");
+      const std::string hash = subject_hash(entry.path());
       ASSERT_EQ(hash.size(), 64u) << name;
       (is_cyclone ? cyclone : fastdds).push_back(hash);
     }
@@ -204,7 +220,8 @@ TEST_P(SecureLaunch, CompletesTheLawnmowerAndIntrudersGetNothing) {
   const nlohmann::json& ok = report["friend"];
   EXPECT_TRUE(ok["errors"].empty()) << ok.dump();
   EXPECT_GT(ok["references"].value("friend-1", 0), 0) << ok.dump();
-  EXPECT_GT(ok["references"].value("asv-1", 0), 1000) << ok.dump();
+  // (It polls every 0.125 s and keeps the latest per vehicle: a sample of them.)
+  EXPECT_GT(ok["references"].value("asv-1", 0), 10) << ok.dump();
   // The server never answered an intruder's mission and NavState: the
   // permitted reader saw references for no other vehicle.
   for (const auto& [vehicle, count] : ok["references"].items()) {
@@ -241,6 +258,10 @@ struct CrossCase {
   int domain;
   std::vector<std::string> flags;
 };
+
+void PrintTo(const CrossCase& c, std::ostream* out) {
+  *out << c.name << " on domain " << c.domain;
+}
 
 class SecureCrossVendor : public ::testing::TestWithParam<CrossCase> {};
 
