@@ -102,8 +102,10 @@ class Launch {
   void check_security() const {
     if (o_.process.secure.empty()) return;
     const std::pair<const char*, const std::string*> children[] = {
-        {"mission", &o_.dds_mission},          {"guidance_server", &o_.dds_guidance},
-        {"low_level_controller", &o_.dds_controller}, {"record", &o_.dds_recorder},
+        {"mission", &o_.dds_mission},
+        {"guidance_server", &o_.dds_guidance},
+        {"low_level_controller", &o_.dds_controller},
+        {"record", &o_.dds_recorder},
         {"vehicle_sim", &o_.dds_vehicle}};
     for (const auto& [identity, dds] : children) {
       const std::string vendor = dds->empty() ? o_.process.dds : *dds;

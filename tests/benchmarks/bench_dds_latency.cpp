@@ -6,8 +6,12 @@
 // comparison. One NavState is in flight at a time: the next one is written
 // as soon as the reference arrives.
 //
-//   bench_dds_latency [--samples N] [--ddsperf-seconds S] [--domain D]
+//   bench_dds_latency [--samples N] [--ddsperf-seconds S] [--domain D] [--secure DIR]
 //
+// --secure DIR: DDS Security on the client (identity bench_client) and the
+// server (docs/security.md; scripts/make-test-ca.sh DIR makes one). The
+// "match" column is the time from creating the client participant to both
+// its endpoints matching the server's (discovery, and the handshake).
 // Domains D..D+4 (default 220..224). Prints a table; exits 0 unless nothing
 // could be measured.
 #include <cstdio>
@@ -29,17 +33,25 @@ struct PairResult {
   std::string client, server;
   std::size_t samples = 0, lost = 0;
   double p50 = 0, p99 = 0, solve_p50 = 0, solve_p99 = 0, net_p50 = 0, net_p99 = 0, max = 0;
+  double match_ms = 0;
   std::string error;
 };
 
 PairResult measure_pair(const std::string& client, const std::string& server, int domain,
-                        std::size_t samples, const bench::fs::path& logs) {
+                        std::size_t samples, const bench::fs::path& logs,
+                        const std::string& secure) {
   PairResult result;
   result.client = client;
   result.server = server;
   const bench::fs::path log = logs / ("server-" + client + "-" + server + ".log");
-  process::ChildProcess child = bench::start_server(server, domain, log);
-  auto participant = dds::make_participant(dds::parse_vendor(client, "client"), domain);
+  process::ChildProcess child = bench::start_server(server, domain, log, -1, secure);
+  const dds::Vendor vendor = dds::parse_vendor(client, "client");
+  dds::ParticipantOptions options;
+  if (!secure.empty()) {
+    options.security = dds::SecurityFiles::from_directory(secure, "bench_client", vendor);
+  }
+  const double created = bench::now_s();
+  auto participant = dds::make_participant(vendor, domain, options);
   auto missions = participant->create_writer<msg::Mission>();
   auto navs = participant->create_writer<msg::NavState>();
   auto refs = participant->create_reader<msg::YawRateReference>();
@@ -49,6 +61,8 @@ PairResult measure_pair(const std::string& client, const std::string& server, in
     result.error = "no match with the server (see " + log.string() + ")";
     return result;
   }
+  // Includes the server's own start-up (it was started just before).
+  result.match_ms = (bench::now_s() - created) * 1e3;
   bench::KinematicVehicle boat(vehicle, 0.0, 3.0);
   double r_ref = 0.0;
   // Waits for the reference to `seq`; its arrival time and contents.
@@ -168,6 +182,7 @@ int main(int argc, char** argv) {
   std::size_t samples = 1000;
   int ddsperf_seconds = 5;
   int domain = 220;
+  std::string secure;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -177,19 +192,21 @@ int main(int argc, char** argv) {
       ddsperf_seconds = std::atoi(argv[++i]);
     } else if (arg == "--domain" && has_value) {
       domain = std::atoi(argv[++i]);
+    } else if (arg == "--secure" && has_value) {
+      secure = argv[++i];
     } else if (arg == "--quick") {
       samples = 200;
       ddsperf_seconds = 3;
     } else {
       std::fprintf(stderr,
                    "usage: bench_dds_latency [--samples N] [--ddsperf-seconds S] [--domain D] "
-                   "[--quick]\n");
+                   "[--quick] [--secure DIR]\n");
       return 2;
     }
   }
   const bench::fs::path logs = bench::log_dir();
-  std::printf("bench_dds_latency: %zu samples per pair, loopback, logs in %s\n", samples,
-              logs.string().c_str());
+  std::printf("bench_dds_latency: %zu samples per pair, loopback%s, logs in %s\n", samples,
+              secure.empty() ? "" : ", DDS Security", logs.string().c_str());
   std::printf("load average at start: %s (%u CPUs)\n", bench::load_average().c_str(),
               std::thread::hardware_concurrency());
   std::vector<PairResult> results;
@@ -197,7 +214,7 @@ int main(int argc, char** argv) {
   for (const char* client : {"cyclone", "fastdds"}) {
     for (const char* server : {"cyclone", "fastdds"}) {
       try {
-        results.push_back(measure_pair(client, server, d++, samples, logs));
+        results.push_back(measure_pair(client, server, d++, samples, logs, secure));
       } catch (const std::exception& error) {
         PairResult failed;
         failed.client = client;
@@ -217,8 +234,9 @@ int main(int argc, char** argv) {
 
   std::printf(
       "\nNavState write -> YawRateReference read (us), via guidance_server (real time, MPC)\n");
-  std::printf("%-8s %-8s %6s %4s %9s %9s %9s %10s %10s %10s %10s\n", "client", "server", "n",
-              "lost", "p50", "p99", "max", "solve p50", "solve p99", "-solve p50", "-solve p99");
+  std::printf("%-8s %-8s %6s %4s %9s %9s %9s %10s %10s %10s %10s %9s\n", "client", "server", "n",
+              "lost", "p50", "p99", "max", "solve p50", "solve p99", "-solve p50", "-solve p99",
+              "match ms");
   bool any = false;
   for (const PairResult& r : results) {
     if (r.samples == 0) {
@@ -226,9 +244,9 @@ int main(int argc, char** argv) {
       continue;
     }
     any = true;
-    std::printf("%-8s %-8s %6zu %4zu %9.0f %9.0f %9.0f %10.0f %10.0f %10.0f %10.0f\n",
+    std::printf("%-8s %-8s %6zu %4zu %9.0f %9.0f %9.0f %10.0f %10.0f %10.0f %10.0f %9.0f\n",
                 r.client.c_str(), r.server.c_str(), r.samples, r.lost, r.p50, r.p99, r.max,
-                r.solve_p50, r.solve_p99, r.net_p50, r.net_p99);
+                r.solve_p50, r.solve_p99, r.net_p50, r.net_p99, r.match_ms);
     if (!r.error.empty()) std::printf("  note: %s\n", r.error.c_str());
   }
   std::printf(

@@ -58,7 +58,8 @@ inline bool have_taskset() {
 /// pinned to CPU `cpu` with taskset (which execs, so the pid is the
 /// server's) if `cpu` >= 0 and taskset exists.
 inline process::ChildProcess start_server(const std::string& vendor, int domain,
-                                          const fs::path& log, int cpu = -1) {
+                                          const fs::path& log, int cpu = -1,
+                                          const std::string& secure = "") {
   std::vector<std::string> argv;
   if (cpu >= 0 && have_taskset()) argv = {"/usr/bin/taskset", "-c", std::to_string(cpu)};
   for (const std::string& arg :
@@ -66,6 +67,7 @@ inline process::ChildProcess start_server(const std::string& vendor, int domain,
         std::to_string(domain), std::string("--log-level"), std::string("warn")}) {
     argv.push_back(arg);
   }
+  if (!secure.empty()) argv.insert(argv.end(), {"--secure", secure});
   return process::ChildProcess("guidance_server", argv, log.string());
 }
 

@@ -67,9 +67,8 @@ msg::Mission straight_mission(const std::string& vehicle) {
 
 void run(const process::ProcessOptions& options, const std::string& vehicle, double seconds,
          Report& report) {
-  auto participant = attempt(report, "participant", [&] {
-    return process::make_participant(options, "security_probe");
-  });
+  auto participant = attempt(report, "participant",
+                             [&] { return process::make_participant(options, "security_probe"); });
   if (!participant) return;
   auto refs = attempt(report, "reader",
                       [&] { return participant->create_reader<msg::YawRateReference>(); });
@@ -79,7 +78,11 @@ void run(const process::ProcessOptions& options, const std::string& vehicle, dou
     return participant->create_writer<msg::NavState>(
         process::stream_qos(*participant, dds::MessageType::kNavState, false));
   });
-  if (missions) attempt(report, "mission", [&] { missions.write(straight_mission(vehicle)); return 0; });
+  if (missions)
+    attempt(report, "mission", [&] {
+      missions.write(straight_mission(vehicle));
+      return 0;
+    });
   msg::NavState nav;
   nav.vehicle_id = vehicle;
   nav.y = 3.0;
@@ -90,7 +93,10 @@ void run(const process::ProcessOptions& options, const std::string& vehicle, dou
       ++nav.seq;
       nav.stamp = msg::Time::from_seconds(0.125 * static_cast<double>(nav.seq));
       nav.x += 0.5 * 0.125;
-      attempt(report, "nav", [&] { navs.write(nav); return 0; });
+      attempt(report, "nav", [&] {
+        navs.write(nav);
+        return 0;
+      });
       ++report.navs_written;
       report.nav_max_matched = std::max(report.nav_max_matched, navs.matched_readers());
     }

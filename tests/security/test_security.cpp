@@ -33,7 +33,7 @@ std::string subject_hash(const fs::path& file) {
   std::unique_ptr<FILE, int (*)(FILE*)> in(std::fopen(file.c_str(), "r"), std::fclose);
   if (!in) return "";
   std::unique_ptr<X509, void (*)(X509*)> cert(PEM_read_X509(in.get(), nullptr, nullptr, nullptr),
-                                             X509_free);
+                                              X509_free);
   if (!cert) return "";
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
@@ -114,7 +114,8 @@ TEST(SecurityFiles, NameTheMissingFile) {
   dds::ParticipantOptions options;
   options.security = files;
   options.security.governance = (dir / "gone.p7s").string();
-  expect_secure_error("gone.p7s", [&] { dds::make_participant(dds::Vendor::kFastDds, 204, options); });
+  expect_secure_error("gone.p7s",
+                      [&] { dds::make_participant(dds::Vendor::kFastDds, 204, options); });
   fs::remove_all(dir);
 }
 
@@ -128,8 +129,8 @@ TEST(SecurityFiles, ProcessesAndLaunchRefuseAMissingFileBeforeStarting) {
             2);
   EXPECT_NE(file_text(dir / "server.out").find("secure"), std::string::npos);
   EXPECT_EQ(run("launch",
-                {bin("mpcg"), "launch", "--lockstep", "--secure", (dir / "ca").string(),
-                 "--domain", "204", "--out", (dir / "run").string()},
+                {bin("mpcg"), "launch", "--lockstep", "--secure", (dir / "ca").string(), "--domain",
+                 "204", "--out", (dir / "run").string()},
                 dir / "launch.out", 30s),
             2);
   const std::string out = file_text(dir / "launch.out");
@@ -165,9 +166,17 @@ process::ChildProcess start_probe(const fs::path& dir, const Probe& probe,
 }
 
 int launch(const fs::path& dir, int domain, const std::vector<std::string>& flags) {
-  std::vector<std::string> argv = {bin("mpcg"), "launch",     "--lockstep", "--secure",
-                                   kCa.string(), "--domain",  std::to_string(domain),
-                                   "--out",      dir.string(), "--timeout", "200"};
+  std::vector<std::string> argv = {bin("mpcg"),
+                                   "launch",
+                                   "--lockstep",
+                                   "--secure",
+                                   kCa.string(),
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--out",
+                                   dir.string(),
+                                   "--timeout",
+                                   "200"};
   argv.insert(argv.end(), flags.begin(), flags.end());
   return run("launch", argv, dir / "launch.out");
 }
@@ -303,7 +312,8 @@ struct SecurePair {
     options.security.permissions_ca = (kCa / "permissions_ca.pem").string();
     options.security.governance = (kCa / "governance.p7s").string();
     options.security.permissions = (kCa / ("permissions-" + identity + ".p7s")).string();
-    options.security.identity_certificate = (kCa / (identity + "." + cert_vendor + ".cert")).string();
+    options.security.identity_certificate =
+        (kCa / (identity + "." + cert_vendor + ".cert")).string();
     options.security.private_key = (kCa / (identity + "." + cert_vendor + ".key")).string();
     return options;
   }

@@ -24,11 +24,20 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -46,9 +55,9 @@ std::string cyclone_plugin_dir() {
 #ifdef MPCG_CYCLONE_SECURITY_DIR
   candidates.emplace_back(MPCG_CYCLONE_SECURITY_DIR);
 #endif
-  candidates.insert(candidates.end(), {"/usr/lib/x86_64-linux-gnu/libddsc0debian",
-                                       "/usr/lib/aarch64-linux-gnu/libddsc0debian",
-                                       "/usr/local/lib", "/usr/lib"});
+  candidates.insert(candidates.end(),
+                    {"/usr/lib/x86_64-linux-gnu/libddsc0debian",
+                     "/usr/lib/aarch64-linux-gnu/libddsc0debian", "/usr/local/lib", "/usr/lib"});
   for (const std::string& dir : candidates) {
     if (readable(dir + "/libdds_security_auth.so")) return dir;
   }
@@ -59,9 +68,9 @@ std::string cyclone_plugin_dir() {
 
 void SecurityFiles::check(const std::string& field) const {
   const std::pair<const char*, const std::string*> files[] = {
-      {"identity CA", &identity_ca},       {"identity certificate", &identity_certificate},
-      {"private key", &private_key},       {"permissions CA", &permissions_ca},
-      {"governance", &governance},         {"permissions", &permissions},
+      {"identity CA", &identity_ca}, {"identity certificate", &identity_certificate},
+      {"private key", &private_key}, {"permissions CA", &permissions_ca},
+      {"governance", &governance},   {"permissions", &permissions},
   };
   for (const auto& [what, path] : files) {
     if (path->empty()) throw InputError(field, std::string(what) + " file not given");
@@ -108,16 +117,15 @@ std::string cyclone_security_config(const SecurityFiles& security) {
   return "<CycloneDDS><Domain id=\"any\"><Security>"
          "<Authentication>" +
          library("dds_security_auth", "init_authentication", "finalize_authentication") +
-         "<IdentityCA>" + uri(security.identity_ca) + "</IdentityCA>" +
-         "<IdentityCertificate>" + uri(security.identity_certificate) +
-         "</IdentityCertificate>" + "<PrivateKey>" + uri(security.private_key) +
-         "</PrivateKey>" + "</Authentication>" + "<AccessControl>" +
+         "<IdentityCA>" + uri(security.identity_ca) + "</IdentityCA>" + "<IdentityCertificate>" +
+         uri(security.identity_certificate) + "</IdentityCertificate>" + "<PrivateKey>" +
+         uri(security.private_key) + "</PrivateKey>" + "</Authentication>" + "<AccessControl>" +
          library("dds_security_ac", "init_access_control", "finalize_access_control") +
-         "<PermissionsCA>" + uri(security.permissions_ca) + "</PermissionsCA>" +
-         "<Governance>" + uri(security.governance) + "</Governance>" + "<Permissions>" +
-         uri(security.permissions) + "</Permissions>" + "</AccessControl>" +
-         "<Cryptographic>" + library("dds_security_crypto", "init_crypto", "finalize_crypto") +
-         "</Cryptographic>" + "</Security></Domain></CycloneDDS>";
+         "<PermissionsCA>" + uri(security.permissions_ca) + "</PermissionsCA>" + "<Governance>" +
+         uri(security.governance) + "</Governance>" + "<Permissions>" + uri(security.permissions) +
+         "</Permissions>" + "</AccessControl>" + "<Cryptographic>" +
+         library("dds_security_crypto", "init_crypto", "finalize_crypto") + "</Cryptographic>" +
+         "</Security></Domain></CycloneDDS>";
 }
 
 }  // namespace mpcg::dds

@@ -44,7 +44,7 @@ std::string ProcessOptions::default_security_dir() {
 std::string identity_name(const std::string& participant_name) {
   const std::string prefix = "mpcg-";
   return participant_name.rfind(prefix, 0) == 0 ? participant_name.substr(prefix.size())
-                                                 : participant_name;
+                                                : participant_name;
 }
 
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
