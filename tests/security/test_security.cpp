@@ -205,6 +205,8 @@ TEST_P(SecureLaunch, CompletesTheLawnmowerAndIntrudersGetNothing) {
       // A permitted client (bench_client may publish NavState and Mission and
       // read references): the control that the same path works with rights.
       {"friend", "friend-1", with(as(kCa), "bench_client")},
+      // monitor may read references but publish neither Mission nor NavState.
+      {"monitor", "monitor-1", with(as(kCa), "monitor")},
       {"plain", "intruder-plain", {}},  // no security at all
       // A certificate of our identity CA, permissions that grant nothing.
       {"denied", "intruder-denied", with(as(kCa), "intruder")},
@@ -236,6 +238,14 @@ TEST_P(SecureLaunch, CompletesTheLawnmowerAndIntrudersGetNothing) {
   for (const auto& [vehicle, count] : ok["references"].items()) {
     EXPECT_TRUE(vehicle == "asv-1" || vehicle == "friend-1") << vehicle << ": " << count;
   }
+  // Least privilege: monitor's own access control refused its writers, and
+  // its reader works.
+  const nlohmann::json& monitor = report["monitor"];
+  EXPECT_TRUE(monitor["errors"].contains("mission") && monitor["errors"].contains("nav") &&
+              !monitor["errors"].contains("reader") && !monitor["errors"].contains("participant"))
+      << monitor.dump();
+  EXPECT_GT(monitor["references"].value("asv-1", 0), 10) << monitor.dump();
+  EXPECT_EQ(monitor["references"].value("monitor-1", 0), 0) << monitor.dump();
   // The intruders read no reference and matched nobody.
   for (const char* name : {"plain", "denied", "forged", "foreign"}) {
     const nlohmann::json& r = report[name];
