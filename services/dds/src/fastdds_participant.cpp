@@ -22,6 +22,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -146,6 +147,28 @@ fdds::DataReaderQos reader_qos(fdds::Subscriber* subscriber, const QosProfile& p
   return qos;
 }
 
+/// DDS Security through the builtin plugins' participant properties.
+void apply_security(const SecurityFiles& security, fdds::DomainParticipantQos& qos) {
+  auto uri = [](const std::string& path) {
+    // Fast DDS 2.9 takes only file:// URIs (Cyclone takes file:PATH).
+    return "file://" + std::filesystem::absolute(path).lexically_normal().string();
+  };
+  const std::pair<const char*, std::string> properties[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", uri(security.identity_ca)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(security.identity_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", uri(security.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(security.permissions_ca)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", uri(security.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", uri(security.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+  for (const auto& [name, value] : properties) {
+    qos.properties().properties().emplace_back(name, value);
+  }
+}
+
 // ------------------------------------------------------------- participant
 
 class FastDdsParticipant final : public Participant {
@@ -184,6 +207,7 @@ class FastDdsParticipant final : public Participant {
         peers.push_back(locator);
       }
     }
+    if (options.security.enabled()) apply_security(options.security, qos);
     std::lock_guard<std::mutex> lock(creation_mutex());
     // Under kVendorDefault too, unless the XML profile fixes an id: Fast DDS's
     // own choice does not see the ports Cyclone participants hold, so a Fast
