@@ -41,6 +41,7 @@ add_subdirectory(vehicle_sim/service)            # VehicleSimulator: the simulat
 add_subdirectory(services/process)               # flags, heartbeat, child processes
 add_subdirectory(guidance_server/server)         # the guidance_server process
 add_subdirectory(vehicle_sim/app)                # the vehicle_sim process
+add_subdirectory(services/faults)                # fault-injecting channel, loop and proxy
 add_subdirectory(clients)              # the mpcg command-line front end
 
 if(MPCG_BUILD_TESTS)

@@ -40,7 +40,15 @@ mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning mpc
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service mpcg_low_level_service)
+mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
 add_subdirectory(dds)
+
+# Faults under load in one process (label faults, in the default run).
+add_executable(test_faults faults/test_faults_in_process.cpp)
+target_link_libraries(test_faults PRIVATE mpcg_fault_loop GTest::gtest_main)
+mpcg_set_warnings(test_faults)
+set_target_properties(test_faults PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults TIMEOUT 300)
 
 # Integration: the closed loop, the command line, the paper's experiments.
 mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simulation)

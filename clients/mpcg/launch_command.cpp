@@ -1,8 +1,9 @@
 // mpcg launch: the whole loop on loopback, one process each (posix_spawn):
 // mission client, guidance_server, low_level_controller, recorder and
 // vehicle_sim, each on the vendor asked for, in real time or lock-step.
-// Waits for the recorder to finish the mission, stops every child (also on
-// error or Ctrl-C), and prints the indices per leg from summary.json.
+// Waits for the recorder to finish the mission (or, with --duration, to have
+// recorded that much of the run), stops every child (also on error or
+// Ctrl-C), and prints the indices per leg from summary.json.
 #include <unistd.h>
 
 #include <chrono>
@@ -30,7 +31,8 @@ struct LaunchOptions {
   std::string vehicle = "asv-1";
   std::string config;
   std::string out = "runs/launch";
-  double timeout = 900.0;  // s of wall time
+  double timeout = 900.0;    // s of wall time
+  double duration = -1.0;    // s of the run to record; < 0: until the mission is complete
 };
 
 fs::path bin_dir() {
@@ -68,10 +70,15 @@ class Launch {
     start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
     start("low_level_controller",
           {(bin_dir() / "low_level_controller").string(), "--config", config_}, o_.dds_controller);
-    start("recorder",
-          {mpcg, "record", "--config", config_, "--vehicle", o_.vehicle, "--out", o_.out,
-           "--until-complete", "--duration", "1e9", "--timeout", std::to_string(o_.timeout)},
-          o_.dds_recorder);
+    std::vector<std::string> record{mpcg,      "record",     "--config", config_,
+                                    "--vehicle", o_.vehicle, "--out",    o_.out,
+                                    "--timeout", std::to_string(o_.timeout)};
+    if (o_.duration > 0) {
+      record.insert(record.end(), {"--duration", std::to_string(o_.duration)});
+    } else {
+      record.insert(record.end(), {"--until-complete", "--duration", "1e9"});
+    }
+    start("recorder", record, o_.dds_recorder);
     start("vehicle_sim",
           {(bin_dir() / "vehicle_sim").string(), "--config", config_, "--vehicle", o_.vehicle,
            "--wait-readers", "3"},
@@ -114,9 +121,16 @@ class Launch {
     return 130;
   }
 
-  // The vehicle first, so nothing downstream reports it as stale.
+  // The vehicle first, so nothing downstream reports it as stale. A child
+  // that does not exit cleanly is named (a sanitizer's report at exit, say).
   void stop_all() {
-    for (auto it = children_.rbegin(); it != children_.rend(); ++it) it->stop();
+    for (auto it = children_.rbegin(); it != children_.rend(); ++it) {
+      const int status = it->stop();
+      if (status != 0) {
+        std::fprintf(stderr, "mpcg launch: %s ended with status %d (see %s/%s.log)\n",
+                     it->name().c_str(), status, o_.out.c_str(), it->name().c_str());
+      }
+    }
   }
 
   int print_legs() const {
@@ -141,7 +155,8 @@ class Launch {
         "solver: median %.3f ms, p99 %.3f ms, %d failures; wrote %s/log.csv, summary.json\n",
         solver.value("median_ms", 0.0), solver.value("p99_ms", 0.0), solver.value("failures", 0),
         o_.out.c_str());
-    return summary.value("mission_complete", false) ? 0 : 1;
+    // A fixed-length run need not finish the mission.
+    return summary.value("mission_complete", false) || o_.duration > 0 ? 0 : 1;
   }
 
   LaunchOptions o_;
@@ -170,6 +185,9 @@ CommandRunner add_launch_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--timeout", o->timeout, "s of wall time before giving up")
       ->capture_default_str();
+  command->add_option("--duration", o->duration,
+                      "record this many s of the run (simulated in lock-step), then stop, "
+                      "complete or not (default: until the mission is complete)");
   return [command, o]() {
     if (!command->parsed()) return -1;
     process::install_stop_handlers();

@@ -1,11 +1,15 @@
 // mpcg record: subscribes NavState, YawRateReference and ActuatorCommand of
 // one vehicle (plus its Mission and GuidanceConfig) and writes the same
 // log.csv and summary.json as `mpcg simulate`, one row per NavState seq.
+// summary.json also gets "processes": the last Status heard from each
+// process (its deadline misses, rejections, solver failures), and their sum
+// "deadline_misses_total", so a run's health is in one file.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -77,6 +81,7 @@ class Recorder {
         process::stream_qos(*participant_, MessageType::kActuatorCommand, true));
     missions_ = participant_->create_reader<msg::Mission>();
     configs_ = participant_->create_reader<msg::GuidanceConfig>();
+    statuses_ = participant_->create_reader<msg::Status>();
     navs_.set_on_data([this] { wakeup_.notify(); });
     refs_.set_on_data([this] { wakeup_.notify(); });
     commands_.set_on_data([this] { wakeup_.notify(); });
@@ -115,6 +120,37 @@ class Recorder {
     for (auto& c : commands_.take()) {
       if (c.vehicle_id == o_.vehicle && !entries_[c.seq].command) entries_[c.seq].command = c;
     }
+    for (auto& st : statuses_.take()) {
+      // Process-wide ones and this vehicle's (the server has one per vehicle).
+      if (st.vehicle_id.empty() || st.vehicle_id == o_.vehicle) {
+        last_status_[{st.process, st.vehicle_id}] = st;
+      }
+    }
+  }
+
+  // The Status part of summary.json.
+  void add_statuses(const std::filesystem::path& file) const {
+    std::ifstream in(file);
+    nlohmann::json summary = nlohmann::json::parse(in);
+    in.close();
+    nlohmann::json processes = nlohmann::json::array();
+    std::uint64_t deadline_misses = 0;
+    for (const auto& [key, st] : last_status_) {
+      processes.push_back({{"process", st.process},
+                           {"vehicle_id", st.vehicle_id},
+                           {"state", msg::to_string(st.state)},
+                           {"deadline_misses", st.deadline_misses},
+                           {"rejected_messages", st.rejected_messages},
+                           {"solver_failures", st.solver_failures},
+                           {"published", st.published},
+                           {"received", st.received},
+                           {"text", st.text}});
+      // The server's per-vehicle status repeats part of its process-wide one.
+      if (st.vehicle_id.empty()) deadline_misses += st.deadline_misses;
+    }
+    summary["processes"] = processes;
+    summary["deadline_misses_total"] = deadline_misses;
+    std::ofstream(file) << summary.dump(2) << "\n";
   }
 
   double t0() const {
@@ -223,6 +259,7 @@ class Recorder {
     result.solver = simulation::solver_statistics(result.log);
     result.wall_s = wall_s;
     simulation::write_run(o_.out, s, result);
+    add_statuses(std::filesystem::path(o_.out) / "summary.json");
     std::printf(
         "mpcg record: vehicle '%s': %zu rows, %s, max |r_ref| = %.4f deg/s, %zu legs; wrote %s\n",
         o_.vehicle.c_str(), result.log.size(),
@@ -239,11 +276,13 @@ class Recorder {
   dds::Reader<msg::ActuatorCommand> commands_;
   dds::Reader<msg::Mission> missions_;
   dds::Reader<msg::GuidanceConfig> configs_;
+  dds::Reader<msg::Status> statuses_;
   process::Wakeup wakeup_;
   std::map<std::uint64_t, Entry> entries_;
   std::optional<msg::Mission> mission_;
   std::optional<msg::GuidanceConfig> config_;
   std::optional<std::uint64_t> complete_seq_;
+  std::map<std::pair<std::string, std::string>, msg::Status> last_status_;
 };
 
 }  // namespace

@@ -3,7 +3,7 @@
 # started, also on failure. The domains are base + 0..9, the base one of
 # 10, 20, ..., 80 picked from the build directory, so two build trees on one
 # host running their suites at once rarely meet (tests/dds has 100-199).
-add_executable(test_system test_system_lockstep.cpp test_system_faults.cpp)
+add_executable(test_system test_system_lockstep.cpp test_system_faults.cpp test_system_fault_proxy.cpp)
 target_link_libraries(test_system PRIVATE mpcg_process nlohmann_json::nlohmann_json
                                           GTest::gtest_main)
 string(MD5 build_hash "${PROJECT_BINARY_DIR}")
@@ -11,7 +11,8 @@ string(SUBSTRING "${build_hash}" 0 2 build_hash_byte)
 math(EXPR domain_base "10 + (0x${build_hash_byte} % 8) * 10")
 target_compile_definitions(test_system PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
                                                MPCG_TEST_DOMAIN_BASE=${domain_base})
-add_dependencies(test_system mpcg guidance_server low_level_controller vehicle_sim nav_feeder)
+add_dependencies(test_system mpcg guidance_server low_level_controller vehicle_sim nav_feeder
+                 fault_proxy)
 mpcg_set_warnings(test_system)
 set_target_properties(test_system PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_system DISCOVERY_TIMEOUT 60 PROPERTIES LABELS system TIMEOUT 300)

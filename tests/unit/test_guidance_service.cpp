@@ -78,6 +78,50 @@ TEST(GuidanceService, RepeatsGetTheSameReferenceWithoutANewSolve) {
   EXPECT_EQ(*first, *again);
 }
 
+TEST(GuidanceService, ALateNavStateIsDroppedNotTakenForARestart) {
+  GuidanceService service;
+  service.on_mission(line_mission("a", {{0, 0}, {20, 0}, {20, 5}, {0, 5}}));
+  // On the second line (the resume rule picks it from the position).
+  ASSERT_EQ(service.on_nav_state(nav_at("a", 200, 20.0, 2.0, 1.57), 0.0)->active_line, 1);
+  ASSERT_TRUE(service.on_nav_state(nav_at("a", 201, 20.0, 2.1, 1.57), 0.1).has_value());
+  // seq 199, overtaken on the way: no answer, counted, nothing restarted.
+  EXPECT_FALSE(service.on_nav_state(nav_at("a", 199, 20.0, 1.9, 1.57), 0.2).has_value());
+  EXPECT_EQ(service.counters().late, 1u);
+  EXPECT_EQ(service.counters().rejected, 1u);
+  const auto next = service.on_nav_state(nav_at("a", 202, 20.0, 2.2, 1.57), 0.3);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->active_line, 1);
+  EXPECT_GT(next->d_int, 0.0);  // still integrating: the guidance was not restarted
+  // More than kLateWindow (128) behind: a restarted source. Answered, and
+  // guidance restarts at the line nearest the vehicle.
+  const auto restarted = service.on_nav_state(nav_at("a", 0, 1.0, 0.5, 0.0), 0.4);
+  ASSERT_TRUE(restarted.has_value());
+  EXPECT_EQ(restarted->active_line, 0);
+}
+
+TEST(GuidanceService, AClockStepIsNotTimeThatPassed) {
+  // Two sessions see the same samples; one source's clock steps +60 s, then
+  // back 90 s. The integral of d must be the same for both.
+  GuidanceService steady, stepped;
+  steady.on_mission(line_mission("a"));
+  stepped.on_mission(line_mission("a"));
+  double d_int_steady = 0.0, d_int_stepped = 0.0;
+  for (std::uint64_t k = 0; k < 12; ++k) {
+    msg::NavState nav = nav_at("a", k, 0.5 * 0.125 * static_cast<double>(k), 1.0, 0.0);
+    const auto a = steady.on_nav_state(nav, 0.125 * static_cast<double>(k));
+    const double offset = k >= 4 ? (k >= 8 ? -30.0 : 60.0) : 0.0;
+    nav.stamp = msg::Time::from_seconds(nav.stamp.seconds() + offset);
+    const auto b = stepped.on_nav_state(nav, 0.125 * static_cast<double>(k));
+    ASSERT_TRUE(a && b);
+    d_int_steady = a->d_int;
+    d_int_stepped = b->d_int;
+  }
+  EXPECT_NEAR(d_int_steady, 11 * 0.125 * 1.0, 1e-9);  // d = 1 m for 11 steps of Ts
+  EXPECT_NEAR(d_int_stepped, d_int_steady, 1e-9);
+  EXPECT_EQ(stepped.counters().clock_steps, 2u);
+  EXPECT_EQ(steady.counters().clock_steps, 0u);
+}
+
 TEST(GuidanceService, StaleNavigationGivesASafeReference) {
   GuidanceServiceOptions options;
   options.stale_after = 0.5;

@@ -86,12 +86,26 @@ std::optional<msg::YawRateReference> GuidanceService::on_nav_state(const msg::Na
     return std::nullopt;
   }
   VehicleSession& vehicle = *found->second;
+  if (vehicle.late(nav)) {
+    // Overtaken on the way (delayed, reordered): answering it would steer
+    // by where the vehicle was. Dropped, counted, logged now and then.
+    ++vehicle.counters.late;
+    ++vehicle.counters.rejected;
+    ++total_.late;
+    ++total_.rejected;
+    if (total_.late == 1 || total_.late % 100 == 0) {
+      spdlog::warn("guidance: vehicle '{}': NavState {} arrived late, dropped ({} so far)",
+                   nav.vehicle_id, nav.seq, total_.late);
+    }
+    return std::nullopt;
+  }
   const Counters before = vehicle.counters;
   msg::YawRateReference ref = vehicle.answer(nav, now);
   ++vehicle.counters.received;
   ++total_.received;
   total_.published += vehicle.counters.published - before.published;
   total_.solver_failures += vehicle.counters.solver_failures - before.solver_failures;
+  total_.clock_steps += vehicle.counters.clock_steps - before.clock_steps;
   if (vehicle.counters.last_problem != before.last_problem) {
     total_.last_problem = vehicle.counters.last_problem;
   }

@@ -58,7 +58,7 @@ bool VehicleSession::set_config(const msg::GuidanceConfig& config,
   config_ = config;
   config_settings_ = settings;
   // Before the first sample the mission's own start rule still applies.
-  restart_guidance(guidance_ ? Start::kNearestFromCurrent : next_start_);
+  restart_guidance(guidance_ ? Start::kCurrent : next_start_);
   spdlog::info(
       "guidance: vehicle '{}': configuration {} (Tp {} s, Nsteps {}, Kd {}, Kbeta {}, "
       "Kdint {})",
@@ -73,6 +73,42 @@ void VehicleSession::restart_guidance(Start start) {
   last_nav_.reset();  // a repeat must be answered by the new guidance
 }
 
+double VehicleSession::sample_time() const {
+  return config_settings_ ? config_settings_->Ts : options_.mpc_defaults.Ts;
+}
+
+bool VehicleSession::late(const msg::NavState& nav) const {
+  return newest_seq_ && nav.seq < *newest_seq_ && *newest_seq_ - nav.seq <= kLateWindow;
+}
+
+// The guidance laws integrate over stamp differences (d_int, ILOS's y_int),
+// so a stepped clock (NTP, a GPS time fix) would count a jump as time that
+// passed: +60 s of d at once, or time going backwards. The seq counts
+// samples whatever the clock does, so when the stamps disagree with it by
+// more than stale_after, the step is taken as seq difference x Ts and the
+// jump goes into an offset kept from then on. Stamps that agree (every
+// sample of a lock-step run) pass unchanged.
+double VehicleSession::guidance_time(const msg::NavState& nav) {
+  const double stamp = nav.stamp.seconds();
+  if (has_time_ && nav.seq > last_time_seq_) {
+    const double expected = static_cast<double>(nav.seq - last_time_seq_) * sample_time();
+    const double step = stamp + time_offset_ - last_time_;
+    if (std::abs(step - expected) > options_.stale_after) {
+      time_offset_ = last_time_ + expected - stamp;
+      ++counters.clock_steps;
+      counters.last_problem = "NavState clock stepped by " + std::to_string(step - expected) + " s";
+      spdlog::warn(
+          "guidance: vehicle '{}': NavState stamps stepped by {:+.3f} s between seq {} and {}: "
+          "taken as {:.3f} s",
+          vehicle_id_, step - expected, last_time_seq_, nav.seq, expected);
+    }
+  }
+  has_time_ = true;
+  last_time_ = stamp + time_offset_;
+  last_time_seq_ = nav.seq;
+  return last_time_;
+}
+
 double VehicleSession::r_max() const {
   return config_settings_ ? config_settings_->r_max : options_.mpc_defaults.r_max;
 }
@@ -82,8 +118,13 @@ void VehicleSession::build_guidance(path::Point position) {
   settings.U = mission_->surge_speed;
   std::size_t start = 0;
   if (next_start_ == Start::kNearest) start = nearest_line(lines_, position);
-  if (next_start_ == Start::kNearestFromCurrent)
-    start = nearest_line(lines_, position, current_line_);
+  // Not the nearest line from the current one on: a lawnmower's next leg is
+  // one spacing away, so a vehicle blown 2.5 m off its leg during an outage
+  // was nearer a later leg, and the last leg ends beside the first one's
+  // start: the mission was declared complete at once (found by the fault
+  // harness, tests/faults). The path follower moves on from the current
+  // line by itself if the vehicle went past its end.
+  if (next_start_ == Start::kCurrent) start = current_line_;
   const std::vector<path::Line> remaining(lines_.begin() + static_cast<std::ptrdiff_t>(start),
                                           lines_.end());
   path::PathFollower follower(remaining, mission_->switch_distance);
@@ -131,17 +172,20 @@ msg::YawRateReference VehicleSession::safe_reference(const msg::NavState& nav,
 
 msg::YawRateReference VehicleSession::answer(const msg::NavState& nav, double now) {
   if (last_nav_ && same_sample(*last_nav_, nav)) return last_reference_;
-  if (last_nav_ && nav.seq < last_nav_->seq) {
+  if (newest_seq_ && nav.seq < *newest_seq_) {
     spdlog::warn(
         "guidance: vehicle '{}': NavState seq went back from {} to {}: the source "
         "restarted, guidance restarts from the vehicle's position",
-        vehicle_id_, last_nav_->seq, nav.seq);
+        vehicle_id_, *newest_seq_, nav.seq);
     restart_guidance(Start::kNearest);
+    has_time_ = false;  // a new source, a new clock
+    time_offset_ = 0.0;
   }
+  newest_seq_ = nav.seq;
   if (stale_) {
     spdlog::info("guidance: vehicle '{}': NavState is back", vehicle_id_);
     stale_ = false;
-    restart_guidance(Start::kNearestFromCurrent);
+    restart_guidance(Start::kCurrent);
   }
   last_nav_time_ = now;
   msg::YawRateReference ref =
@@ -156,7 +200,7 @@ msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
   try {
     if (!guidance_) build_guidance({nav.x, nav.y});
     const guidance::GuidanceOutput out =
-        guidance_->step({nav.stamp.seconds(), nav.x, nav.y, nav.psi, nav.u, nav.r});
+        guidance_->step({guidance_time(nav), nav.x, nav.y, nav.psi, nav.u, nav.r});
     current_line_ = line_offset_ + out.line;
     complete_ = out.mission_complete;
     if (complete_) {
@@ -196,7 +240,7 @@ msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
     ++counters.solver_failures;
     counters.last_problem = std::string("guidance failed: ") + error.what();
     failing_ = true;
-    restart_guidance(Start::kNearestFromCurrent);
+    restart_guidance(Start::kCurrent);
     return safe_reference(nav, msg::SolverStatus::kFailed);
   }
 }

@@ -14,6 +14,9 @@ namespace mpcg::guidance_service {
 
 class VehicleSession {
  public:
+  /// Samples (16 s at 8 Hz) a NavState may fall behind and count as late.
+  static constexpr std::uint64_t kLateWindow = 128;
+
   VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options);
 
   /// Both return false when the message repeats what the session has.
@@ -21,6 +24,10 @@ class VehicleSession {
   bool set_config(const msg::GuidanceConfig& config, const mpc::MpcSettings& settings);
 
   bool has_mission() const { return mission_.has_value(); }
+  /// Whether `nav` is older than a NavState answered already (overtaken on
+  /// the way: delayed or reordered) by at most kLateWindow samples; further
+  /// back means the source restarted.
+  bool late(const msg::NavState& nav) const;
   /// The reference for a checked NavState of this vehicle (needs a mission).
   msg::YawRateReference answer(const msg::NavState& nav, double now);
   /// A safe reference if the NavState has gone stale at `now`.
@@ -31,13 +38,15 @@ class VehicleSession {
 
  private:
   /// Where the next guidance starts (see guidance_service.hpp).
-  enum class Start { kNearest, kFirstLine, kNearestFromCurrent };
+  enum class Start { kNearest, kFirstLine, kCurrent };
 
   void build_guidance(path::Point position);
   msg::YawRateReference solve(const msg::NavState& nav);
   msg::YawRateReference safe_reference(const msg::NavState& nav, msg::SolverStatus status) const;
   void restart_guidance(Start start);
   double r_max() const;
+  double sample_time() const;
+  double guidance_time(const msg::NavState& nav);
 
   std::string vehicle_id_;
   const GuidanceServiceOptions& options_;
@@ -56,6 +65,13 @@ class VehicleSession {
   std::optional<msg::NavState> last_nav_;
   msg::YawRateReference last_reference_;
   double last_nav_time_ = 0.0;
+  // The newest seq answered (not reset with the guidance: late samples stay late).
+  std::optional<std::uint64_t> newest_seq_;
+  // Guidance time: the stamps, with the clock's steps taken out (see guidance_time).
+  bool has_time_ = false;
+  double time_offset_ = 0.0;
+  double last_time_ = 0.0;
+  std::uint64_t last_time_seq_ = 0;
   bool stale_ = false;
   bool failing_ = false;
 };

@@ -15,9 +15,17 @@
 //   server picks the mission up where the vehicle is, and a fresh mission
 //   with the vehicle at its start begins at line 0;
 // - a later, different mission for the same vehicle: line 0;
-// - a new configuration, or NavState coming back after going stale: the line
-//   nearest to the vehicle among the current one and those after it (the
-//   solver and d_int restart; progress is never lost).
+// - a new configuration, or NavState coming back after going stale: the
+//   current line, and the lines after it if the vehicle went past its end
+//   meanwhile (the leg-switching rule; the solver and d_int restart;
+//   progress is never lost, and a vehicle blown towards a later leg of a
+//   lawnmower does not skip to it).
+//
+// NavState that arrives overtaken by a newer one (delayed, reordered; at
+// most VehicleSession::kLateWindow samples back) is dropped and counted
+// (Counters::late, rejected); further back means the source restarted. A
+// stepped source clock is not integrated as time that passed (guidance_time
+// in vehicle_session.cpp; Counters::clock_steps).
 #pragma once
 
 #include <map>
