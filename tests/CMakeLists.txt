@@ -66,3 +66,14 @@ endif()
 if(MPCG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # speed targets print numbers here; never timed tests
 endif()
+
+# The long runs (scripts/long-runs.sh) in short, on this build's Release
+# binaries, no sanitizer build: 180 simulated s in lock-step and 45 s of real
+# time with the memory and deadline checks (about 70 s; label long, domains
+# 223-224). The full runs (one simulated hour under ASan/UBSan, 10 real
+# minutes) are the script's, for CI.
+add_test(NAME long_runs_quick
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/long-runs.sh --no-asan --bin-dir $<TARGET_FILE_DIR:mpcg>
+                 --sim-seconds 180 --rt-seconds 45 --out ${PROJECT_BINARY_DIR}/long-runs-quick)
+set_tests_properties(long_runs_quick PROPERTIES LABELS long TIMEOUT 300
+                     ENVIRONMENT "MPCG_LONG_DOMAIN=223;MPCG_LONG_RSS_PERIOD=5")

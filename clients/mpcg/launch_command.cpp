@@ -31,8 +31,8 @@ struct LaunchOptions {
   std::string vehicle = "asv-1";
   std::string config;
   std::string out = "runs/launch";
-  double timeout = 900.0;    // s of wall time
-  double duration = -1.0;    // s of the run to record; < 0: until the mission is complete
+  double timeout = 900.0;  // s of wall time
+  double duration = -1.0;  // s of the run to record; < 0: until the mission is complete
 };
 
 fs::path bin_dir() {
@@ -70,9 +70,9 @@ class Launch {
     start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
     start("low_level_controller",
           {(bin_dir() / "low_level_controller").string(), "--config", config_}, o_.dds_controller);
-    std::vector<std::string> record{mpcg,      "record",     "--config", config_,
-                                    "--vehicle", o_.vehicle, "--out",    o_.out,
-                                    "--timeout", std::to_string(o_.timeout)};
+    std::vector<std::string> record{
+        mpcg,       "record", "--config", config_,     "--vehicle",
+        o_.vehicle, "--out",  o_.out,     "--timeout", std::to_string(o_.timeout)};
     if (o_.duration > 0) {
       record.insert(record.end(), {"--duration", std::to_string(o_.duration)});
     } else {

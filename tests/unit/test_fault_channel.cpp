@@ -25,7 +25,8 @@ std::vector<msg::NavState> pass(FaultChannel<msg::NavState>& channel, int n, dou
   int sent = 0;
   for (int step = 0; step * 0.005 <= end; ++step) {
     const double now = step * 0.005;
-    if (sent < n && now + 1e-12 >= 0.125 * sent) channel.send(nav(static_cast<std::uint64_t>(sent++)), now);
+    if (sent < n && now + 1e-12 >= 0.125 * sent)
+      channel.send(nav(static_cast<std::uint64_t>(sent++)), now);
     for (auto& m : channel.receive(now)) out.push_back(m);
   }
   return out;
@@ -151,7 +152,7 @@ TEST(FaultChannel, FaultsOnlyInsideTheWindow) {
   s.start = 1.0;
   s.stop = 2.0;
   FaultChannel<msg::NavState> channel(s);
-  const auto out = pass(channel, 24);  // 0 .. 2.875 s
+  const auto out = pass(channel, 24);       // 0 .. 2.875 s
   EXPECT_EQ(channel.counts().dropped, 8u);  // 1.0, 1.125, ..., 1.875
   EXPECT_EQ(out.size(), 16u);
 }

@@ -55,8 +55,8 @@ class Proxy {
         guidance_side_(process::make_participant(guidance_options(o), "fault_proxy")),
         channel_(o.faults),
         navs_in_(vehicle_side_->create_reader<msg::NavState>()),
-        navs_out_(guidance_side_->create_writer<msg::NavState>(process::stream_qos(
-            *guidance_side_, dds::MessageType::kNavState, o.process.lockstep))),
+        navs_out_(guidance_side_->create_writer<msg::NavState>(
+            process::stream_qos(*guidance_side_, dds::MessageType::kNavState, o.process.lockstep))),
         missions_in_(vehicle_side_->create_reader<msg::Mission>()),
         missions_out_(guidance_side_->create_writer<msg::Mission>()),
         configs_in_(vehicle_side_->create_reader<msg::GuidanceConfig>()),
@@ -171,8 +171,7 @@ class Proxy {
 void add_fault_flags(CLI::App& app, ProxyOptions& o) {
   faults::FaultSettings& f = o.faults;
   app.add_option("--drop", f.drop, "probability a NavState is lost")->capture_default_str();
-  app.add_option("--duplicate", f.duplicate, "probability of a second copy")
-      ->capture_default_str();
+  app.add_option("--duplicate", f.duplicate, "probability of a second copy")->capture_default_str();
   app.add_option("--delay-probability", f.delay_probability, "probability a copy is delayed")
       ->capture_default_str();
   app.add_option("--delay-min", f.delay_min, "s")->capture_default_str();

@@ -64,25 +64,24 @@ std::vector<ClockJump> parse_clock_jumps(const std::string& text, const std::str
     if (colon == std::string::npos) {
       throw InputError(field, "'" + item + "' is not T:OFFSET (e.g. 20:+30)");
     }
-    jumps.push_back({parse_number(item.substr(0, colon), field),
-                     parse_number(item.substr(colon + 1), field)});
+    jumps.push_back(
+        {parse_number(item.substr(0, colon), field), parse_number(item.substr(colon + 1), field)});
   }
   return jumps;
 }
 
 std::string to_string(const FaultCounts& c) {
   char text[320];
-  std::snprintf(text, sizeof text,
-                "sent %llu, dropped %llu, delayed %llu, duplicated %llu, held back %llu, "
-                "delivered %llu (%llu out of order), clock jumps %llu (offset %+.1f s), "
-                "max delay %.3f s",
-                static_cast<unsigned long long>(c.sent), static_cast<unsigned long long>(c.dropped),
-                static_cast<unsigned long long>(c.delayed),
-                static_cast<unsigned long long>(c.duplicated),
-                static_cast<unsigned long long>(c.held),
-                static_cast<unsigned long long>(c.delivered),
-                static_cast<unsigned long long>(c.out_of_order),
-                static_cast<unsigned long long>(c.clock_jumps), c.clock_offset, c.max_delay);
+  std::snprintf(
+      text, sizeof text,
+      "sent %llu, dropped %llu, delayed %llu, duplicated %llu, held back %llu, "
+      "delivered %llu (%llu out of order), clock jumps %llu (offset %+.1f s), "
+      "max delay %.3f s",
+      static_cast<unsigned long long>(c.sent), static_cast<unsigned long long>(c.dropped),
+      static_cast<unsigned long long>(c.delayed), static_cast<unsigned long long>(c.duplicated),
+      static_cast<unsigned long long>(c.held), static_cast<unsigned long long>(c.delivered),
+      static_cast<unsigned long long>(c.out_of_order),
+      static_cast<unsigned long long>(c.clock_jumps), c.clock_offset, c.max_delay);
   return text;
 }
 

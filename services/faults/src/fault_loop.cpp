@@ -152,8 +152,8 @@ class FaultLoop {
       if (samples[i].t - samples[since].t >= o_.recovered_for) break;
     }
     if (since == samples.size()) return std::numeric_limits<double>::quiet_NaN();
-    const bool held = samples.back().t - samples[since].t >= o_.recovered_for ||
-                      result_.mission_complete;
+    const bool held =
+        samples.back().t - samples[since].t >= o_.recovered_for || result_.mission_complete;
     return held ? samples[since].t - stop : std::numeric_limits<double>::quiet_NaN();
   }
 

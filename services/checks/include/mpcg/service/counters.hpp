@@ -15,7 +15,7 @@ struct Counters {
   // Not in Status (the IDL has no field for them); in-process callers read them.
   std::uint64_t late = 0;         ///< inputs older than one answered already (also in rejected)
   std::uint64_t clock_steps = 0;  ///< times an input's stamps jumped against its seq
-  std::string last_problem;           ///< the latest rejection or fault, for Status.text
+  std::string last_problem;       ///< the latest rejection or fault, for Status.text
 };
 
 }  // namespace mpcg::service

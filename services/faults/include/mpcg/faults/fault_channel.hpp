@@ -35,15 +35,15 @@ struct ClockJump {
 };
 
 struct FaultSettings {
-  double drop = 0.0;                ///< probability a message is lost
-  double duplicate = 0.0;           ///< probability a second copy is sent
-  double delay_probability = 0.0;   ///< probability a message (copy) is delayed
-  double delay_min = 0.0;           ///< s
-  double delay_max = 0.0;           ///< s
-  double reorder_probability = 0.0; ///< probability a message is held back
-  int reorder_window = 0;           ///< up to this many later messages overtake it
-  double hold_timeout = 1.0;        ///< s a held message waits at most
-  double start = 0.0;               ///< s, faults from here ...
+  double drop = 0.0;                 ///< probability a message is lost
+  double duplicate = 0.0;            ///< probability a second copy is sent
+  double delay_probability = 0.0;    ///< probability a message (copy) is delayed
+  double delay_min = 0.0;            ///< s
+  double delay_max = 0.0;            ///< s
+  double reorder_probability = 0.0;  ///< probability a message is held back
+  int reorder_window = 0;            ///< up to this many later messages overtake it
+  double hold_timeout = 1.0;         ///< s a held message waits at most
+  double start = 0.0;                ///< s, faults from here ...
   double stop = std::numeric_limits<double>::infinity();  ///< ... up to here
   std::vector<ClockJump> clock_jumps;
   std::uint64_t seed = 1;
@@ -59,7 +59,7 @@ std::vector<ClockJump> parse_clock_jumps(const std::string& text,
 
 /// What the channel did, for the figures the tests print.
 struct FaultCounts {
-  std::uint64_t sent = 0;          ///< messages given to the channel
+  std::uint64_t sent = 0;  ///< messages given to the channel
   std::uint64_t dropped = 0;
   std::uint64_t delayed = 0;       ///< copies that waited delay_min..delay_max
   std::uint64_t duplicated = 0;    ///< extra copies

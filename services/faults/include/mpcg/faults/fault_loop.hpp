@@ -31,10 +31,10 @@ struct FaultLoopOptions {
   simulation::Scenario scenario;
   /// The faults on the guidance's NavState (times in s of the run).
   FaultSettings faults;
-  double tick = 0.005;             ///< s, the loop's resolution (delays are rounded up to it)
-  double stale_after = 0.5;        ///< s, for both services, as the processes' default
-  double recovered_within = 0.5;   ///< m: |d| below this counts as back on the line
-  double recovered_for = 10.0;     ///< s it must stay below it
+  double tick = 0.005;            ///< s, the loop's resolution (delays are rounded up to it)
+  double stale_after = 0.5;       ///< s, for both services, as the processes' default
+  double recovered_within = 0.5;  ///< m: |d| below this counts as back on the line
+  double recovered_for = 10.0;    ///< s it must stay below it
   std::string vehicle_id = "asv-1";
 };
 
@@ -50,14 +50,14 @@ struct LoopSample {
 
 struct FaultLoopResult {
   FaultCounts faults;
-  double r_max = 0.0;               ///< rad/s, the bound
-  std::uint64_t references = 0;     ///< every reference produced (answers and safe ones)
+  double r_max = 0.0;            ///< rad/s, the bound
+  std::uint64_t references = 0;  ///< every reference produced (answers and safe ones)
   std::uint64_t stale_references = 0;
-  std::uint64_t out_of_bound = 0;   ///< references with |r_ref| > r_max (must be 0)
-  double max_abs_r_ref = 0.0;       ///< rad/s, over every reference
-  double max_abs_command = 0.0;     ///< rad/s, over every actuator yaw-rate command
-  service::Counters guidance;       ///< GuidanceService's totals
-  service::Counters low_level;      ///< LowLevelService's
+  std::uint64_t out_of_bound = 0;  ///< references with |r_ref| > r_max (must be 0)
+  double max_abs_r_ref = 0.0;      ///< rad/s, over every reference
+  double max_abs_command = 0.0;    ///< rad/s, over every actuator yaw-rate command
+  service::Counters guidance;      ///< GuidanceService's totals
+  service::Counters low_level;     ///< LowLevelService's
   bool mission_complete = false;
   double completed_at = std::numeric_limits<double>::quiet_NaN();  ///< s
   /// s from the end of the faults (FaultSettings::stop) until |d| stayed
