@@ -69,7 +69,7 @@ endif()
 
 # The long runs (scripts/long-runs.sh) in short, on this build's Release
 # binaries, no sanitizer build: 180 simulated s in lock-step and 45 s of real
-# time with the memory and deadline checks (about 70 s; label long, domains
+# time with the memory and deadline checks (55 s measured; label long, domains
 # 223-224). The full runs (one simulated hour under ASan/UBSan, 10 real
 # minutes) are the script's, for CI.
 add_test(NAME long_runs_quick
