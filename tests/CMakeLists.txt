@@ -41,7 +41,15 @@ mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_na
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service mpcg_low_level_service)
 mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cpp LIBS mpcg_vehicle_service)
+mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
 add_subdirectory(dds)
+
+# Faults under load in one process (label faults, in the default run).
+add_executable(test_faults faults/test_faults_in_process.cpp)
+target_link_libraries(test_faults PRIVATE mpcg_fault_loop GTest::gtest_main)
+mpcg_set_warnings(test_faults)
+set_target_properties(test_faults PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults TIMEOUT 300)
 
 # Integration: the closed loop, the command line, the paper's experiments.
 mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simulation)
@@ -60,3 +68,14 @@ endif()
 if(MPCG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # speed targets print numbers here; never timed tests
 endif()
+
+# The long runs (scripts/long-runs.sh) in short, on this build's Release
+# binaries, no sanitizer build: 180 simulated s in lock-step and 45 s of real
+# time with the memory and deadline checks (55 s measured; label long, domains
+# 223-224). The full runs (one simulated hour under ASan/UBSan, 10 real
+# minutes) are the script's, for CI.
+add_test(NAME long_runs_quick
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/long-runs.sh --no-asan --bin-dir $<TARGET_FILE_DIR:mpcg>
+                 --sim-seconds 180 --rt-seconds 45 --out ${PROJECT_BINARY_DIR}/long-runs-quick)
+set_tests_properties(long_runs_quick PROPERTIES LABELS long TIMEOUT 300
+                     ENVIRONMENT "MPCG_LONG_DOMAIN=223;MPCG_LONG_RSS_PERIOD=5")
