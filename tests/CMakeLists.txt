@@ -51,6 +51,9 @@ mpcg_add_integration_test(test_cli_experiments test_cli_experiments.cpp
                           LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
 
 add_subdirectory(system)  # the DDS processes together (label system)
+if(MPCG_FUZZ)
+  add_subdirectory(fuzz)  # libFuzzer targets (label fuzz; scripts/fuzz.sh)
+endif()
 if(MPCG_DOCKER_TESTS)
   add_subdirectory(docker)  # docker/ images + docker-compose via Podman (label docker)
 endif()

@@ -1,0 +1,10 @@
+guidance: ilos
+vehicle: kinematic
+navigation: usbl
+seed: 7
+los-lookahead: 3
+ilos-sigma: 0.1
+model: sin
+horizon-mode: control-horizon
+collocation-degree: 2
+elements-per-interval: 2

@@ -1,0 +1,2 @@
+stage1:
+  NSteps: [1]

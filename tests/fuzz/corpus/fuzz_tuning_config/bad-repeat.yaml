@@ -1,0 +1,3 @@
+stage1:
+  Tp: [5, 5]
+  Nsteps: [1]
