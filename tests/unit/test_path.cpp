@@ -104,6 +104,16 @@ TEST(Line, RefusesCoincidentOrNonFinitePoints) {
   EXPECT_EQ(field_of([] { Line({0.0, 0.0}, {1.0, kNaN}); }), "line.end.y");
 }
 
+// Found by fuzz_message_checks: finite ends whose distance overflows gave a
+// line of infinite length.
+TEST(Line, RefusesEndsWhoseDistanceOverflows) {
+  constexpr double kHuge = 1e308;
+  EXPECT_EQ(field_of([] { Line({-kHuge, 0.0}, {kHuge, 0.0}); }), "line");
+  EXPECT_EQ(field_of([] { Line({0.0, -kHuge}, {0.0, kHuge}); }), "line");
+  const Line far({-1e307, 0.0}, {1e307, 0.0});  // still finite
+  EXPECT_DOUBLE_EQ(far.length(), 2e307);
+}
+
 // ----------------------------------------------------- lines_from_waypoints
 
 TEST(LinesFromWaypoints, SkipsRepeatedWaypoints) {
@@ -145,6 +155,13 @@ TEST(LinesFromWaypoints, NonFiniteWaypointIsRefusedByIndex) {
               lines_from_waypoints({{0.0, 0.0}, {1.0, 1.0}, {2.0, kNaN}});
             }),
             "waypoints[2].y");
+}
+
+TEST(LinesFromWaypoints, WaypointsTooFarApartAreRefusedByIndex) {
+  EXPECT_EQ(field_of([] {
+              lines_from_waypoints({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1e308}, {1.0, -1e308}});
+            }),
+            "waypoints[3]");
 }
 
 // ---------------------------------------------------------------- lawnmower

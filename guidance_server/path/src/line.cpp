@@ -25,6 +25,9 @@ Line::Line(Point start, Point end) : start_(start), end_(end) {
   if (same_point(start, end)) throw InputError("line", "start and end coincide");
   heading_ = std::atan2(end.y - start.y, end.x - start.x);
   length_ = std::hypot(end.x - start.x, end.y - start.y);
+  // Finite points can still be an infinite distance apart (1e308 and
+  // -1e308): guidance would measure d and s against an infinite line.
+  if (!std::isfinite(length_)) throw InputError("line", "start and end too far apart");
   cos_ = std::cos(heading_);
   sin_ = std::sin(heading_);
 }
@@ -51,6 +54,12 @@ std::vector<Line> lines_from_waypoints(const std::vector<Point>& waypoints) {
   std::vector<Line> lines;
   for (std::size_t i = 1, from = 0; i < waypoints.size(); ++i) {
     if (same_point(waypoints[from], waypoints[i])) continue;
+    const double dx = waypoints[i].x - waypoints[from].x, dy = waypoints[i].y - waypoints[from].y;
+    if (!std::isfinite(std::hypot(dx, dy))) {
+      throw InputError(
+          "waypoints[" + std::to_string(i) + "]",
+          "too far from waypoints[" + std::to_string(from) + "]: the distance overflows a double");
+    }
     lines.emplace_back(waypoints[from], waypoints[i]);
     from = i;
   }
