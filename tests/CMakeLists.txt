@@ -39,6 +39,7 @@ mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_gu
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning mpcg_cli)
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
+mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_simulation)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service mpcg_low_level_service)
 add_subdirectory(dds)
 

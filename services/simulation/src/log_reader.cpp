@@ -62,6 +62,13 @@ LogRow parse_row(const Header& header, const std::vector<std::string>& cells, st
     if (!required && cells[i].empty()) return fallback;
     return parse_cell(cells[i], row, column, !required);
   };
+  // An int column (iterations, fix): a whole number an int holds, not NaN.
+  const auto whole = [&](const char* column) {
+    const double value = number(column, false, 0.0);
+    if (!(std::abs(value) <= 1e9) || value != std::floor(value))
+      throw InputError(cell_field(row, column), "expected a whole number");
+    return static_cast<int>(value);
+  };
   const auto text = [&](const char* column) -> std::string {
     if (!header.has(column) || header.at(column) >= cells.size()) return "";
     return cells[header.at(column)];
@@ -83,13 +90,13 @@ LogRow parse_row(const Header& header, const std::vector<std::string>& cells, st
   r.beta = number("beta", false, 0.0);
   r.d_int = number("d_int", false, 0.0);
   r.solve_ms = number("solve_ms", false, 0.0);
-  r.iterations = static_cast<int>(number("iterations", false, 0.0));
+  r.iterations = whole("iterations");
   r.solver_status = header.has("solver_status") ? text("solver_status") : "none";
   r.reference_source = text("reference_source");
   r.psi_ref = number("psi_ref", false, 0.0);
   r.x_nav = number("x_nav", false, r.x);
   r.y_nav = number("y_nav", false, r.y);
-  r.fix = static_cast<int>(number("fix", false, 0.0));
+  r.fix = whole("fix");
   r.fix_x = number("fix_x", false, std::nan(""));
   r.fix_y = number("fix_y", false, std::nan(""));
   return r;
