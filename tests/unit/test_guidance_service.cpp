@@ -208,5 +208,53 @@ TEST(LowLevelService, RejectsReferencesOutsideTheBound) {
   EXPECT_EQ(service.counters().rejected, 2u);
 }
 
+// Found by fuzz_low_level_service: a finite but absurd u_ref made the dynamic
+// vehicle's damping feed-forward overflow; the controller's InputError
+// escaped on_reference (and poll's hold), which ends the process.
+TEST(LowLevelService, RefusesAReferenceTheControllerCannotTrackAndStillHolds) {
+  LowLevelServiceOptions options;
+  options.actuation = vehicle::ActuationKind::kForceAndTorque;
+  options.stale_after = 0.5;
+  LowLevelService service(options);
+  service.on_nav_state(nav(0), 0.0);
+  msg::YawRateReference absurd = reference(0, 0.1);
+  absurd.u_ref = 1e200;
+  std::optional<msg::ActuatorCommand> command;
+  ASSERT_NO_THROW(command = service.on_reference(absurd, 0.0));
+  EXPECT_FALSE(command.has_value());
+  EXPECT_EQ(service.counters().rejected, 1u);
+  EXPECT_EQ(service.counters().received, 1u);  // the NavState only
+  EXPECT_NE(service.counters().last_problem.find("feedforward"), std::string::npos);
+
+  // The refused reference is not the one a later hold keeps the surge of.
+  ASSERT_TRUE(service.on_reference(reference(1, 0.1), 0.1).has_value());
+  std::vector<msg::ActuatorCommand> held;
+  ASSERT_NO_THROW(held = service.poll(1.0));
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].mode, msg::ActuatorMode::kSafeHold);
+  EXPECT_TRUE(std::isfinite(held[0].surge_force));
+}
+
+TEST(LowLevelService, LockstepHoldsAfterARefusedReference) {
+  LowLevelServiceOptions options;
+  options.actuation = vehicle::ActuationKind::kForceAndTorque;
+  options.lockstep = true;
+  options.reference_timeout = 0.1;
+  LowLevelService service(options);
+  msg::YawRateReference absurd = reference(0, 0.1);
+  absurd.u_ref = 1e200;
+  EXPECT_FALSE(service.on_reference(absurd, 0.0));  // stored: waits for NavState 0
+  std::optional<msg::ActuatorCommand> command;
+  ASSERT_NO_THROW(command = service.on_nav_state(nav(0), 0.0));
+  EXPECT_FALSE(command.has_value());  // refused by the controller
+  EXPECT_EQ(service.counters().rejected, 1u);
+  const auto held = service.poll(0.2);
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].seq, 0u);
+  EXPECT_EQ(held[0].mode, msg::ActuatorMode::kSafeHold);
+  EXPECT_TRUE(std::isfinite(held[0].surge_force));
+  EXPECT_TRUE(std::isfinite(held[0].yaw_torque));
+}
+
 }  // namespace
 }  // namespace mpcg::low_level

@@ -81,26 +81,37 @@ std::optional<msg::ActuatorCommand> LowLevelService::try_answer(Vehicle& v) {
   return track(v, *v.reference);
 }
 
-msg::ActuatorCommand LowLevelService::track(Vehicle& v, const msg::YawRateReference& ref) {
-  if (v.holding) spdlog::info("low_level_controller: vehicle '{}': tracking again", ref.vehicle_id);
-  v.holding = false;
+std::optional<msg::ActuatorCommand> LowLevelService::track(Vehicle& v,
+                                                           const msg::YawRateReference& ref) {
   vehicle::ActuatorCommand command;
   msg::ActuatorMode mode = msg::ActuatorMode::kTracking;
-  if (ref.solver_status == msg::SolverStatus::kIdle) {
-    // Mission complete or none: stop turning, surge at the reference (0).
-    command = v.controller.hold(ref.u_ref, measured(v), options_.ts);
-    mode = msg::ActuatorMode::kIdle;
-  } else {
-    control::LowLevelReference reference;
-    reference.surge_speed = ref.u_ref;
-    reference.yaw_rate = ref.r_ref;
-    reference.heading = ref.psi_ref;
-    // MPC sends a yaw rate; the baselines (LCF, ILOS) a heading to hold.
-    const control::YawMode yaw_mode = ref.guidance_law == msg::GuidanceLaw::kMpc
-                                          ? control::YawMode::kYawRate
-                                          : control::YawMode::kHeading;
-    command = v.controller.step(reference, yaw_mode, measured(v), options_.ts);
+  try {
+    if (ref.solver_status == msg::SolverStatus::kIdle) {
+      // Mission complete or none: stop turning, surge at the reference (0).
+      command = v.controller.hold(ref.u_ref, measured(v), options_.ts);
+      mode = msg::ActuatorMode::kIdle;
+    } else {
+      control::LowLevelReference reference;
+      reference.surge_speed = ref.u_ref;
+      reference.yaw_rate = ref.r_ref;
+      reference.heading = ref.psi_ref;
+      // MPC sends a yaw rate; the baselines (LCF, ILOS) a heading to hold.
+      const control::YawMode yaw_mode = ref.guidance_law == msg::GuidanceLaw::kMpc
+                                            ? control::YawMode::kYawRate
+                                            : control::YawMode::kHeading;
+      command = v.controller.step(reference, yaw_mode, measured(v), options_.ts);
+    }
+  } catch (const InputError& error) {
+    // Finite but absurd (u_ref = 1e200: the damping feed-forward overflows).
+    // The controller kept its state; the reference counts as rejected, not
+    // received, and nothing is sent (a lock-step seq then times out to a hold).
+    --counters_.received;
+    reject("YawRateReference " + std::to_string(ref.seq), error.what());
+    v.reference.reset();  // last: `ref` may be *v.reference
+    return std::nullopt;
   }
+  if (v.holding) spdlog::info("low_level_controller: vehicle '{}': tracking again", ref.vehicle_id);
+  v.holding = false;
   msg::ActuatorCommand out{
       ref.vehicle_id,      ref.stamp,          ref.seq, command.surge_speed, command.yaw_rate,
       command.surge_force, command.yaw_torque, mode};
@@ -118,7 +129,14 @@ msg::ActuatorCommand LowLevelService::hold(Vehicle& v, const std::string& id, do
   }
   v.holding = true;
   const double surge = v.reference ? v.reference->u_ref : 0.0;
-  const vehicle::ActuatorCommand command = v.controller.hold(surge, measured(v), options_.ts);
+  vehicle::ActuatorCommand command;
+  try {
+    command = v.controller.hold(surge, measured(v), options_.ts);
+  } catch (const InputError&) {
+    // The held surge is beyond what the surge loop can compute: hold without
+    // it. u_ref = 0 needs no feed-forward, so this one cannot fail.
+    command = v.controller.hold(0.0, measured(v), options_.ts);
+  }
   msg::ActuatorCommand out;
   out.vehicle_id = id;
   out.stamp = v.nav ? v.nav->stamp : msg::Time{};

@@ -69,7 +69,8 @@ class LowLevelService {
 
   Vehicle& vehicle(const std::string& id);
   std::optional<msg::ActuatorCommand> try_answer(Vehicle& v);
-  msg::ActuatorCommand track(Vehicle& v, const msg::YawRateReference& ref);
+  /// The command tracking `ref`, or nothing if the controller refuses it.
+  std::optional<msg::ActuatorCommand> track(Vehicle& v, const msg::YawRateReference& ref);
   msg::ActuatorCommand hold(Vehicle& v, const std::string& id, double now);
   void reject(const std::string& what, const std::string& reason);
   static vehicle::VehicleState measured(const Vehicle& v);
