@@ -42,6 +42,7 @@ struct Harness {
 
   void mission(FuzzedDataProvider& in) {
     const msg::Mission m = fuzz::mission(in);
+    if (!fuzz::delivered(m, [](const auto& x) { dds::validate_bounds(x); })) return;
     bool accepted = false;
     fuzz::no_throw("on_mission", [&] { accepted = service.on_mission(m); });
     const bool valid = fuzz::accepts("mission_waypoints", [&] { checks::mission_waypoints(m); });
@@ -50,6 +51,7 @@ struct Harness {
 
   void config(FuzzedDataProvider& in) {
     const msg::GuidanceConfig c = fuzz::guidance_config(in);
+    if (!fuzz::delivered(c, [](const auto& x) { dds::validate_bounds(x); })) return;
     bool accepted = false;
     fuzz::no_throw("on_config", [&] { accepted = service.on_config(c); });
     if (accepted) r_max[c.vehicle_id] = c.r_max;
@@ -57,6 +59,7 @@ struct Harness {
 
   void nav(FuzzedDataProvider& in, double now) {
     const msg::NavState nav = fuzz::nav_state(in);
+    if (!fuzz::delivered(nav, [](const auto& x) { dds::validate_bounds(x); })) return;
     std::optional<msg::YawRateReference> ref;
     fuzz::no_throw("on_nav_state", [&] { ref = service.on_nav_state(nav, now); });
     if (!ref) return;

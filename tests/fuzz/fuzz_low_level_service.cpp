@@ -47,11 +47,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (in.ConsumeIntegralInRange<int>(0, 2)) {
       case 0: {
         const msg::NavState nav = fuzz::nav_state(in);
+        if (!fuzz::delivered(nav, [](const auto& x) { dds::validate_bounds(x); })) break;
         fuzz::no_throw("on_nav_state", [&] { command = service.on_nav_state(nav, now); });
         break;
       }
       case 1: {
         const msg::YawRateReference ref = fuzz::yaw_rate_reference(in);
+        if (!fuzz::delivered(ref, [](const auto& x) { dds::validate_bounds(x); })) break;
         fuzz::no_throw("on_reference", [&] { command = service.on_reference(ref, now); });
         if (command) {
           expect(command->seq == ref.seq && command->vehicle_id == ref.vehicle_id,

@@ -49,6 +49,14 @@ bool accepts(const char* what, Step&& step) {
   }
 }
 
+/// What a DDS reader hands the process: samples outside the IDL's bounds
+/// (long or NUL-carrying ids, nanosec >= 1e9, enums out of range) are dropped
+/// by the reader (dds::validate_bounds), so a service never sees them.
+template <class Message, class Validate>
+bool delivered(const Message& message, Validate&& validate_bounds) {
+  return accepts("validate_bounds", [&] { validate_bounds(message); });
+}
+
 /// Runs `step`, which must not throw at all (a service's message handler:
 /// an exception there would end the process).
 template <class Step>
