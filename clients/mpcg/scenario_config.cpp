@@ -67,6 +67,13 @@ const SettingSpec* find_setting(const std::string& key) {
   return nullptr;
 }
 
+// A scalar's text. yaml-cpp's as<std::string>() throws its own BadConversion
+// for a sequence or a mapping (`[0, {1: 2}]`, `? [a]: 1`); this names the field.
+std::string scalar_text(const YAML::Node& node, const std::string& field, const char* expected) {
+  if (!node.IsScalar()) throw InputError(field, expected);
+  return node.Scalar();
+}
+
 // A YAML value as the text the command line would carry.
 std::string yaml_scalar_text(const std::string& key, const YAML::Node& node) {
   if (key == "waypoints" && node.IsSequence()) {
@@ -76,12 +83,13 @@ std::string yaml_scalar_text(const std::string& key, const YAML::Node& node) {
       if (!point.IsSequence() || point.size() != 2) {
         throw InputError("waypoints[" + std::to_string(i) + "]", "expected [x, y]");
       }
-      text << (i ? ";" : "") << point[0].as<std::string>() << "," << point[1].as<std::string>();
+      const std::string field = "waypoints[" + std::to_string(i) + "]";
+      text << (i ? ";" : "") << scalar_text(point[0], field + ".x", "expected a number") << ","
+           << scalar_text(point[1], field + ".y", "expected a number");
     }
     return text.str();
   }
-  if (!node.IsScalar()) throw InputError(key, "expected a single value");
-  return node.as<std::string>();
+  return scalar_text(node, key, "expected a single value");
 }
 
 }  // namespace
@@ -239,7 +247,8 @@ void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::
   if (settings.IsNull()) return;  // an empty file changes nothing
   if (!settings.IsMap()) throw InputError("config", source + ": expected a mapping of settings");
   for (const auto& entry : settings) {
-    const std::string key = normalise_key(entry.first.as<std::string>());
+    const std::string key =
+        normalise_key(scalar_text(entry.first, "config", "a setting's name must be plain text"));
     const SettingSpec* spec = find_setting(key);
     if (spec == nullptr) throw InputError(key, "unknown setting in " + source);
     spec->apply(scenario, yaml_scalar_text(key, entry.second));

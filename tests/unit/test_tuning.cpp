@@ -160,6 +160,22 @@ TEST(TuningConfig, ErrorsNameTheKey) {
   EXPECT_EQ(config_field("stage1: {Tp: [1"), "config");  // YAML syntax
 }
 
+// Found by fuzz_tuning_config and fuzz_scenario_config: a complex key or a
+// non-scalar waypoint coordinate escaped as yaml-cpp's BadConversion.
+TEST(TuningConfig, ComplexKeysAndNonScalarCoordinatesNameTheField) {
+  const std::string stage2 = "stage2: {Kd: [1], Kbeta: [1], Kdint: [1]}\n";
+  EXPECT_EQ(config_field("? [a]: 1\n" + stage2), "config");
+  EXPECT_EQ(config_field("stage1:\n  Tp: [1]\n  Nsteps: [1]\n  ? {x: 1}: 2\n"), "stage1");
+  EXPECT_EQ(config_field("stage1: {Tp: [1], Nsteps: [1], initial_conditions: [{? [d0]: 1}]}"),
+            "stage1.initial_conditions[0]");
+  EXPECT_EQ(config_field(stage2 + "weights: {? [H2]: 1}"), "weights");
+  EXPECT_EQ(config_field(stage2 + "scenario: {? [Tp]: 1}"), "scenario.config");
+  EXPECT_EQ(config_field(stage2 + "scenario: {waypoints: [[0, 0], [0, {y: 15}]]}"),
+            "scenario.waypoints[1].y");
+  EXPECT_EQ(config_field(stage2 + "scenario: {waypoints: [[[0], 0], [0, 15]]}"),
+            "scenario.waypoints[0].x");
+}
+
 TEST(TuningConfig, ShardAndStageSelection) {
   const Shard shard = parse_shard("2/3");
   EXPECT_EQ(shard.k, 2);

@@ -21,6 +21,14 @@ std::string reason_of(const InputError& error) {
   return what.size() >= prefix ? what.substr(prefix) : what;
 }
 
+// A mapping's key as text. yaml-cpp's as<std::string>() throws its own
+// BadConversion for a complex key (`? [a]: 1`); this names the mapping.
+std::string key_text(const YAML::Node& key, const std::string& field) {
+  if (!key.IsScalar())
+    throw InputError(field.empty() ? "config" : field, "keys must be plain text");
+  return key.Scalar();
+}
+
 void require_map(const YAML::Node& node, const std::string& field) {
   if (!node.IsMap()) throw InputError(field, "expected a mapping");
 }
@@ -30,7 +38,7 @@ void require_map(const YAML::Node& node, const std::string& field) {
 void require_known_keys(const YAML::Node& map, const std::string& field,
                         const std::vector<std::string>& allowed) {
   for (const auto& entry : map) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = key_text(entry.first, field);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       throw InputError(field.empty() ? key : field + "." + key, "unknown key");
     }
@@ -139,7 +147,7 @@ Stage2Grid parse_stage2(const YAML::Node& node, const simulation::Scenario& base
 void parse_weights(const YAML::Node& node, std::array<double, indices::kIndexCount>& weights) {
   require_map(node, "weights");
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = key_text(entry.first, "weights");
     const auto& all = indices::kAllIndices;
     const auto it = std::find_if(all.begin(), all.end(),
                                  [&](indices::Index index) { return key == indices::key(index); });
