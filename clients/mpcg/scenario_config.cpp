@@ -250,7 +250,10 @@ void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::
     const std::string key =
         normalise_key(scalar_text(entry.first, "config", "a setting's name must be plain text"));
     const SettingSpec* spec = find_setting(key);
-    if (spec == nullptr) throw InputError(key, "unknown setting in " + source);
+    if (spec == nullptr) {
+      // `"": 1` has no key to name: report it under the file's field.
+      throw InputError(key.empty() ? "config" : key, "unknown setting '" + key + "' in " + source);
+    }
     spec->apply(scenario, yaml_scalar_text(key, entry.second));
   }
 }

@@ -176,6 +176,14 @@ TEST(TuningConfig, ComplexKeysAndNonScalarCoordinatesNameTheField) {
             "scenario.waypoints[0].x");
 }
 
+// Found by fuzz_tuning_config: an empty key gave an InputError with an empty field.
+TEST(TuningConfig, AnEmptyKeyIsNamedUnderItsMapping) {
+  const std::string stage2 = "stage2: {Kd: [1], Kbeta: [1], Kdint: [1]}\n";
+  EXPECT_EQ(config_field("\"\": 1\n" + stage2), "config");
+  EXPECT_EQ(config_field("stage1: {Tp: [1], Nsteps: [1], \"\": 2}"), "stage1");
+  EXPECT_EQ(config_field(stage2 + "scenario: {\"\": 1}"), "scenario.config");
+}
+
 TEST(TuningConfig, ShardAndStageSelection) {
   const Shard shard = parse_shard("2/3");
   EXPECT_EQ(shard.k, 2);

@@ -40,7 +40,10 @@ void require_known_keys(const YAML::Node& map, const std::string& field,
   for (const auto& entry : map) {
     const std::string key = key_text(entry.first, field);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      throw InputError(field.empty() ? key : field + "." + key, "unknown key");
+      // An empty key (`"": 1`) is reported under its mapping.
+      const std::string mapping = field.empty() ? "config" : field;
+      const std::string name = key.empty() ? mapping : field.empty() ? key : field + "." + key;
+      throw InputError(name, "unknown key '" + key + "'");
     }
   }
 }
