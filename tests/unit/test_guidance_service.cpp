@@ -69,6 +69,32 @@ TEST(GuidanceService, RejectsAndCountsBadInputWithoutLosingState) {
   EXPECT_TRUE(service.on_nav_state(nav_at("a", 2, 0, 1, 0), 0.0).has_value());
 }
 
+// A GuidanceConfig with Nsteps = 2^31 - 1 passed every check; the next
+// NavState then built an NLP of billions of elements (int overflow, gigabytes).
+TEST(GuidanceService, RejectsAConfigurationWhoseNlpWouldNotFit) {
+  GuidanceService service;
+  ASSERT_TRUE(service.on_mission(line_mission("a")));
+  msg::GuidanceConfig config;
+  config.vehicle_id = "a";
+  config.Nsteps = 2147483647;
+  EXPECT_FALSE(service.on_config(config));
+  config.Nsteps = 1000;
+  config.elements_per_interval = 2;
+  EXPECT_FALSE(service.on_config(config));
+  EXPECT_NE(service.counters().last_problem.find("GuidanceConfig.elements_per_interval"),
+            std::string::npos);
+  // The vehicle keeps the default configuration and gets a real solve
+  // (not kFailed: no exception from building an impossible NLP).
+  const auto ref = service.on_nav_state(nav_at("a", 0, 0, 3, 0), 0.0);
+  ASSERT_TRUE(ref.has_value());
+  EXPECT_NE(ref->solver_status, msg::SolverStatus::kFailed);
+  EXPECT_EQ(service.counters().solver_failures,
+            ref->solver_status == msg::SolverStatus::kOk ||
+                    ref->solver_status == msg::SolverStatus::kAcceptable
+                ? 0u
+                : 1u);
+}
+
 TEST(GuidanceService, RepeatsGetTheSameReferenceWithoutANewSolve) {
   GuidanceService service;
   service.on_mission(line_mission("a"));

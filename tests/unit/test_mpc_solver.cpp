@@ -272,6 +272,16 @@ TEST(MpcSettings, ValidateRefusesBadValuesNamingTheField) {
       {"collocation_degree", [](MpcSettings& s) { s.collocation_degree = 0; }},
       {"collocation_degree", [](MpcSettings& s) { s.collocation_degree = 6; }},
       {"elements_per_interval", [](MpcSettings& s) { s.elements_per_interval = 0; }},
+      // A bound on the NLP's size (Nsteps = 2^31 - 1 from a GuidanceConfig
+      // was accepted; found writing the fuzz targets' config decoder).
+      {"Nsteps", [](MpcSettings& s) { s.Nsteps = kMaxIntervalElements + 1; }},
+      {"Nsteps", [](MpcSettings& s) { s.Nsteps = 2147483647; }},
+      {"elements_per_interval", [](MpcSettings& s) { s.elements_per_interval = 2147483647; }},
+      {"elements_per_interval",
+       [](MpcSettings& s) {
+         s.Nsteps = 100;
+         s.elements_per_interval = 11;
+       }},
       {"ipopt.tol", [](MpcSettings& s) { s.ipopt.tol = 0.0; }},
       {"ipopt.max_iter", [](MpcSettings& s) { s.ipopt.max_iter = 0; }},
       {"ipopt.max_solve_time", [](MpcSettings& s) { s.ipopt.max_solve_time = kNaN; }},
@@ -303,6 +313,10 @@ TEST(MpcSettings, ValidAndEdgeSettingsPass) {
   one.Nsteps = 1;
   one.collocation_degree = 5;
   EXPECT_NO_THROW(validate(one));
+  MpcSettings largest;  // the size bound itself is accepted
+  largest.Nsteps = 100;
+  largest.elements_per_interval = kMaxIntervalElements / 100;
+  EXPECT_NO_THROW(validate(largest));
 }
 
 TEST(MpcSettings, ParsesModelAndHorizonModeNames) {

@@ -10,6 +10,10 @@ namespace mpcg::mpc {
 void validate(const MpcSettings& s) {
   require_positive("Tp", s.Tp);
   if (s.Nsteps < 1) throw InputError("Nsteps", "must be >= 1, got " + std::to_string(s.Nsteps));
+  if (s.Nsteps > kMaxIntervalElements) {
+    throw InputError("Nsteps", "must be <= " + std::to_string(kMaxIntervalElements) + ", got " +
+                                   std::to_string(s.Nsteps));
+  }
   require_positive("Ts", s.Ts);
   require_non_negative("Kd", s.Kd);
   require_non_negative("Kbeta", s.Kbeta);
@@ -29,6 +33,13 @@ void validate(const MpcSettings& s) {
   if (s.elements_per_interval < 1) {
     throw InputError("elements_per_interval",
                      "must be >= 1, got " + std::to_string(s.elements_per_interval));
+  }
+  // Nsteps is within 1..kMaxIntervalElements here, so this does not overflow.
+  if (s.elements_per_interval > kMaxIntervalElements / s.Nsteps) {
+    throw InputError(
+        "elements_per_interval",
+        "Nsteps * elements_per_interval must be <= " + std::to_string(kMaxIntervalElements) +
+            ", got " + std::to_string(s.Nsteps) + " * " + std::to_string(s.elements_per_interval));
   }
   require_positive("ipopt.tol", s.ipopt.tol);
   require_positive("ipopt.acceptable_tol", s.ipopt.acceptable_tol);

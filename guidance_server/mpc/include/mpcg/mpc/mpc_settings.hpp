@@ -59,9 +59,17 @@ struct MpcSettings {
   IpoptSettings ipopt;
 };
 
+/// Most collocation elements per control interval times control intervals
+/// (Nsteps * elements_per_interval) validate() accepts. The NLP grows with
+/// it (the control-horizon tail at most doubles it); beyond this a single
+/// configuration message could make guidance allocate gigabytes, or overflow
+/// the int indices, instead of being rejected. The paper uses Nsteps <= 20.
+inline constexpr int kMaxIntervalElements = 1000;
+
 /// Throws mpcg::InputError naming the first bad field: Tp <= 0, Nsteps < 1,
 /// Ts <= 0, negative weights, r_max <= 0, U <= 0, a non-finite value, a
-/// degree outside 1..5, elements_per_interval < 1, tolerances <= 0.
+/// degree outside 1..5, elements_per_interval < 1, Nsteps *
+/// elements_per_interval > kMaxIntervalElements, tolerances <= 0.
 void validate(const MpcSettings& settings);
 
 const char* to_string(PredictionModel model);
