@@ -18,6 +18,16 @@ namespace {
 using namespace mpcg;
 using fuzz::expect;
 
+// How far inputs get (MPCG_FUZZ_STATS=1 prints them at exit): references
+// by solver status, so a run shows it reaches the MPC and not only rejections.
+struct Stats {
+  std::map<std::string, long> counts;
+  ~Stats() {
+    if (std::getenv("MPCG_FUZZ_STATS") == nullptr) return;
+    for (const auto& [what, n] : counts) std::fprintf(stderr, "stats: %s %ld\n", what.c_str(), n);
+  }
+} stats;
+
 struct Harness {
   guidance_service::GuidanceService& service;
   guidance_service::GuidanceServiceOptions options;
@@ -29,6 +39,8 @@ struct Harness {
   }
 
   void check_reference(const msg::YawRateReference& ref) const {
+    ++stats.counts[std::string("reference ") + msg::to_string(ref.solver_status) + " " +
+                   msg::to_string(ref.guidance_law)];
     const double limit = bound(ref.vehicle_id);
     expect(std::isfinite(ref.r_ref), "reference with r_ref " + std::to_string(ref.r_ref));
     expect(std::abs(ref.r_ref) <= limit,
@@ -47,6 +59,7 @@ struct Harness {
     fuzz::no_throw("on_mission", [&] { accepted = service.on_mission(m); });
     const bool valid = fuzz::accepts("mission_waypoints", [&] { checks::mission_waypoints(m); });
     expect(accepted == valid, "on_mission and mission_waypoints disagree");
+    ++stats.counts[accepted ? "mission accepted" : "mission rejected"];
   }
 
   void config(FuzzedDataProvider& in) {
@@ -55,6 +68,7 @@ struct Harness {
     bool accepted = false;
     fuzz::no_throw("on_config", [&] { accepted = service.on_config(c); });
     if (accepted) r_max[c.vehicle_id] = c.r_max;
+    ++stats.counts[accepted ? "config accepted" : "config rejected"];
   }
 
   void nav(FuzzedDataProvider& in, double now) {
@@ -90,6 +104,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (in.ConsumeBool()) options.mpc_defaults.ipopt.max_solve_time = 2.0;
   guidance_service::GuidanceService service(options);
   Harness harness{service, options, {}};
+  // Usually start with a valid mission for asv-1 (the 4-leg lawnmower), so
+  // that most NavStates reach the guidance law instead of "no mission".
+  if (in.ConsumeIntegralInRange<int>(0, 3) != 0) {
+    msg::Mission m;
+    m.vehicle_id = "asv-1";
+    m.kind = msg::MissionKind::kLawnmower;
+    m.lawnmower = {{0.0, 0.0}, 0.0, 20.0, 5.0, 4};
+    m.surge_speed = 0.5;
+    m.guidance_law = fuzz::enum_value(in, msg::GuidanceLaw::kIlos);
+    fuzz::expect(m.guidance_law > msg::GuidanceLaw::kIlos || service.on_mission(m),
+                 "the default lawnmower mission is rejected");
+  }
   double now = 0.0;
   for (int op = 0; op < 24 && in.remaining_bytes() > 0; ++op) {
     switch (in.ConsumeIntegralInRange<int>(0, 3)) {

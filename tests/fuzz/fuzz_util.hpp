@@ -157,6 +157,19 @@ inline msg::Time time_stamp(FuzzedDataProvider& in) {
 
 inline msg::NavState nav_state(FuzzedDataProvider& in) {
   msg::NavState nav;
+  if (in.ConsumeIntegralInRange<int>(0, 3) != 0) {
+    // A plausible sample of asv-1 near the missions' start, so that most
+    // samples reach guidance; the rest exercise the checks.
+    nav.vehicle_id = "asv-1";
+    nav.stamp = time_stamp(in);
+    nav.seq = in.ConsumeIntegralInRange<std::uint64_t>(0, 64);
+    nav.x = in.ConsumeFloatingPointInRange<double>(-50.0, 50.0);
+    nav.y = in.ConsumeFloatingPointInRange<double>(-50.0, 50.0);
+    nav.psi = in.ConsumeFloatingPointInRange<double>(-10.0, 10.0);
+    nav.u = in.ConsumeFloatingPointInRange<double>(0.0, 2.0);
+    nav.r = in.ConsumeFloatingPointInRange<double>(-0.5, 0.5);
+    return nav;
+  }
   nav.vehicle_id = vehicle_id(in);
   nav.stamp = time_stamp(in);
   nav.seq = in.ConsumeIntegralInRange<std::uint64_t>(0, 64);
