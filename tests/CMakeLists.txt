@@ -39,6 +39,7 @@ mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_gu
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning mpcg_cli)
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
+mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_simulation)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service mpcg_low_level_service)
 mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cpp LIBS mpcg_vehicle_service)
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
@@ -61,6 +62,9 @@ mpcg_add_integration_test(test_cli_experiments test_cli_experiments.cpp
 
 add_subdirectory(system)  # the DDS processes together (label system)
 add_subdirectory(security)  # DDS Security on both vendors (label security)
+if(MPCG_FUZZ)
+  add_subdirectory(fuzz)  # libFuzzer targets (label fuzz; scripts/fuzz.sh)
+endif()
 if(MPCG_DOCKER_TESTS)
   add_subdirectory(docker)  # docker/ images + docker-compose via Podman (label docker)
 endif()

@@ -69,6 +69,32 @@ TEST(GuidanceService, RejectsAndCountsBadInputWithoutLosingState) {
   EXPECT_TRUE(service.on_nav_state(nav_at("a", 2, 0, 1, 0), 0.0).has_value());
 }
 
+// A GuidanceConfig with Nsteps = 2^31 - 1 passed every check; the next
+// NavState then built an NLP of billions of elements (int overflow, gigabytes).
+TEST(GuidanceService, RejectsAConfigurationWhoseNlpWouldNotFit) {
+  GuidanceService service;
+  ASSERT_TRUE(service.on_mission(line_mission("a")));
+  msg::GuidanceConfig config;
+  config.vehicle_id = "a";
+  config.Nsteps = 2147483647;
+  EXPECT_FALSE(service.on_config(config));
+  config.Nsteps = 1000;
+  config.elements_per_interval = 2;
+  EXPECT_FALSE(service.on_config(config));
+  EXPECT_NE(service.counters().last_problem.find("GuidanceConfig.elements_per_interval"),
+            std::string::npos);
+  // The vehicle keeps the default configuration and gets a real solve
+  // (not kFailed: no exception from building an impossible NLP).
+  const auto ref = service.on_nav_state(nav_at("a", 0, 0, 3, 0), 0.0);
+  ASSERT_TRUE(ref.has_value());
+  EXPECT_NE(ref->solver_status, msg::SolverStatus::kFailed);
+  EXPECT_EQ(service.counters().solver_failures,
+            ref->solver_status == msg::SolverStatus::kOk ||
+                    ref->solver_status == msg::SolverStatus::kAcceptable
+                ? 0u
+                : 1u);
+}
+
 TEST(GuidanceService, RepeatsGetTheSameReferenceWithoutANewSolve) {
   GuidanceService service;
   service.on_mission(line_mission("a"));
@@ -300,6 +326,54 @@ TEST(LowLevelService, RejectsReferencesOutsideTheBound) {
   EXPECT_FALSE(service.on_reference(reference(0, 0.5), 0.0));
   EXPECT_FALSE(service.on_reference(reference(0, std::nan("")), 0.0));
   EXPECT_EQ(service.counters().rejected, 2u);
+}
+
+// Found by fuzz_low_level_service: a finite but absurd u_ref made the dynamic
+// vehicle's damping feed-forward overflow; the controller's InputError
+// escaped on_reference (and poll's hold), which ends the process.
+TEST(LowLevelService, RefusesAReferenceTheControllerCannotTrackAndStillHolds) {
+  LowLevelServiceOptions options;
+  options.actuation = vehicle::ActuationKind::kForceAndTorque;
+  options.stale_after = 0.5;
+  LowLevelService service(options);
+  service.on_nav_state(nav(0), 0.0);
+  msg::YawRateReference absurd = reference(0, 0.1);
+  absurd.u_ref = 1e200;
+  std::optional<msg::ActuatorCommand> command;
+  ASSERT_NO_THROW(command = service.on_reference(absurd, 0.0));
+  EXPECT_FALSE(command.has_value());
+  EXPECT_EQ(service.counters().rejected, 1u);
+  EXPECT_EQ(service.counters().received, 1u);  // the NavState only
+  EXPECT_NE(service.counters().last_problem.find("feedforward"), std::string::npos);
+
+  // The refused reference is not the one a later hold keeps the surge of.
+  ASSERT_TRUE(service.on_reference(reference(1, 0.1), 0.1).has_value());
+  std::vector<msg::ActuatorCommand> held;
+  ASSERT_NO_THROW(held = service.poll(1.0));
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].mode, msg::ActuatorMode::kSafeHold);
+  EXPECT_TRUE(std::isfinite(held[0].surge_force));
+}
+
+TEST(LowLevelService, LockstepHoldsAfterARefusedReference) {
+  LowLevelServiceOptions options;
+  options.actuation = vehicle::ActuationKind::kForceAndTorque;
+  options.lockstep = true;
+  options.reference_timeout = 0.1;
+  LowLevelService service(options);
+  msg::YawRateReference absurd = reference(0, 0.1);
+  absurd.u_ref = 1e200;
+  EXPECT_FALSE(service.on_reference(absurd, 0.0));  // stored: waits for NavState 0
+  std::optional<msg::ActuatorCommand> command;
+  ASSERT_NO_THROW(command = service.on_nav_state(nav(0), 0.0));
+  EXPECT_FALSE(command.has_value());  // refused by the controller
+  EXPECT_EQ(service.counters().rejected, 1u);
+  const auto held = service.poll(0.2);
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].seq, 0u);
+  EXPECT_EQ(held[0].mode, msg::ActuatorMode::kSafeHold);
+  EXPECT_TRUE(std::isfinite(held[0].surge_force));
+  EXPECT_TRUE(std::isfinite(held[0].yaw_torque));
 }
 
 }  // namespace
