@@ -17,6 +17,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 option(MPCG_BUILD_TESTS "Build the unit and integration tests" ON)
 option(MPCG_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(MPCG_DOCKER_TESTS "Build images and run docker-compose with Podman (root, slow)" OFF)
+option(MPCG_FUZZ_TESTS "Run scripts/fuzz.sh (its own clang build, 60 s a target) as a test" OFF)
 # libFuzzer targets (tests/fuzz); needs clang and sanitizer flags on the whole
 # tree, so use its own build directory: scripts/fuzz.sh sets it all up.
 option(MPCG_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)

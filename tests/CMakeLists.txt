@@ -65,6 +65,15 @@ add_subdirectory(security)  # DDS Security on both vendors (label security)
 if(MPCG_FUZZ)
   add_subdirectory(fuzz)  # libFuzzer targets (label fuzz; scripts/fuzz.sh)
 endif()
+# The bounded fuzzing run as one test of this suite: scripts/fuzz.sh builds
+# build-fuzz/ with clang and runs every target for MPCG_FUZZ_SECONDS (label
+# fuzz; about 15 minutes on 2 cores).
+if(MPCG_FUZZ_TESTS)
+  set(MPCG_FUZZ_SECONDS 60 CACHE STRING "s per fuzz target in the fuzz_bounded test")
+  add_test(NAME fuzz_bounded COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${MPCG_FUZZ_SECONDS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(fuzz_bounded PROPERTIES LABELS fuzz TIMEOUT 3600 RUN_SERIAL TRUE)
+endif()
 if(MPCG_DOCKER_TESTS)
   add_subdirectory(docker)  # docker/ images + docker-compose via Podman (label docker)
 endif()

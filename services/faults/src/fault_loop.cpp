@@ -84,7 +84,8 @@ class FaultLoop {
         }
         if (i == ticks / 2) tick_services(now);
       }
-      sim_.step();
+      // Simulated time throughout: the vehicle's command timeout counts on it.
+      sim_.step(t + (ticks - 1) * o_.tick);
     }
     finish();
     return result_;
@@ -97,7 +98,7 @@ class FaultLoop {
       ++result_.stale_references;
       take(ref, now);
     }
-    for (const msg::ActuatorCommand& command : low_level_.poll(now)) apply(command);
+    for (const msg::ActuatorCommand& command : low_level_.poll(now)) apply(command, now);
   }
 
   void take(const msg::YawRateReference& ref, double now) {
@@ -111,12 +112,12 @@ class FaultLoop {
       result_.mission_complete = true;
       result_.completed_at = now;
     }
-    if (auto command = low_level_.on_reference(ref, now)) apply(*command);
+    if (auto command = low_level_.on_reference(ref, now)) apply(*command, now);
   }
 
-  void apply(const msg::ActuatorCommand& command) {
+  void apply(const msg::ActuatorCommand& command, double now) {
     result_.max_abs_command = std::max(result_.max_abs_command, std::abs(command.yaw_rate));
-    sim_.apply(command);
+    sim_.apply(command, now);
   }
 
   void record_sample(double t) {
