@@ -179,9 +179,12 @@ class Recorder {
       row.iterations = e.ref->iterations;
       std::tie(row.solver_status, row.reference_source) = status_and_source(e.ref->solver_status);
     } else {
+      // No reference reached the recorder: a hold, or a command tracking a
+      // reference whose writer died before it got here (a killed server).
       row.r_ref = e.command->yaw_rate;
       row.solver_status = "none";
-      row.reference_source = "safe_hold";
+      row.reference_source =
+          e.command->mode == msg::ActuatorMode::kSafeHold ? "safe_hold" : "unrecorded";
     }
     if (e.command && e.command->mode == msg::ActuatorMode::kSafeHold) {
       // The vehicle got the hold, whatever reference came too late for it.
