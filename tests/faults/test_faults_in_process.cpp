@@ -2,7 +2,7 @@
 // on a simulated clock with a FaultChannel on the guidance's NavState. Every
 // reference must stay within the yaw-rate bound at every sample, and once
 // the faults stop the vehicle must get back to its line and finish the
-// mission. Each test prints its figures (docs/reliability-faults.md).
+// mission. Each test prints its figures (docs/reliability.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
