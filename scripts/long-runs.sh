@@ -13,7 +13,8 @@
 #    fails on any deadline miss (the Status counters of every process, as
 #    the recorder's summary.json lists them) or if a process's resident
 #    memory (VmRSS) grows more than RSS_GROWTH_KB between 20 % of the run
-#    (minute 2 of 10) and its end. RSS is sampled every RSS_PERIOD s.
+#    (minute 2 of 10) and its end. RSS is sampled every RSS_PERIOD s. The
+#    recorder is shown but not judged: it holds the whole run in memory.
 #
 # Usage: scripts/long-runs.sh [--quick] [--sim-seconds S] [--rt-seconds S]
 #            [--no-asan] [--skip-lockstep] [--skip-realtime] [--bin-dir DIR] [--out DIR]
@@ -219,8 +220,13 @@ for name, points in sorted(series.items()):
     mark = [p for p in points if p[0] >= 0.2 * seconds]
     ref = mark[0][1] if mark else kb[0]
     growth = kb[-1] - ref
-    flag = "OK" if growth <= limit else "GROWS"
-    bad += flag != "OK"
+    # The recorder keeps every sample of the run (about 1 kB each) to write
+    # log.csv at the end: it grows by design, so it is shown, not judged.
+    if name == "mpcg-record":
+        flag = "(holds the run)"
+    else:
+        flag = "OK" if growth <= limit else "GROWS"
+        bad += flag != "OK"
     print("  %-22s start %7d kB  at %3.0f s %7d kB  end %7d kB  max %7d kB  growth %+6d kB  %s"
           % (name, kb[0], mark[0][0] if mark else 0, ref, kb[-1], max(kb), growth, flag))
 print("BAD %d" % bad)
