@@ -26,6 +26,16 @@ int launch(const fs::path& dir, int domain, const std::vector<std::string>& vend
   return run("launch", argv, dir / "launch.out");
 }
 
+/// The recorder's summary of a default 4-leg lawnmower run in `dir`: the
+/// mission complete, every line visited, the bound held. Removes `dir` if so.
+void expect_lawnmower_completed(const fs::path& dir) {
+  const nlohmann::json summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["mission_complete"].get<bool>());
+  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
+  EXPECT_LE(summary["max_abs_r_ref_deg"].get<double>(), 20.0 + 1e-9);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
 void PrintTo(const LaunchCase& c, std::ostream* out) {
   *out << c.name << " on domain " << c.domain;
 }
@@ -72,11 +82,7 @@ TEST_P(MixedVendors, CompleteTheLawnmower) {
   const LaunchCase& c = GetParam();
   const fs::path dir = scratch(c.name);
   ASSERT_EQ(launch(dir, c.domain, c.vendors), 0) << file_text(dir / "launch.out");
-  const nlohmann::json summary = read_json(dir / "summary.json");
-  EXPECT_TRUE(summary["mission_complete"].get<bool>());
-  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
-  EXPECT_LE(summary["max_abs_r_ref_deg"].get<double>(), 20.0 + 1e-9);
-  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+  expect_lawnmower_completed(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -124,11 +130,7 @@ TEST(VendorConfigurationFiles, MixedVendorsCompleteTheLawnmower) {
                    {"--dds", "cyclone", "--dds-guidance", "fastdds", "--dds-vehicle", "fastdds"}),
             0)
       << file_text(dir / "launch.out");
-  const nlohmann::json summary = read_json(dir / "summary.json");
-  EXPECT_TRUE(summary["mission_complete"].get<bool>());
-  EXPECT_EQ(summary["legs"].size(), 7u);
-  EXPECT_LE(summary["max_abs_r_ref_deg"].get<double>(), 20.0 + 1e-9);
-  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+  expect_lawnmower_completed(dir);
 }
 
 }  // namespace
