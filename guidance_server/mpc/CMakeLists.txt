@@ -3,3 +3,16 @@ add_library(mpcg_mpc src/radau.cpp src/mpc_settings.cpp src/transcription.cpp sr
 target_include_directories(mpcg_mpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpcg_mpc PUBLIC mpcg_common Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
 mpcg_set_warnings(mpcg_mpc)
+
+# MUMPS's save-size estimate, replaced (include/mpcg/mpc/detail/mumps_save_estimate.hpp).
+# Nothing calls it from mpcg's code, so it is not left in the static library
+# (where the linker would drop it) but linked into every executable that uses
+# the MPC, and exported so that libdmumps' calls resolve to it.
+add_library(mpcg_mumps_save_estimate OBJECT src/mumps_save_estimate.cpp)
+target_include_directories(mpcg_mumps_save_estimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+mpcg_set_warnings(mpcg_mumps_save_estimate)
+target_sources(mpcg_mpc INTERFACE $<TARGET_OBJECTS:mpcg_mumps_save_estimate>)
+target_link_options(
+  mpcg_mpc INTERFACE
+  "LINKER:--export-dynamic-symbol=__dmumps_save_restore_MOD_dmumps_compute_memory_save")
+target_link_libraries(mpcg_mpc PUBLIC ${CMAKE_DL_LIBS})

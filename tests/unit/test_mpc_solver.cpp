@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/mpc/detail/mumps_save_estimate.hpp"
 #include "mpcg/mpc/detail/quiet_cpu_timers.hpp"
 #include "mpcg/mpc/mpc_solver.hpp"
 #include "support/field_of.hpp"
@@ -463,4 +464,50 @@ TEST(QuietCpuTimers, SolvesStillSucceed) {
     EXPECT_GT(solution.solve_ms, 0.0);
   }
   EXPECT_FALSE(mpcg::mpc::detail::QuietCpuTimers::active());
+}
+
+namespace {
+
+// What the solver returns over a short closed loop of warm solves (r_ref,
+// cost, iterations and the predicted d at every horizon point).
+std::vector<double> closed_loop_figures() {
+  using namespace mpcg::mpc;
+  MpcSolver solver(stage1());
+  ModelState state{3.0, 0.4, 0.0};
+  std::vector<double> figures;
+  for (int step = 0; step < 40; ++step) {
+    const MpcSolution solution = solver.solve(state);
+    figures.insert(figures.end(),
+                   {solution.r_ref, solution.cost, static_cast<double>(solution.iterations)});
+    for (const PredictedPoint& p : solver.predicted_horizon(1.0)) figures.push_back(p.state.d);
+    state = exact_linear(state, solution.r_ref, 0.125, 0.5, 0.0);
+  }
+  return figures;
+}
+
+}  // namespace
+
+// MUMPS's save-size estimate is skipped by default (mumps_save_estimate.hpp):
+// the calls land in mpcg's replacement, and every figure of every solve is
+// bit for bit what MUMPS's own routine gives.
+TEST(MumpsSaveEstimate, SkippingChangesNoSolution) {
+  namespace detail = mpcg::mpc::detail;
+  ASSERT_FALSE(detail::mumps_save_estimate()) << "MPCG_MUMPS_SAVE_ESTIMATE=1 in the environment";
+  const detail::MumpsSaveEstimateCalls before = detail::mumps_save_estimate_calls();
+  const std::vector<double> skipped = closed_loop_figures();
+  const detail::MumpsSaveEstimateCalls middle = detail::mumps_save_estimate_calls();
+  EXPECT_GT(middle.skipped, before.skipped + 40) << "MUMPS did not call the replacement";
+  EXPECT_EQ(middle.forwarded, before.forwarded);
+
+  detail::set_mumps_save_estimate(true);
+  const std::vector<double> computed = closed_loop_figures();
+  detail::set_mumps_save_estimate(false);
+  const detail::MumpsSaveEstimateCalls after = detail::mumps_save_estimate_calls();
+  EXPECT_GT(after.forwarded, middle.forwarded + 40) << "the real routine was not reached";
+  EXPECT_EQ(after.skipped, middle.skipped);
+
+  ASSERT_EQ(skipped.size(), computed.size());
+  for (std::size_t i = 0; i < skipped.size(); ++i) {
+    ASSERT_EQ(skipped[i], computed[i]) << "figure " << i;
+  }
 }
