@@ -119,7 +119,11 @@ TEST(MalformedMessages, AreRejectedCountedAndHarmless) {
   const auto deadline = std::chrono::steady_clock::now() + 30s;
   while (std::chrono::steady_clock::now() < deadline) {
     nav.stamp = msg::Time::from_seconds(static_cast<double>(nav.seq) * 0.125);
+    // Under its own key: with keep-last 1 per instance, a NaN sample of
+    // "good" written just before the good one could be replaced by it in
+    // the server's reader and never be seen.
     msg::NavState bad = nav;
+    bad.vehicle_id = "nan-position";
     bad.x = std::numeric_limits<double>::quiet_NaN();
     msg::NavState ghost = nav;
     ghost.vehicle_id = "ghost";
