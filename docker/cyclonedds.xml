@@ -19,5 +19,11 @@
         <Peer address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <!-- Receive buffers as in the built-in set-up (services/dds/src/vendor.cpp
+         says why): 256 KiB, chunks of 128 KiB. -->
+    <Sizing>
+      <ReceiveBufferSize>256KiB</ReceiveBufferSize>
+      <ReceiveBufferChunkSize>128KiB</ReceiveBufferChunkSize>
+    </Sizing>
   </Domain>
 </CycloneDDS>

@@ -22,7 +22,7 @@
 #   --no-asan     run the lock-step part on the Release binaries (no sanitizer build)
 #   --bin-dir     use these Release binaries instead of building build/
 # Environment: MPCG_LONG_SIM_SECONDS, MPCG_LONG_RT_SECONDS, MPCG_LONG_RSS_PERIOD,
-#   MPCG_LONG_RSS_GROWTH_KB (default 2048), MPCG_LONG_DOMAIN (default 220; the
+#   MPCG_LONG_RSS_GROWTH_KB (default 768), MPCG_LONG_DOMAIN (default 220; the
 #   real-time run uses it + 1), MPCG_LONG_OUT (default out/long-runs), MPCG_JOBS.
 # Prints the figures and writes OUT/long-runs.json.
 set -euo pipefail
@@ -31,7 +31,9 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 SIM_SECONDS="${MPCG_LONG_SIM_SECONDS:-3600}"
 RT_SECONDS="${MPCG_LONG_RT_SECONDS:-600}"
 RSS_PERIOD="${MPCG_LONG_RSS_PERIOD:-10}"
-RSS_GROWTH_KB="${MPCG_LONG_RSS_GROWTH_KB:-2048}"
+# 768 kB: Cyclone's two receive buffers per process (256 KiB each, filled and
+# replaced in turn: services/dds/src/vendor.cpp) plus 256 kB of allocator slack.
+RSS_GROWTH_KB="${MPCG_LONG_RSS_GROWTH_KB:-768}"
 DOMAIN="${MPCG_LONG_DOMAIN:-220}"
 OUT="${MPCG_LONG_OUT:-$ROOT/out/long-runs}"
 JOBS="${MPCG_JOBS:-2}"

@@ -15,6 +15,7 @@
 // Domains D.. (default 224, one per step, at most 232).
 #include <sched.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +44,9 @@ struct StepResult {
   bool status_seen = false;
   double p50 = 0, p99 = 0, max = 0;  // ms, NavState write -> reference read
   double cpu = 0, hwm = 0, rss = 0;  // fraction of one core, MB, MB
+  // The server's CPU in its least and most busy second of the window: the
+  // same work costs up to 1.7 times more in some seconds on a shared VM.
+  double cpu_second_min = 0, cpu_second_max = 0;
   std::string error;
   bool pass() const {
     return error.empty() && expected > 0 && late == 0 && missing == 0 && degraded == 0 &&
@@ -136,6 +140,8 @@ StepResult run_step(int vehicles, double seconds, int domain, bool burst,
   } joiner{done, receiver};
 
   double cpu_start = 0, wall_start = 0, cpu_end = 0, wall_end = 0;
+  double second_cpu = 0, second_wall = 0;
+  std::vector<double> per_second;  // server CPU, fraction of a core, each second
   const double start = bench::now_s();
   for (std::size_t tick = 1; tick <= total_ticks; ++tick) {
     const double due = start + static_cast<double>(tick) * kTs;
@@ -150,6 +156,16 @@ StepResult run_step(int vehicles, double seconds, int domain, bool burst,
     if (tick == last_measured + 1) {
       cpu_end = bench::cpu_seconds(server.pid());
       wall_end = bench::now_s();
+    }
+    if (tick > first_measured && tick <= last_measured + 1 && (tick - first_measured) % 8 == 0) {
+      const double cpu = bench::cpu_seconds(server.pid()), wall = bench::now_s();
+      if (second_wall > 0) per_second.push_back((cpu - second_cpu) / (wall - second_wall));
+      second_cpu = cpu;
+      second_wall = wall;
+    }
+    if (tick == first_measured) {
+      second_cpu = cpu_start;
+      second_wall = wall_start;
     }
     for (int v = 0; v < vehicles; ++v) {
       if (!burst) {  // independent vehicles: phases spread over the period
@@ -176,6 +192,10 @@ StepResult run_step(int vehicles, double seconds, int domain, bool burst,
   done = true;
   receiver.join();
   if (wall_end > wall_start) result.cpu = (cpu_end - cpu_start) / (wall_end - wall_start);
+  if (!per_second.empty()) {
+    result.cpu_second_min = *std::min_element(per_second.begin(), per_second.end());
+    result.cpu_second_max = *std::max_element(per_second.begin(), per_second.end());
+  }
 
   std::vector<double> latency;
   for (std::size_t seq = first_measured; seq <= last_measured; ++seq) {
@@ -210,18 +230,20 @@ StepResult run_step(int vehicles, double seconds, int domain, bool burst,
 }
 
 void print_header() {
-  std::printf("%5s %4s %7s %6s %5s %5s %5s %6s %6s %8s %8s %8s %6s %7s %7s  %s\n", "N", "s",
+  std::printf("%5s %4s %7s %6s %5s %5s %5s %6s %6s %8s %8s %8s %6s %11s %7s %7s  %s\n", "N", "s",
               "samples", "late", "miss", "degr", "srvDM", "srvSF", ">0.5s", "p50 ms", "p99 ms",
-              "max ms", "CPU%", "HWM MB", "RSS MB", "result");
+              "max ms", "CPU%", "1s min-max", "HWM MB", "RSS MB", "result");
 }
 
 void print_row(const StepResult& r) {
   std::printf(
-      "%5d %4.0f %7zu %6zu %5zu %5zu %5llu %6llu %6zu %8.1f %8.1f %8.1f %6.1f %7.1f %7.1f  %s\n",
+      "%5d %4.0f %7zu %6zu %5zu %5zu %5llu %6llu %6zu %8.1f %8.1f %8.1f %6.1f %5.0f-%-5.0f %7.1f "
+      "%7.1f  %s\n",
       r.vehicles, r.seconds, r.expected, r.late, r.missing, r.degraded,
       static_cast<unsigned long long>(r.server_deadline_misses),
       static_cast<unsigned long long>(r.server_solver_failures), r.late_dds, r.p50, r.p99, r.max,
-      100.0 * r.cpu, r.hwm, r.rss, r.pass() ? "pass" : "FAIL");
+      100.0 * r.cpu, 100.0 * r.cpu_second_min, 100.0 * r.cpu_second_max, r.hwm, r.rss,
+      r.pass() ? "pass" : "FAIL");
   if (!r.error.empty()) std::printf("      error: %s\n", r.error.c_str());
   if (r.error.empty() && !r.status_seen) std::printf("      (no server Status seen)\n");
   std::fflush(stdout);
@@ -283,7 +305,8 @@ int main(int argc, char** argv) {
   std::printf(
       "columns: late/miss = references after 125 ms / never; degr = fallback or safe "
       "references; srvDM/srvSF = server Status deadline misses / solver failures in the "
-      "window; >0.5s = later than the DDS deadline 4 Ts\n\n");
+      "window; >0.5s = later than the DDS deadline 4 Ts; 1s min-max = the server's CPU in "
+      "its least and most busy second\n\n");
   print_header();
   int best = 0, failed = 0;
   int d = domain;
