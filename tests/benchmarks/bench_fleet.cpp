@@ -34,7 +34,9 @@ using namespace mpcg;
 using namespace std::chrono_literals;
 
 constexpr double kTs = 0.125;
-constexpr double kWarmup = 3.0;  // s before the measured window (first solves, matching)
+constexpr std::size_t kTicksPerSecond = 8;
+static_assert(kTicksPerSecond * kTs == 1.0, "the per-second CPU samples assume Ts = 1/8 s");
+constexpr double kWarmup = 3.0;             // s before the measured window (first solves, matching)
 
 struct StepResult {
   int vehicles = 0;
@@ -140,8 +142,8 @@ StepResult run_step(int vehicles, double seconds, int domain, bool burst,
   } joiner{done, receiver};
 
   double cpu_start = 0, wall_start = 0, cpu_end = 0, wall_end = 0;
-  double second_cpu = 0, second_wall = 0;
-  std::vector<double> per_second;  // server CPU, fraction of a core, each second
+  double second_cpu = 0, second_wall = 0;  // at the last per-second sample
+  std::vector<double> per_second;          // server CPU, fraction of a core, each second
   const double start = bench::now_s();
   for (std::size_t tick = 1; tick <= total_ticks; ++tick) {
     const double due = start + static_cast<double>(tick) * kTs;
@@ -152,20 +154,19 @@ StepResult run_step(int vehicles, double seconds, int domain, bool burst,
       measuring = true;
       cpu_start = bench::cpu_seconds(server.pid());
       wall_start = bench::now_s();
+      second_cpu = cpu_start;
+      second_wall = wall_start;
     }
     if (tick == last_measured + 1) {
       cpu_end = bench::cpu_seconds(server.pid());
       wall_end = bench::now_s();
     }
-    if (tick > first_measured && tick <= last_measured + 1 && (tick - first_measured) % 8 == 0) {
+    if (tick > first_measured && tick <= last_measured + 1 &&
+        (tick - first_measured) % kTicksPerSecond == 0) {
       const double cpu = bench::cpu_seconds(server.pid()), wall = bench::now_s();
-      if (second_wall > 0) per_second.push_back((cpu - second_cpu) / (wall - second_wall));
+      per_second.push_back((cpu - second_cpu) / (wall - second_wall));
       second_cpu = cpu;
       second_wall = wall;
-    }
-    if (tick == first_measured) {
-      second_cpu = cpu_start;
-      second_wall = wall_start;
     }
     for (int v = 0; v < vehicles; ++v) {
       if (!burst) {  // independent vehicles: phases spread over the period
