@@ -88,13 +88,8 @@ TEST(GuidanceRestart, MissionResumesAndTheControllerHeldSafely) {
 TEST(MalformedMessages, AreRejectedCountedAndHarmless) {
   const int domain = MPCG_TEST_DOMAIN_BASE + 6;
   const fs::path dir = scratch("malformed");
-  ChildProcess server("guidance", with_dds({bin("guidance_server")}, domain),
-                      (dir / "guidance.log").string());
-  auto participant = dds::make_participant(dds::Vendor::kFastDds, domain);
-  auto missions = participant->create_writer<msg::Mission>();
-  auto navs = participant->create_writer<msg::NavState>();
-  auto refs = participant->create_reader<msg::YawRateReference>();
-  auto statuses = participant->create_reader<msg::Status>();
+  GuidanceServerClient client(domain, dir);
+  auto& [server, participant, missions, configs, navs, refs, statuses] = client;
 
   msg::Mission good;
   good.vehicle_id = "good";

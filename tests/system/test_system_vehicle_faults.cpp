@@ -307,14 +307,8 @@ TEST(SensorNoise, ALockstepRunCompletesRepeatsWithItsSeedAndMatchesSimulate) {
 TEST(GuidanceConfigSolverLimits, BadToleranceRejectedMaxIterApplied) {
   const int domain = 175;
   const fs::path dir = scratch("solver-limits");
-  ChildProcess server("guidance", with_dds({bin("guidance_server")}, domain),
-                      (dir / "guidance.log").string());
-  auto participant = dds::make_participant(dds::Vendor::kFastDds, domain);  // across vendors
-  auto missions = participant->create_writer<msg::Mission>();
-  auto configs = participant->create_writer<msg::GuidanceConfig>();
-  auto navs = participant->create_writer<msg::NavState>();
-  auto refs = participant->create_reader<msg::YawRateReference>();
-  auto statuses = participant->create_reader<msg::Status>();
+  GuidanceServerClient client(domain, dir);
+  auto& [server, participant, missions, configs, navs, refs, statuses] = client;
 
   msg::Mission mission;
   mission.vehicle_id = "cfg";
