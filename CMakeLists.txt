@@ -29,27 +29,29 @@ if(MPCG_FUZZ)
 endif()
 include(MpcgDependencies)
 
-# Components, bottom-up: each is a plain C++ library with no DDS inside.
-add_subdirectory(services/common)      # angles, errors, validation helpers
-add_subdirectory(vehicle_sim)          # vehicle models and the integrator
-add_subdirectory(services/control)     # low-level PID controllers
-add_subdirectory(guidance_server)      # line geometry, MPC (Ipopt + collocation), guidance laws
+# The libraries, bottom-up (docs/architecture.md): each depends only on
+# those above it in this list, and none of them has a process inside.
+add_subdirectory(services/common)      # angles, InputError, parsing text
+add_subdirectory(services/vehicle)     # vehicle models (eqs. 4-6, surge/yaw dynamics), RK4
+add_subdirectory(services/path)        # lines from waypoints, lawnmowers, leg switching
 add_subdirectory(services/indices)     # performance indices, scaling and score
-add_subdirectory(idl)
-add_subdirectory(services/dds)
-add_subdirectory(services/navigation)  # position sensors (GPS, USBL) and the navigation filter
+add_subdirectory(services/mpc)         # the MPC: settings; Radau collocation solved by Ipopt
+add_subdirectory(services/guidance)    # guidance laws: the MPC's and the baselines
+add_subdirectory(services/control)     # low-level PID controllers
+add_subdirectory(services/navigation)  # position sensors, the navigation filter, what is measured
+add_subdirectory(services/scenario)    # a scenario's settings, YAML and flag keys
 add_subdirectory(services/simulation)  # the in-process closed loop and its run files
 add_subdirectory(services/tuning)      # two-stage MPC tuning: grids, parallel runs, report
-# The DDS system: plain services (no middleware), then the thin processes.
-add_subdirectory(services/checks)                # semantic checks of received messages
-add_subdirectory(guidance_server/service)        # GuidanceService: a fleet's guidance sessions
-add_subdirectory(services/low_level_controller)  # LowLevelService and the low_level_controller process
-add_subdirectory(vehicle_sim/service)            # VehicleSimulator: the simulated vehicle
-add_subdirectory(services/process)               # flags, heartbeat, child processes
-add_subdirectory(guidance_server/server)         # the guidance_server process
-add_subdirectory(vehicle_sim/app)                # the vehicle_sim process
-add_subdirectory(services/faults)                # fault-injecting channel, loop and proxy
-add_subdirectory(clients)              # the mpcg command-line front end
+add_subdirectory(idl)                  # the DDS topic types, both vendors' generated code
+add_subdirectory(services/dds)         # messages (no middleware) and the pub/sub layer
+add_subdirectory(services/checks)      # semantic checks of received messages
+add_subdirectory(services/process)     # what the DDS processes share: flags, participant, status
+# The processes: each a service (no middleware) and a thin DDS app.
+add_subdirectory(guidance_server)
+add_subdirectory(low_level_controller)
+add_subdirectory(vehicle_sim)
+add_subdirectory(fault_proxy)
+add_subdirectory(clients)              # the mpcg command line and integrators' examples
 
 if(MPCG_BUILD_TESTS)
   enable_testing()

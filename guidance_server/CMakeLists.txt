@@ -1,3 +1,2 @@
-add_subdirectory(path)      # lines, lawnmower, leg switching
-add_subdirectory(mpc)       # the MPC: Radau collocation transcribed for Ipopt
-add_subdirectory(guidance)  # guidance laws turning navigation into yaw-rate references
+add_subdirectory(service)  # GuidanceService: a fleet's guidance sessions, no middleware
+add_subdirectory(app)      # the guidance_server process

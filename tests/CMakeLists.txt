@@ -45,7 +45,14 @@ mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cp
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
 add_subdirectory(dds)
 
-# Faults under load in one process (label faults, in the default run).
+# Faults under load in one process (label faults, in the default run): the
+# processes' services on a simulated clock with a FaultChannel in between.
+add_library(mpcg_fault_loop STATIC support/fault_loop.cpp)
+target_include_directories(mpcg_fault_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mpcg_fault_loop PUBLIC mpcg_faults mpcg_scenario mpcg_checks
+                                      PRIVATE mpcg_guidance_service mpcg_low_level_service
+                                              mpcg_vehicle_service)
+mpcg_set_warnings(mpcg_fault_loop)
 add_executable(test_faults faults/test_faults_in_process.cpp)
 target_link_libraries(test_faults PRIVATE mpcg_fault_loop GTest::gtest_main)
 mpcg_set_warnings(test_faults)

@@ -1,5 +1,5 @@
 # The command implementations live in a library so the tests can drive them.
-add_library(mpcg_cli scenario_config.cpp simulate_command.cpp bench_command.cpp tune_command.cpp
+add_library(mpcg_cli simulate_command.cpp bench_command.cpp tune_command.cpp
                      compare_command.cpp evaluate_command.cpp)
 target_include_directories(mpcg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpcg_cli PUBLIC mpcg_simulation mpcg_tuning CLI11::CLI11 yaml-cpp spdlog::spdlog)

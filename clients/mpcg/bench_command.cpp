@@ -11,7 +11,7 @@
 #include "commands.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/closed_loop.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 namespace mpcg::cli {
 
@@ -39,7 +39,7 @@ nlohmann::json distribution(std::vector<double> times) {
 }
 
 // All solve times of `repeat` closed-loop runs of one cell.
-nlohmann::json bench_cell(simulation::Scenario scenario, int repeat, int& failures) {
+nlohmann::json bench_cell(scenarios::Scenario scenario, int repeat, int& failures) {
   std::vector<double> times;
   failures = 0;
   for (int r = 0; r < repeat; ++r) {
@@ -52,7 +52,7 @@ nlohmann::json bench_cell(simulation::Scenario scenario, int repeat, int& failur
   return cell;
 }
 
-int run_bench(const BenchOptions& options, const simulation::Scenario& base) {
+int run_bench(const BenchOptions& options, const scenarios::Scenario& base) {
   if (options.repeat < 1) throw InputError("repeat", "must be >= 1");
   nlohmann::json cells = nlohmann::json::array();
   std::printf("%-7s %6s %7s %10s %10s %10s %9s\n", "model", "Tp[s]", "Nsteps", "median[ms]",
@@ -60,7 +60,7 @@ int run_bench(const BenchOptions& options, const simulation::Scenario& base) {
   for (const std::string& model : options.models) {
     for (double tp : options.tp_values) {
       for (int nsteps : options.nsteps_values) {
-        simulation::Scenario scenario = base;
+        scenarios::Scenario scenario = base;
         scenario.mpc.model = mpc::parse_model(model, "models");
         scenario.mpc.Tp = tp;
         scenario.mpc.Nsteps = nsteps;
@@ -97,7 +97,7 @@ CommandRunner add_bench_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "bench", "Closed-loop per-sample MPC solve times over a Tp x Nsteps grid (Fig. 2d)");
   auto options = std::make_shared<BenchOptions>();
-  auto scenario = std::make_shared<ScenarioOptions>();
+  auto scenario = std::make_shared<scenarios::ScenarioOptions>();
   scenario->add_to(*command);
   command->add_option("--Tp-list", options->tp_values, "prediction horizons [s]")
       ->capture_default_str();

@@ -15,7 +15,7 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/run_output.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 #ifndef MPCG_PLOT_SCRIPT
 #define MPCG_PLOT_SCRIPT "clients/plot/compare_plots.py"
@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using simulation::RunResult;
-using simulation::Scenario;
+using scenarios::Scenario;
 
 /// How far above the bound the actual yaw rate of MPC-PID may go: the
 /// reference is clamped to the bound and the P loop with damping
@@ -53,10 +53,10 @@ struct SchemeRun {
 Scenario base_scenario(const std::string& spec) {
   if (fs::is_regular_file(spec)) {
     Scenario scenario;
-    apply_yaml_file(scenario, spec);
+    scenarios::apply_yaml_file(scenario, spec);
     return scenario;
   }
-  return simulation::experiment_scenario(spec);
+  return scenarios::experiment_scenario(spec);
 }
 
 struct BoundStatistics {
@@ -224,12 +224,12 @@ bool draw_figures(const CompareOptions& options) {
   return true;
 }
 
-int run_compare(const CompareOptions& options, const ScenarioOptions& settings) {
+int run_compare(const CompareOptions& options, const scenarios::ScenarioOptions& settings) {
   const Scenario base = settings.build(base_scenario(options.scenario));
   std::vector<SchemeRun> runs;
   for (const std::string& name : options.schemes) {
     Scenario scenario = base;
-    scenario.guidance = simulation::parse_guidance(name, "schemes");
+    scenario.guidance = guidance::parse_law(name, "schemes");
     std::printf("running %s ...\n", name.c_str());
     std::fflush(stdout);
     runs.push_back({name, scenario, simulation::run_closed_loop(scenario)});
@@ -253,7 +253,7 @@ CommandRunner add_compare_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "compare", "Run MPC-PID, LCF-PID and ILOS-PID on one scenario and report (section V)");
   auto options = std::make_shared<CompareOptions>();
-  auto settings = std::make_shared<ScenarioOptions>();
+  auto settings = std::make_shared<scenarios::ScenarioOptions>();
   command
       ->add_option("scenario", options->scenario,
                    "YAML scenario file, or 'surface' / 'underwater' (the paper's experiments)")

@@ -40,7 +40,7 @@ fs::path bin_dir() {
 }
 
 std::string write_default_scenario(const fs::path& out) {
-  const simulation::Scenario scenario = default_lawnmower_scenario();
+  const scenarios::Scenario scenario = default_lawnmower_scenario();
   const fs::path file = out / "scenario.yaml";
   std::ofstream yaml(file);
   yaml << "# mpcg launch's default: mpcg simulate's defaults on the 4-leg lawnmower\n";

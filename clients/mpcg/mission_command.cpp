@@ -12,7 +12,7 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/process/process_options.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {
@@ -45,15 +45,15 @@ msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::P
 }
 
 // The laws the Mission topic can name; plain LOS is an in-process baseline only.
-msg::GuidanceLaw mission_law(simulation::GuidanceKind kind) {
+msg::GuidanceLaw mission_law(guidance::LawKind kind) {
   switch (kind) {
-    case simulation::GuidanceKind::kLcf:
+    case guidance::LawKind::kLcf:
       return msg::GuidanceLaw::kLcf;
-    case simulation::GuidanceKind::kIlos:
+    case guidance::LawKind::kIlos:
       return msg::GuidanceLaw::kIlos;
-    case simulation::GuidanceKind::kMpc:
+    case guidance::LawKind::kMpc:
       return msg::GuidanceLaw::kMpc;
-    case simulation::GuidanceKind::kLos:
+    case guidance::LawKind::kLos:
       break;
   }
   throw InputError("guidance", "'los' is not served over DDS (mpc, lcf or ilos)");
@@ -64,19 +64,19 @@ int run_mission(const MissionOptions& o) {
   msg::Mission mission = default_lawnmower_mission(o.vehicle, o.surge);
   mission.mission_id = o.mission_id;
   if (!o.config.empty()) {
-    simulation::Scenario scenario;
-    apply_yaml_file(scenario, o.config);
-    simulation::validate(scenario);
+    scenarios::Scenario scenario;
+    scenarios::apply_yaml_file(scenario, o.config);
+    scenarios::validate(scenario);
     mission = waypoint_mission(o, scenario.waypoints, scenario.U, scenario.switch_distance);
     mission.guidance_law = mission_law(scenario.guidance);
-    config = checks::to_guidance_config(simulation::effective_mpc(scenario));
+    config = checks::to_guidance_config(scenarios::effective_mpc(scenario));
     config->vehicle_id = o.vehicle;
     config->config_id = o.mission_id;
   }
   if (!o.waypoints.empty())
-    mission = waypoint_mission(o, parse_waypoints(o.waypoints), o.surge, 0.0);
+    mission = waypoint_mission(o, scenarios::parse_waypoints(o.waypoints), o.surge, 0.0);
   if (!o.guidance.empty())
-    mission.guidance_law = mission_law(simulation::parse_guidance(o.guidance));
+    mission.guidance_law = mission_law(guidance::parse_law(o.guidance));
   checks::check(mission);  // refuse to publish what the server would reject
 
   auto participant = process::make_participant(o.process, "mpcg-mission");
@@ -114,8 +114,8 @@ msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double sur
   return mission;
 }
 
-simulation::Scenario default_lawnmower_scenario() {
-  simulation::Scenario scenario;
+scenarios::Scenario default_lawnmower_scenario() {
+  scenarios::Scenario scenario;
   scenario.waypoints = path::lawnmower_waypoints({0.0, 0.0}, 0.0, 20.0, 5.0, 4);
   scenario.duration = 400.0;  // 95 m at 0.5 m/s, turns and current included
   return scenario;

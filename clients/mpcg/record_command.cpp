@@ -19,7 +19,7 @@
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/simulation/run_output.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {
@@ -70,7 +70,7 @@ std::pair<const char*, const char*> status_and_source(msg::SolverStatus status) 
 class Recorder {
  public:
   explicit Recorder(const RecordOptions& o) : o_(o) {
-    if (!o.config.empty()) apply_yaml_file(scenario_, o.config);
+    if (!o.config.empty()) scenarios::apply_yaml_file(scenario_, o.config);
     participant_ = process::make_participant(o.process, "mpcg-record");
     using dds::MessageType;
     navs_ = participant_->create_reader<msg::NavState>(
@@ -173,8 +173,8 @@ class Recorder {
     return false;
   }
 
-  simulation::Scenario scenario() const {
-    simulation::Scenario s = scenario_;
+  scenarios::Scenario scenario() const {
+    scenarios::Scenario s = scenario_;
     if (mission_) {
       try {
         s.waypoints = checks::mission_waypoints(*mission_);
@@ -242,7 +242,7 @@ class Recorder {
   }
 
   int write(double wall_s) {
-    const simulation::Scenario s = scenario();
+    const scenarios::Scenario s = scenario();
     std::vector<path::Line> lines;
     try {
       lines = path::lines_from_waypoints(s.waypoints);
@@ -274,7 +274,7 @@ class Recorder {
   }
 
   RecordOptions o_;
-  simulation::Scenario scenario_;
+  scenarios::Scenario scenario_;
   std::shared_ptr<dds::Participant> participant_;
   dds::Reader<msg::NavState> navs_;
   dds::Reader<msg::YawRateReference> refs_;

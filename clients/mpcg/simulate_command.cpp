@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "mpcg/common/angles.hpp"
 #include "mpcg/simulation/run_output.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 namespace mpcg::cli {
 
@@ -20,7 +20,7 @@ void print_value(const char* name, const std::optional<double>& value, const cha
   }
 }
 
-void print_report(const simulation::Scenario& scenario, const simulation::RunResult& result,
+void print_report(const scenarios::Scenario& scenario, const simulation::RunResult& result,
                   const std::filesystem::path& out) {
   std::printf(
       "mpcg simulate: %s model, Tp = %g s, Nsteps = %d (%s), Kd = %g, Kbeta = %g, Kdint = %g%s\n",
@@ -62,14 +62,14 @@ void print_report(const simulation::Scenario& scenario, const simulation::RunRes
 
 CommandRunner add_simulate_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("simulate", "Run one in-process closed-loop simulation");
-  auto options = std::make_shared<ScenarioOptions>();
+  auto options = std::make_shared<scenarios::ScenarioOptions>();
   auto out = std::make_shared<std::string>("runs/simulate");
   options->add_to(*command);
   command->add_option("--out", *out, "output directory for log.csv and summary.json")
       ->capture_default_str();
   return [command, options, out]() {
     if (!command->parsed()) return -1;
-    const simulation::Scenario scenario = options->build();
+    const scenarios::Scenario scenario = options->build();
     const simulation::RunResult result = simulation::run_closed_loop(scenario);
     simulation::write_run(*out, scenario, result);
     print_report(scenario, result, *out);

@@ -9,7 +9,7 @@
 
 #include "commands.hpp"
 #include "mpcg/dds/messages.hpp"
-#include "mpcg/simulation/scenario.hpp"
+#include "mpcg/scenario/scenario.hpp"
 
 namespace mpcg::cli {
 
@@ -25,6 +25,6 @@ msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double sur
 /// The scenario `mpcg launch` runs by default: `mpcg simulate`'s defaults
 /// with the default lawnmower's waypoints and a duration long enough to
 /// finish it.
-simulation::Scenario default_lawnmower_scenario();
+scenarios::Scenario default_lawnmower_scenario();
 
 }  // namespace mpcg::cli

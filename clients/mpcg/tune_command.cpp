@@ -17,7 +17,7 @@
 #include "mpcg/tuning/figures.hpp"
 #include "mpcg/tuning/output.hpp"
 #include "mpcg/tuning/tuner.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 namespace mpcg::cli {
 
@@ -53,8 +53,8 @@ std::string read_text(const std::filesystem::path& file, const std::string& fiel
 // The `scenario:` mapping goes through the same key table as --config.
 tuning::TuningConfig parse_config(const std::string& text, const std::string& source) {
   return tuning::parse_tuning_yaml(
-      text, source, [source](simulation::Scenario& scenario, const YAML::Node& settings) {
-        apply_yaml_node(scenario, settings, source + " (scenario)");
+      text, source, [source](scenarios::Scenario& scenario, const YAML::Node& settings) {
+        scenarios::apply_yaml_node(scenario, settings, source + " (scenario)");
       });
 }
 
@@ -89,7 +89,7 @@ void print_summary(const tuning::TuningConfig& config, const tuning::TuningResul
     complete = complete && (*stage)->complete();
   }
   if (complete) {
-    const simulation::Scenario chosen = tuning::chosen_scenario(config, results);
+    const scenarios::Scenario chosen = tuning::chosen_scenario(config, results);
     std::printf("chosen: Tp = %g s, Nsteps = %d, Kd = %g, Kbeta = %g, Kdint = %g\n", chosen.mpc.Tp,
                 chosen.mpc.Nsteps, chosen.mpc.Kd, chosen.mpc.Kbeta, chosen.mpc.Kdint);
   } else {

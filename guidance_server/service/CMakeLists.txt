@@ -1,6 +1,6 @@
 # The guidance service: missions, configurations and navigation messages in,
 # yaw-rate references out, for a fleet of vehicles. No middleware inside;
-# guidance_server/server wraps it in DDS.
+# guidance_server/app wraps it in DDS.
 add_library(mpcg_guidance_service src/guidance_service.cpp src/vehicle_session.cpp
                                   src/resume.cpp)
 target_include_directories(mpcg_guidance_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

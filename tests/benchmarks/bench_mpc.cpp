@@ -29,7 +29,7 @@ BENCHMARK(BM_WarmSolve)->ArgsProduct({{5, 10, 20}, {0, 1}})->Unit(benchmark::kMi
 
 // The paper's 120 s closed loop (960 solves), Tp = 30 s, Nsteps = 10.
 void BM_PaperClosedLoop(benchmark::State& state) {
-  mpcg::simulation::Scenario scenario;
+  mpcg::scenarios::Scenario scenario;
   scenario.mpc.model = state.range(0) == 0 ? PredictionModel::kLinear : PredictionModel::kSin;
   for (auto _ : state) benchmark::DoNotOptimize(mpcg::simulation::run_closed_loop(scenario));
 }

@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "mpcg/faults/fault_loop.hpp"
+#include "fault_loop.hpp"
 #include "mpcg/path/line.hpp"
 
 namespace mpcg::faults {
@@ -22,8 +22,8 @@ namespace {
 // turn onto the first line against the current; that leg lasts till about
 // 125 s, so getting back to the line is seen before the next turn. The
 // clean run is 0.94 m off at 30 s and within 0.5 m from 35 s on.
-simulation::Scenario lawnmower() {
-  simulation::Scenario s;
+scenarios::Scenario lawnmower() {
+  scenarios::Scenario s;
   s.waypoints = path::lawnmower_waypoints({0.0, 0.0}, 0.0, 60.0, 5.0, 2);
   s.duration = 600.0;
   return s;

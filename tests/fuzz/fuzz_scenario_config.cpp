@@ -1,5 +1,5 @@
 // A YAML scenario file as `mpcg simulate/compare/mission --config`,
-// vehicle_sim and low_level_controller read it (apply_yaml_file), then
+// vehicle_sim and low_level_controller read it (scenarios::apply_yaml_file), then
 // validated, then turned into what `mpcg mission` publishes. A bad file must
 // be an InputError naming the key; an accepted scenario must give a
 // GuidanceConfig the guidance_server accepts, and a guidance law that builds.
@@ -8,7 +8,7 @@
 #include "fuzz_util.hpp"
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/simulation/closed_loop.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace mpcg;
@@ -16,9 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using fuzz::expect;
   const std::string text(reinterpret_cast<const char*>(data), size);
   const std::string file = fuzz::scratch_file(text, ".yaml");
-  simulation::Scenario scenario;
-  if (!accepts("apply_yaml_file", [&] { cli::apply_yaml_file(scenario, file); })) return 0;
-  if (!accepts("simulation::validate", [&] { simulation::validate(scenario); })) return 0;
+  scenarios::Scenario scenario;
+  if (!accepts("scenarios::apply_yaml_file", [&] { scenarios::apply_yaml_file(scenario, file); })) return 0;
+  if (!accepts("scenarios::validate", [&] { scenarios::validate(scenario); })) return 0;
 
   // `mpcg mission --config`: the mission and the configuration it publishes.
   msg::Mission mission;
@@ -28,11 +28,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   mission.surge_speed = scenario.U;
   mission.switch_distance = scenario.switch_distance;
   accepts("check(Mission)", [&] { checks::check(mission); });  // > 256 waypoints: rejected
-  msg::GuidanceConfig config = checks::to_guidance_config(simulation::effective_mpc(scenario));
+  msg::GuidanceConfig config = checks::to_guidance_config(scenarios::effective_mpc(scenario));
   config.vehicle_id = "asv-1";
   expect(accepts("to_mpc_settings",
                  [&] {
-                   checks::to_mpc_settings(config, simulation::simulation_mpc_defaults(),
+                   checks::to_mpc_settings(config, mpc::simulated_time_settings(),
                                            scenario.U);
                  }),
          "a valid scenario's GuidanceConfig is rejected by the guidance_server");

@@ -9,7 +9,7 @@
 #include "fuzz_util.hpp"
 #include "mpcg/tuning/config.hpp"
 #include "mpcg/tuning/plan.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 namespace {
 
@@ -26,7 +26,7 @@ bool non_negative(double v) {
 
 void check_config(const tuning::TuningConfig& config) {
   expect(config.stage1 || config.stage2, "accepted a config without stages");
-  expect(accepts("validate(base)", [&] { simulation::validate(config.base); }),
+  expect(accepts("validate(base)", [&] { scenarios::validate(config.base); }),
          "accepted a config whose base scenario is invalid");
   if (config.stage1) {
     expect(!config.stage1->Tp.empty() && !config.stage1->Nsteps.empty() &&
@@ -80,8 +80,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   tuning::TuningConfig config;
   // As tune_command.cpp's parse_config: the scenario through the CLI table.
-  const auto loader = [](simulation::Scenario& scenario, const YAML::Node& settings) {
-    cli::apply_yaml_node(scenario, settings, "fuzz.yaml (scenario)");
+  const auto loader = [](scenarios::Scenario& scenario, const YAML::Node& settings) {
+    scenarios::apply_yaml_node(scenario, settings, "fuzz.yaml (scenario)");
   };
   if (!accepts("parse_tuning_yaml",
                [&] { config = tuning::parse_tuning_yaml(text, "fuzz.yaml", loader); }))

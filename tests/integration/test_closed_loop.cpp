@@ -15,6 +15,10 @@
 namespace mpcg::simulation {
 namespace {
 
+using guidance::LawKind;
+using scenarios::Scenario;
+using scenarios::VehicleKind;
+
 // The paper's stage-1 setting: Tp = 30 s, Nsteps = 10, Kd = 1, Kbeta = 0.001,
 // Kdint = 0.01 (the Scenario defaults), with the given model and d0.
 Scenario stage_one(mpc::PredictionModel model, double d0) {

@@ -8,13 +8,17 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/simulation/closed_loop.hpp"
 #include "mpcg/simulation/run_output.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 namespace mpcg::simulation {
 namespace {
 
+using guidance::LawKind;
+using scenarios::Scenario;
+using scenarios::VehicleKind;
+
 /// A line along the earth x axis, the vehicle 5 m to its left, parallel.
-Scenario line_scenario(GuidanceKind guidance, VehicleKind vehicle) {
+Scenario line_scenario(LawKind guidance, VehicleKind vehicle) {
   Scenario s;
   s.guidance = guidance;
   s.vehicle = vehicle;
@@ -35,7 +39,7 @@ double max_abs_d_after(const RunResult& run, double t) {
   return max_d;
 }
 
-class ConvergesToALine : public ::testing::TestWithParam<GuidanceKind> {};
+class ConvergesToALine : public ::testing::TestWithParam<LawKind> {};
 
 // From 5 m off, on the dynamic vehicle with the heading PID on yaw torque:
 // within 5 cm of the line over the last 50 s, and pointing along it.
@@ -47,14 +51,14 @@ TEST_P(ConvergesToALine, OnTheDynamicVehicle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Baselines, ConvergesToALine,
-                         ::testing::Values(GuidanceKind::kLcf, GuidanceKind::kIlos,
-                                           GuidanceKind::kLos),
+                         ::testing::Values(LawKind::kLcf, LawKind::kIlos,
+                                           LawKind::kLos),
                          [](const auto& param_info) {
                            return std::string(to_string(param_info.param));
                          });
 
 /// The paper's simulation current: 0.2 m/s across a line along y, U = 0.5.
-Scenario cross_current(GuidanceKind guidance) {
+Scenario cross_current(LawKind guidance) {
   Scenario s = line_scenario(guidance, VehicleKind::kKinematic);
   s.waypoints = {{0.0, 0.0}, {0.0, 1000.0}};
   s.U = 0.5;
@@ -69,8 +73,8 @@ Scenario cross_current(GuidanceKind guidance) {
 // with beta = -atan(d / Delta) gives d = -Delta tan(asin(-nu_n / U)) =
 // -0.873 m for Delta = 2 m. ILOS's integral state removes that offset.
 TEST(CrossCurrent, IlosRemovesTheOffsetPlainLosDoesNot) {
-  const RunResult los = run_closed_loop(cross_current(GuidanceKind::kLos));
-  const RunResult ilos = run_closed_loop(cross_current(GuidanceKind::kIlos));
+  const RunResult los = run_closed_loop(cross_current(LawKind::kLos));
+  const RunResult ilos = run_closed_loop(cross_current(LawKind::kIlos));
   const double expected_los = -2.0 * std::tan(std::asin(0.2 / 0.5));
   EXPECT_NEAR(expected_los, -0.8729, 1e-4);
   EXPECT_NEAR(los.log.back().d, expected_los, 0.01);
@@ -85,8 +89,8 @@ struct Scheme {
   double max_abs_r_deg = 0.0;
 };
 
-Scheme run_scheme(const std::string& experiment, GuidanceKind guidance) {
-  Scenario s = experiment_scenario(experiment);
+Scheme run_scheme(const std::string& experiment, LawKind guidance) {
+  Scenario s = scenarios::experiment_scenario(experiment);
   s.guidance = guidance;
   Scheme scheme{run_closed_loop(s), 0.0};
   for (const LogRow& row : scheme.run.log)
@@ -101,8 +105,8 @@ class Experiment : public ::testing::TestWithParam<const char*> {};
 // of 0.5 deg/s (docs/baselines.md), LCF-PID, whose heading PID sets torque,
 // exceeds it (here by ~98 %: the torque saturates at the vehicle's 24.6 deg/s).
 TEST_P(Experiment, MpcStaysWithinTheBoundLcfExceedsIt) {
-  const Scheme mpc = run_scheme(GetParam(), GuidanceKind::kMpc);
-  const Scheme lcf = run_scheme(GetParam(), GuidanceKind::kLcf);
+  const Scheme mpc = run_scheme(GetParam(), LawKind::kMpc);
+  const Scheme lcf = run_scheme(GetParam(), LawKind::kLcf);
   for (const Scheme* scheme : {&mpc, &lcf}) {
     EXPECT_TRUE(scheme->run.mission_complete);
     EXPECT_EQ(lines_completed(scheme->run), 7);
@@ -117,7 +121,7 @@ INSTANTIATE_TEST_SUITE_P(SectionV, Experiment, ::testing::Values("surface", "und
 
 // The underwater run meets USBL outliers and the gate rejects every one.
 TEST(Experiment, UnderwaterOutliersAreAllRejected) {
-  const Scheme mpc = run_scheme("underwater", GuidanceKind::kMpc);
+  const Scheme mpc = run_scheme("underwater", LawKind::kMpc);
   EXPECT_GT(mpc.run.navigation.outliers, 0);
   EXPECT_EQ(mpc.run.navigation.outliers_rejected, mpc.run.navigation.outliers);
   EXPECT_LT(mpc.run.navigation.max_error, 0.5);
@@ -127,15 +131,15 @@ TEST(Experiment, UnderwaterOutliersAreAllRejected) {
 TEST(Experiment, ConfigFilesAreTheBuiltInScenarios) {
   for (const char* name : {"surface", "underwater"}) {
     Scenario loaded;
-    cli::apply_yaml_file(loaded,
+    scenarios::apply_yaml_file(loaded,
                          std::string(MPCG_SOURCE_DIR) + "/config/experiment-" + name + ".yaml");
-    EXPECT_EQ(scenario_json(loaded), scenario_json(experiment_scenario(name))) << name;
+    EXPECT_EQ(scenario_json(loaded), scenario_json(scenarios::experiment_scenario(name))) << name;
   }
 }
 
 // Same seed, same run; another seed, other noise.
 TEST(Experiment, TheSeedMakesTheRunReproducible) {
-  Scenario s = experiment_scenario("surface");
+  Scenario s = scenarios::experiment_scenario("surface");
   s.duration = 30.0;
   const RunResult a = run_closed_loop(s), b = run_closed_loop(s);
   s.navigation.seed = 2;

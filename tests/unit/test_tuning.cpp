@@ -23,18 +23,18 @@
 #include "mpcg/tuning/figures.hpp"
 #include "mpcg/tuning/output.hpp"
 #include "mpcg/tuning/tuner.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "support/field_of.hpp"
 
 namespace mpcg::tuning {
 namespace {
 
 namespace fs = std::filesystem;
-using simulation::Scenario;
+using scenarios::Scenario;
 
 TuningConfig parse(const std::string& yaml) {
   return parse_tuning_yaml(yaml, "test.yaml", [](Scenario& s, const YAML::Node& node) {
-    cli::apply_yaml_node(s, node, "test.yaml (scenario)");
+    scenarios::apply_yaml_node(s, node, "test.yaml (scenario)");
   });
 }
 
@@ -612,12 +612,12 @@ TEST(TuningReal, SmallTwoStageTuningEndToEnd) {
   const Scenario chosen = chosen_scenario(config, results);
   Scenario loaded;
   loaded.mpc.Tp = 1.0;  // anything it does not overwrite would show
-  cli::apply_yaml_file(loaded, dir.path() / "best.yaml");
-  simulation::validate(loaded);
+  scenarios::apply_yaml_file(loaded, dir.path() / "best.yaml");
+  scenarios::validate(loaded);
   EXPECT_EQ(simulation::scenario_json(loaded), simulation::scenario_json(chosen));
   EXPECT_EQ(scenario_yaml(loaded, ""), scenario_yaml(chosen, ""));
   const std::string best = read_file(dir.path() / "best.yaml");
-  for (const cli::SettingSpec& spec : cli::scenario_settings()) {
+  for (const scenarios::SettingSpec& spec : scenarios::scenario_settings()) {
     EXPECT_NE(best.find("\n" + spec.key + ": "), std::string::npos) << spec.key;
   }
 }

@@ -14,8 +14,8 @@
 namespace mpcg::vehicle_service {
 namespace {
 
-simulation::Scenario scenario() {
-  simulation::Scenario s;
+scenarios::Scenario scenario() {
+  scenarios::Scenario s;
   s.waypoints = {{0, 0}, {100, 0}};
   s.beta0 = 0.0;
   s.current = {0.0, 0.0};
@@ -91,7 +91,7 @@ TEST(VehicleSimulator, ResumesWhereItWasSaved) {
 }
 
 TEST(VehicleSimulator, NoiseIsDrawnOncePerSampleAndRepeatsWithTheSeed) {
-  simulation::Scenario noisy = scenario();
+  scenarios::Scenario noisy = scenario();
   noisy.navigation.position_sigma = 0.1;
   noisy.navigation.heading_sigma = 0.02;
   noisy.navigation.yaw_rate_sigma = 0.01;

@@ -20,7 +20,7 @@
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/vehicle_service/vehicle_simulator.hpp"
-#include "scenario_config.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 
 namespace {
 
@@ -48,7 +48,7 @@ const std::vector<std::string> kNoiseKeys = {"navigation",         "seed",
 
 class VehicleSim {
  public:
-  VehicleSim(const SimOptions& options, const simulation::Scenario& scenario)
+  VehicleSim(const SimOptions& options, const scenarios::Scenario& scenario)
       : options_(options),
         scenario_(scenario),
         participant_(process::make_participant(options.process, "vehicle_sim")),
@@ -178,7 +178,7 @@ class VehicleSim {
   }
 
   SimOptions options_;
-  simulation::Scenario scenario_;
+  scenarios::Scenario scenario_;
   std::shared_ptr<dds::Participant> participant_;
   vehicle_service::VehicleSimulator sim_;
   dds::Writer<msg::NavState> navs_;
@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
   app.add_option("--vehicle", options.vehicle, "vehicle id (the DDS key)")->capture_default_str();
   // --config: the scenario YAML (the keys of mpcg simulate: waypoints, d0,
   // beta0, U, current-x, vehicle, Ts, duration, navigation, ...).
-  cli::ScenarioOptions scenario_options;
+  scenarios::ScenarioOptions scenario_options;
   scenario_options.add_to(app, kNoiseKeys);
   app.add_option("--command-timeout", options.command_timeout,
                  "s of wall time without an ActuatorCommand before the safe command (lock-step: 2)")
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
   }
   process::install_stop_handlers();
   try {
-    const simulation::Scenario scenario = scenario_options.build();
+    const scenarios::Scenario scenario = scenario_options.build();
     VehicleSim sim(options, scenario);
     return sim.run();
   } catch (const InputError& error) {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <exception>
 
-#include "mpcg/guidance/baseline_guidance.hpp"
+#include "mpcg/guidance/make_guidance.hpp"
 #include "mpcg/guidance_service/resume.hpp"
 #include "mpcg/path/path_follower.hpp"
 
@@ -20,6 +20,17 @@ msg::SolverStatus solver_status(const guidance::GuidanceOutput& out) {
   if (out.reference_source == "fallback_law") return msg::SolverStatus::kFallbackSaturated;
   if (out.solver_status == "acceptable") return msg::SolverStatus::kAcceptable;
   return msg::SolverStatus::kOk;
+}
+
+guidance::LawKind law_kind(msg::GuidanceLaw law) {
+  switch (law) {
+    case msg::GuidanceLaw::kLcf:
+      return guidance::LawKind::kLcf;
+    case msg::GuidanceLaw::kIlos:
+      return guidance::LawKind::kIlos;
+    default:
+      return guidance::LawKind::kMpc;
+  }
 }
 
 bool is_fallback(msg::SolverStatus status) {
@@ -130,23 +141,11 @@ void VehicleSession::build_guidance(path::Point position) {
   const std::vector<path::Line> remaining(lines_.begin() + static_cast<std::ptrdiff_t>(start),
                                           lines_.end());
   path::PathFollower follower(remaining, mission_->switch_distance);
-  mpc_ = nullptr;
-  switch (mission_->guidance_law) {
-    case msg::GuidanceLaw::kLcf:
-      guidance_ = std::make_unique<guidance::LcfGuidance>(
-          guidance::LcfParameters{}, std::move(follower), mission_->surge_speed);
-      break;
-    case msg::GuidanceLaw::kIlos:
-      guidance_ = std::make_unique<guidance::IlosGuidance>(
-          guidance::IlosParameters{}, std::move(follower), mission_->surge_speed);
-      break;
-    default: {
-      auto mpc = std::make_unique<guidance::MpcGuidance>(settings, std::move(follower),
-                                                         mission_->surge_speed);
-      mpc_ = mpc.get();
-      guidance_ = std::move(mpc);
-    }
-  }
+  guidance::LawSettings law;
+  law.kind = law_kind(mission_->guidance_law);
+  law.mpc = settings;
+  guidance_ = guidance::make_guidance(law, std::move(follower), mission_->surge_speed);
+  mpc_ = dynamic_cast<guidance::MpcGuidance*>(guidance_.get());
   line_offset_ = start;
   current_line_ = start;
   if (start > 0) {

@@ -6,29 +6,29 @@
 #include <limits>
 #include <optional>
 
-#include "mpcg/guidance/baseline_guidance.hpp"
-#include "mpcg/guidance/mpc_guidance.hpp"
+#include "mpcg/guidance/make_guidance.hpp"
 #include "mpcg/path/path_follower.hpp"
-#include "mpcg/simulation/navigation_source.hpp"
-#include "mpcg/vehicle/dynamic_model.hpp"
-#include "mpcg/vehicle/kinematic_model.hpp"
 
 namespace mpcg::simulation {
 
 namespace {
 
-std::unique_ptr<vehicle::VehicleModel> make_vehicle(const Scenario& scenario) {
-  if (scenario.vehicle == VehicleKind::kDynamic) {
-    return std::make_unique<vehicle::DynamicModel>(scenario.dynamics, scenario.current);
-  }
-  return std::make_unique<vehicle::KinematicModel>(scenario.current);
+/// The guidance law the scenario asks for, on its waypoints.
+std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& scenario) {
+  guidance::LawSettings law;
+  law.kind = scenario.guidance;
+  law.mpc = scenarios::effective_mpc(scenario);
+  law.lcf = scenario.lcf;
+  law.ilos = scenario.ilos;
+  path::PathFollower path(path::lines_from_waypoints(scenario.waypoints), scenario.switch_distance);
+  return guidance::make_guidance(law, std::move(path), scenario.U);
 }
 
 /// One log row. s, d and beta are the true position's on the line guidance
 /// is following, so the indices grade where the vehicle was, not where its
 /// navigation thought it was.
 LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::GuidanceOutput& out,
-                const path::Line& line, path::Point seen, const FixRecord& fix) {
+                const path::Line& line, path::Point seen, const navigation::FixRecord& fix) {
   LogRow row;
   row.t = t;
   row.x = state.x;
@@ -58,12 +58,6 @@ LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::Gu
 
 }  // namespace
 
-vehicle::VehicleState initial_state(const Scenario& scenario) {
-  const path::Line first = path::lines_from_waypoints(scenario.waypoints).front();
-  const path::Point p = first.point_at(scenario.s0, scenario.d0);
-  return {p.x, p.y, first.heading() + scenario.beta0, scenario.U, 0.0};
-}
-
 double percentile(const std::vector<double>& sorted, double fraction) {
   if (sorted.empty()) return 0.0;
   const auto rank =
@@ -71,40 +65,21 @@ double percentile(const std::vector<double>& sorted, double fraction) {
   return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
 }
 
-std::unique_ptr<guidance::GuidanceLaw> make_guidance(const Scenario& scenario) {
-  path::PathFollower path(path::lines_from_waypoints(scenario.waypoints), scenario.switch_distance);
-  switch (scenario.guidance) {
-    case GuidanceKind::kLcf:
-      return std::make_unique<guidance::LcfGuidance>(scenario.lcf, std::move(path), scenario.U);
-    case GuidanceKind::kIlos:
-      return std::make_unique<guidance::IlosGuidance>(scenario.ilos, std::move(path), scenario.U);
-    case GuidanceKind::kLos: {
-      guidance::IlosParameters los = scenario.ilos;
-      los.sigma = 0.0;
-      return std::make_unique<guidance::IlosGuidance>(los, std::move(path), scenario.U);
-    }
-    case GuidanceKind::kMpc:
-      break;
-  }
-  return std::make_unique<guidance::MpcGuidance>(effective_mpc(scenario), std::move(path),
-                                                 scenario.U);
-}
-
 int lines_completed(const RunResult& result) {
   if (result.log.empty()) return 0;
   return result.log.back().line + (result.mission_complete ? 1 : 0);
 }
 
-RunResult run_closed_loop(const Scenario& scenario) {
-  validate(scenario);
+RunResult run_closed_loop(const scenarios::Scenario& scenario) {
+  scenarios::validate(scenario);
   const auto wall_start = std::chrono::steady_clock::now();
   std::unique_ptr<guidance::GuidanceLaw> guidance = make_guidance(scenario);
-  std::unique_ptr<vehicle::VehicleModel> vehicle = make_vehicle(scenario);
+  std::unique_ptr<vehicle::VehicleModel> vehicle = scenarios::make_vehicle(scenario);
   control::LowLevelController low_level(vehicle->actuation(), scenario.low_level,
                                         scenario.dynamics);
-  vehicle::VehicleState state = initial_state(scenario);
+  vehicle::VehicleState state = scenarios::initial_state(scenario);
   const std::vector<path::Line> lines = path::lines_from_waypoints(scenario.waypoints);
-  NavigationSource navigation(scenario);
+  navigation::NavigationSource navigation(scenario.navigation);
 
   RunResult result;
   const auto samples = static_cast<long>(std::floor(scenario.duration / scenario.Ts + 1e-9));
@@ -113,7 +88,7 @@ RunResult run_closed_loop(const Scenario& scenario) {
     const double t = static_cast<double>(k) * scenario.Ts;  // no drift from repeated sums
     // Guidance and the low-level controller both act on what the sensors
     // report (the truth unless the scenario adds a sensor or noise).
-    const Measurement seen = navigation.observe(t, state);
+    const navigation::Measurement seen = navigation.observe(t, state);
     const vehicle::VehicleState& m = seen.state;
     const guidance::GuidanceOutput out = guidance->step({t, m.x, m.y, m.psi, m.u, m.r});
     result.log.push_back(make_row(t, state, out, lines.at(out.line), {m.x, m.y}, seen.fix));

@@ -65,7 +65,7 @@ nlohmann::json indices_json(const indices::EpisodeIndices& e) {
   return j;
 }
 
-nlohmann::json scenario_json(const Scenario& s) {
+nlohmann::json scenario_json(const scenarios::Scenario& s) {
   nlohmann::json waypoints = nlohmann::json::array();
   for (const path::Point& p : s.waypoints) waypoints.push_back({p.x, p.y});
   return {{"Tp", s.mpc.Tp},
@@ -88,9 +88,9 @@ nlohmann::json scenario_json(const Scenario& s) {
           {"Ts", s.Ts},
           {"duration", s.duration},
           {"epsilon", s.epsilon},
-          {"vehicle", to_string(s.vehicle)},
+          {"vehicle", scenarios::to_string(s.vehicle)},
           {"waypoints", waypoints},
-          {"guidance", to_string(s.guidance)},
+          {"guidance", guidance::to_string(s.guidance)},
           {"lcf-approach-angle-deg", rad_to_deg(s.lcf.approach_angle)},
           {"lcf-k-delta", s.lcf.k_delta},
           {"lcf-k-target", s.lcf.k_target},
@@ -118,13 +118,13 @@ nlohmann::json legs_json(const std::vector<LegResult>& legs) {
   return out;
 }
 
-nlohmann::json navigation_json(const NavigationStatistics& n) {
+nlohmann::json navigation_json(const navigation::NavigationStatistics& n) {
   return {{"fixes", n.fixes},           {"rejected", n.rejected},
           {"outliers", n.outliers},     {"outliers_rejected", n.outliers_rejected},
           {"max_error_m", n.max_error}, {"rms_error_m", n.rms_error}};
 }
 
-nlohmann::json summary_json(const Scenario& scenario, const RunResult& result) {
+nlohmann::json summary_json(const scenarios::Scenario& scenario, const RunResult& result) {
   const nlohmann::json legs = legs_json(result.legs);
   const SolverStatistics& solver = result.solver;
   return {{"indices", result.legs.empty() ? nlohmann::json(nullptr)
@@ -146,7 +146,7 @@ nlohmann::json summary_json(const Scenario& scenario, const RunResult& result) {
           {"scenario", scenario_json(scenario)}};
 }
 
-void write_run(const std::filesystem::path& directory, const Scenario& scenario,
+void write_run(const std::filesystem::path& directory, const scenarios::Scenario& scenario,
                const RunResult& result) {
   std::filesystem::create_directories(directory);
   write_log_csv(directory / "log.csv", result.log);

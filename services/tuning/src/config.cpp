@@ -103,7 +103,7 @@ std::vector<int> nsteps_list(const YAML::Node& node, const std::string& field) {
 }
 
 std::vector<InitialCondition> initial_conditions(const YAML::Node& node, const std::string& field,
-                                                 const simulation::Scenario& base) {
+                                                 const scenarios::Scenario& base) {
   if (!node) return {{base.d0, base.beta0}};
   if (!node.IsSequence() || node.size() == 0) throw InputError(field, "expected a non-empty list");
   std::vector<InitialCondition> list;
@@ -119,14 +119,14 @@ std::vector<InitialCondition> initial_conditions(const YAML::Node& node, const s
   return list;
 }
 
-Stage1Grid parse_stage1(const YAML::Node& node, const simulation::Scenario& base) {
+Stage1Grid parse_stage1(const YAML::Node& node, const scenarios::Scenario& base) {
   require_map(node, "stage1");
   require_known_keys(node, "stage1", {"Tp", "Nsteps", "initial_conditions"});
   return {positive_list(node["Tp"], "stage1.Tp"), nsteps_list(node["Nsteps"], "stage1.Nsteps"),
           initial_conditions(node["initial_conditions"], "stage1.initial_conditions", base)};
 }
 
-Stage2Grid parse_stage2(const YAML::Node& node, const simulation::Scenario& base) {
+Stage2Grid parse_stage2(const YAML::Node& node, const scenarios::Scenario& base) {
   require_map(node, "stage2");
   require_known_keys(node, "stage2",
                      {"Kd", "Kbeta", "Kdint", "initial_conditions", "Tp", "Nsteps"});
@@ -180,13 +180,13 @@ Limits parse_limits(const YAML::Node& node) {
 
 // The `scenario:` mapping through the command line's key table; its errors
 // are re-reported under "scenario.<key>".
-simulation::Scenario parse_scenario(const YAML::Node& node, const ScenarioLoader& load_scenario) {
-  simulation::Scenario scenario;
+scenarios::Scenario parse_scenario(const YAML::Node& node, const ScenarioLoader& load_scenario) {
+  scenarios::Scenario scenario;
   const bool given = node && !node.IsNull();
   if (given) require_map(node, "scenario");
   try {
     if (given) load_scenario(scenario, node);
-    simulation::validate(scenario);
+    scenarios::validate(scenario);
   } catch (const InputError& error) {
     throw InputError("scenario." + error.field(), reason_of(error));
   }

@@ -62,7 +62,7 @@ void add_stage2(const TuningConfig& config, const StageData& stage, std::vector<
 }
 
 nlohmann::json index_json(const FigureRun& run) {
-  const simulation::Scenario& s = run.spec.scenario;
+  const scenarios::Scenario& s = run.spec.scenario;
   return {{"name", run.name},     {"group", run.group},
           {"label", run.label},   {"stage", run.spec.stage},
           {"Tp", s.mpc.Tp},       {"Nsteps", s.mpc.Nsteps},
@@ -85,7 +85,7 @@ void write_figure_runs(const std::filesystem::path& directory, const TuningConfi
   const std::vector<FigureRun> runs = figure_runs(config, results);
   const std::filesystem::path root = directory / "figures";
   std::filesystem::create_directories(root / "runs");
-  std::vector<simulation::Scenario> scenarios;
+  std::vector<scenarios::Scenario> scenarios;
   nlohmann::json index = nlohmann::json::array();
   for (const FigureRun& run : runs) {
     scenarios.push_back(run.spec.scenario);
@@ -93,7 +93,7 @@ void write_figure_runs(const std::filesystem::path& directory, const TuningConfi
   }
   // Each worker writes its own run's directory; the outcome is not needed.
   const Limits limits = config.limits;
-  const IndexedRunFunction run_and_log = [&](std::size_t i, const simulation::Scenario& s) {
+  const IndexedRunFunction run_and_log = [&](std::size_t i, const scenarios::Scenario& s) {
     const simulation::RunResult result = simulation::run_closed_loop(s);
     simulation::write_run(root / "runs" / runs[i].name, s, result);
     return classify(s, result, limits);

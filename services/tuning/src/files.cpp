@@ -86,7 +86,7 @@ std::string stage_csv(const StageData& stage, const StageScores& scores) {
   return csv;
 }
 
-std::string scenario_yaml(const simulation::Scenario& s, const std::string& comment) {
+std::string scenario_yaml(const scenarios::Scenario& s, const std::string& comment) {
   // scenario_json is the simulation's own list of the settings `--config`
   // reads, so settings added there reach best.yaml without a change here;
   // it leaves out a few solver and run details, added below.

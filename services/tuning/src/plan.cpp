@@ -7,7 +7,7 @@ namespace mpcg::tuning {
 namespace {
 
 // Appends one candidate's runs, one per initial condition.
-void add_candidate(StagePlan& plan, const simulation::Scenario& candidate,
+void add_candidate(StagePlan& plan, const scenarios::Scenario& candidate,
                    const std::vector<InitialCondition>& ics) {
   for (std::size_t ic = 0; ic < ics.size(); ++ic) {
     RunSpec run;
@@ -35,7 +35,7 @@ StagePlan plan_stage1(const TuningConfig& config) {
   plan.Nsteps = config.base.mpc.Nsteps;
   for (double tp : grid.Tp) {
     for (int nsteps : grid.Nsteps) {
-      simulation::Scenario candidate = config.base;
+      scenarios::Scenario candidate = config.base;
       candidate.mpc.Tp = tp;
       candidate.mpc.Nsteps = nsteps;
       add_candidate(plan, candidate, grid.initial_conditions);
@@ -55,7 +55,7 @@ StagePlan plan_stage2(const TuningConfig& config, double Tp, int Nsteps) {
   for (double kd : grid.Kd) {
     for (double kbeta : grid.Kbeta) {
       for (double kdint : grid.Kdint) {
-        simulation::Scenario candidate = config.base;
+        scenarios::Scenario candidate = config.base;
         candidate.mpc.Tp = Tp;
         candidate.mpc.Nsteps = Nsteps;
         candidate.mpc.Kd = kd;

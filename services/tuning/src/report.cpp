@@ -91,7 +91,7 @@ std::string ic_text(const RunSpec& run) {
 }
 
 void write_settings(std::ostringstream& md, const TuningConfig& config) {
-  const simulation::Scenario& s = config.base;
+  const scenarios::Scenario& s = config.base;
   md << "Base scenario: " << mpc::to_string(s.mpc.model) << " prediction model, horizon mode "
      << mpc::to_string(s.mpc.horizon_mode)
      << (s.mpc.horizon_mode == mpc::HorizonMode::kAcado
@@ -101,7 +101,7 @@ void write_settings(std::ostringstream& md, const TuningConfig& config) {
      << ") m/s, |r| <= " << g(rad_to_deg(s.r_max)) << " deg/s, " << g(s.duration)
      << " s per run, Ts = " << g(s.Ts) << " s, epsilon = " << g(s.epsilon) << " m, "
      << (s.mpc.use_dint ? "with" : "without") << " d_int, nu_hat = " << g(s.mpc.nu_hat) << " m/s, "
-     << simulation::to_string(s.vehicle) << " vehicle.\n\n";
+     << scenarios::to_string(s.vehicle) << " vehicle.\n\n";
   md << "Weights of the score: ";
   for (std::size_t j = 0; j < indices::kAllIndices.size(); ++j) {
     md << (j ? ", " : "") << indices::key(indices::kAllIndices[j]) << " " << g(config.weights[j]);
@@ -229,7 +229,7 @@ void write_stage2(std::ostringstream& md, const StageData& stage, const StageSco
 
 void write_chosen(std::ostringstream& md, const TuningConfig& config,
                   const TuningResults& results) {
-  const simulation::Scenario chosen = chosen_scenario(config, results);
+  const scenarios::Scenario chosen = chosen_scenario(config, results);
   md << "## Chosen parameters\n\n"
      << "Tp = " << g(chosen.mpc.Tp) << " s, Nsteps = " << chosen.mpc.Nsteps
      << ", Kd = " << g(chosen.mpc.Kd) << ", Kbeta = " << g(chosen.mpc.Kbeta)

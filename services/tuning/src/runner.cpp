@@ -58,7 +58,7 @@ std::string status_of(const RunOutcome& outcome, bool settled, const Limits& lim
 
 }  // namespace
 
-RunOutcome classify(const simulation::Scenario& scenario, const simulation::RunResult& result,
+RunOutcome classify(const scenarios::Scenario& scenario, const simulation::RunResult& result,
                     const Limits& limits) {
   RunOutcome outcome;
   bool settled = false;
@@ -91,7 +91,7 @@ RunOutcome failed_run(const std::string& message) {
 }
 
 RunFunction closed_loop_runner(const Limits& limits) {
-  return [limits](const simulation::Scenario& scenario) {
+  return [limits](const scenarios::Scenario& scenario) {
     return classify(scenario, simulation::run_closed_loop(scenario), limits);
   };
 }
@@ -158,7 +158,7 @@ class Progress {
 };
 
 RunOutcome run_one(const IndexedRunFunction& run, std::size_t index,
-                   const simulation::Scenario& scenario) {
+                   const scenarios::Scenario& scenario) {
   try {
     return run(index, scenario);
   } catch (const std::exception& error) {
@@ -209,7 +209,7 @@ std::optional<std::string> receive_message(int fd) {
 }
 
 // The worker's life: take an index, run it, answer; until the pool hangs up.
-[[noreturn]] void worker_main(int fd, const std::vector<simulation::Scenario>& scenarios,
+[[noreturn]] void worker_main(int fd, const std::vector<scenarios::Scenario>& scenarios,
                               const IndexedRunFunction& run) {
   std::uint64_t index = 0;
   while (read_all(fd, &index, sizeof index) && index < scenarios.size()) {
@@ -228,7 +228,7 @@ struct Worker {
 
 class Pool {
  public:
-  Pool(const std::vector<simulation::Scenario>& scenarios, const IndexedRunFunction& run,
+  Pool(const std::vector<scenarios::Scenario>& scenarios, const IndexedRunFunction& run,
        std::vector<RunOutcome>& outcomes)
       : scenarios_(scenarios), run_(run), outcomes_(outcomes) {}
   ~Pool() {
@@ -329,7 +329,7 @@ class Pool {
     // A stopped worker never polls readable again: poll ignores fd -1.
   }
 
-  const std::vector<simulation::Scenario>& scenarios_;
+  const std::vector<scenarios::Scenario>& scenarios_;
   const IndexedRunFunction& run_;
   std::vector<RunOutcome>& outcomes_;
   std::vector<Worker> workers_;
@@ -339,13 +339,13 @@ class Pool {
 
 }  // namespace
 
-std::vector<RunOutcome> run_all(const std::vector<simulation::Scenario>& scenarios,
+std::vector<RunOutcome> run_all(const std::vector<scenarios::Scenario>& scenarios,
                                 const RunFunction& run, const RunnerOptions& options) {
   return run_all_indexed(
-      scenarios, [&run](std::size_t, const simulation::Scenario& s) { return run(s); }, options);
+      scenarios, [&run](std::size_t, const scenarios::Scenario& s) { return run(s); }, options);
 }
 
-std::vector<RunOutcome> run_all_indexed(const std::vector<simulation::Scenario>& scenarios,
+std::vector<RunOutcome> run_all_indexed(const std::vector<scenarios::Scenario>& scenarios,
                                         const IndexedRunFunction& run,
                                         const RunnerOptions& options) {
   std::vector<RunOutcome> outcomes(scenarios.size());

@@ -34,7 +34,7 @@ namespace {
 StageData run_stage(StagePlan plan, const Shard& shard, const RunnerOptions& runner,
                     const RunFunction& run) {
   const std::vector<std::size_t> mine = shard_indices(plan, shard);
-  std::vector<simulation::Scenario> scenarios;
+  std::vector<scenarios::Scenario> scenarios;
   for (std::size_t index : mine) scenarios.push_back(plan.runs[index].scenario);
   RunnerOptions options = runner;
   options.label = "stage " + std::to_string(plan.stage);
@@ -92,8 +92,8 @@ TuningResults tune(const TuningConfig& config, const TuneOptions& options, const
   return results;
 }
 
-simulation::Scenario chosen_scenario(const TuningConfig& config, const TuningResults& results) {
-  simulation::Scenario chosen = config.base;
+scenarios::Scenario chosen_scenario(const TuningConfig& config, const TuningResults& results) {
+  scenarios::Scenario chosen = config.base;
   if (results.stage2) {
     const StageData& stage2 = *results.stage2;
     const StageScores scores = score_stage(stage2.plan, stage2.all(), config.weights);

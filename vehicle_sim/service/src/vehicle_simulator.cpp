@@ -9,9 +9,6 @@
 
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/common/input_error.hpp"
-#include "mpcg/simulation/closed_loop.hpp"
-#include "mpcg/vehicle/dynamic_model.hpp"
-#include "mpcg/vehicle/kinematic_model.hpp"
 
 namespace mpcg::vehicle_service {
 
@@ -19,31 +16,24 @@ namespace {
 
 constexpr const char* kStateHeader = "mpcg-vehicle-state 1";
 
-std::unique_ptr<vehicle::VehicleModel> make_model(const simulation::Scenario& scenario) {
-  if (scenario.vehicle == simulation::VehicleKind::kDynamic) {
-    return std::make_unique<vehicle::DynamicModel>(scenario.dynamics, scenario.current);
-  }
-  return std::make_unique<vehicle::KinematicModel>(scenario.current);
-}
-
 }  // namespace
 
-VehicleSimulator::VehicleSimulator(const simulation::Scenario& scenario, std::string vehicle_id,
+VehicleSimulator::VehicleSimulator(const scenarios::Scenario& scenario, std::string vehicle_id,
                                    bool lockstep, double command_timeout)
     : vehicle_id_(std::move(vehicle_id)),
       lockstep_(lockstep),
       command_timeout_(command_timeout),
       ts_(scenario.Ts),
       substeps_(scenario.rk4_substeps),
-      navigation_(scenario),
+      navigation_(scenario.navigation),
       scenario_(scenario) {
-  simulation::validate(scenario);
+  scenarios::validate(scenario);
   if (vehicle_id_.empty() || vehicle_id_.size() > msg::kVehicleIdMax) {
     throw InputError("vehicle", "must be 1.." + std::to_string(msg::kVehicleIdMax) + " characters");
   }
   require_positive("command-timeout", command_timeout_);
-  model_ = make_model(scenario);
-  state_ = simulation::initial_state(scenario);
+  model_ = scenarios::make_vehicle(scenario);
+  state_ = scenarios::initial_state(scenario);
   if (scenario.navigation.sensor != navigation::SensorKind::kIdeal) {
     source_ = msg::NavSource::kFilter;
   }
@@ -171,7 +161,7 @@ bool VehicleSimulator::resume(const std::filesystem::path& file) {
   command_ = command;
   answered_ = false;
   // The navigation starts afresh where the vehicle is, as a rebooted one would.
-  navigation_ = simulation::NavigationSource(scenario_);
+  navigation_ = navigation::NavigationSource(scenario_.navigation);
   measure();
   spdlog::info("vehicle_sim: '{}': resumed at seq {} (t = {:.3f} s) at ({:.2f}, {:.2f}) from {}",
                vehicle_id_, seq_, time(), state_.x, state_.y, file.string());

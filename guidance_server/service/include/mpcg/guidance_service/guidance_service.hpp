@@ -46,7 +46,7 @@ using service::Counters;
 struct GuidanceServiceOptions {
   /// MPC parameters of vehicles without a GuidanceConfig (U comes from the
   /// mission). Real time: the 0.1 s solve budget; lock-step runs pass
-  /// simulation::simulation_mpc_defaults() so they match `mpcg simulate`.
+  /// mpc::simulated_time_settings() so they match `mpcg simulate`.
   mpc::MpcSettings mpc_defaults;
   /// s on the caller's clock without a NavState before a vehicle's
   /// navigation counts as stale (system.md: a few Ts).

@@ -9,7 +9,8 @@
 
 #include "mpcg/guidance/guidance_law.hpp"
 #include "mpcg/indices/indices.hpp"
-#include "mpcg/simulation/scenario.hpp"
+#include "mpcg/navigation/navigation_source.hpp"
+#include "mpcg/scenario/scenario.hpp"
 
 namespace mpcg::simulation {
 
@@ -44,16 +45,6 @@ struct SolverStatistics {
   double mean_iterations = 0.0;
 };
 
-/// What the position sensor and the navigation filter did over a run.
-struct NavigationStatistics {
-  int fixes = 0;
-  int rejected = 0;           ///< by the innovation gate
-  int outliers = 0;           ///< fixes the sensor displaced (ground truth)
-  int outliers_rejected = 0;  ///< of those, how many the gate threw out
-  double max_error = 0.0;     ///< m, largest |estimate - truth| guidance saw
-  double rms_error = 0.0;     ///< m
-};
-
 struct LegResult {
   int line = 0;
   indices::EpisodeIndices indices;
@@ -66,19 +57,12 @@ struct RunResult {
   double max_abs_r_ref = 0.0;  ///< rad/s
   bool mission_complete = false;
   double wall_s = 0.0;  ///< wall time of the run
-  NavigationStatistics navigation;
+  navigation::NavigationStatistics navigation;
 };
-
-/// The guidance law a scenario asks for (Scenario::guidance).
-std::unique_ptr<guidance::GuidanceLaw> make_guidance(const Scenario& scenario);
-
-/// The vehicle's state at t = 0: d0, beta0, s0 relative to the first line,
-/// surge U, no yaw rate (also what vehicle_sim starts from).
-vehicle::VehicleState initial_state(const Scenario& scenario);
 
 /// Runs the scenario to its duration (or mission end). Throws
 /// mpcg::InputError for an invalid scenario.
-RunResult run_closed_loop(const Scenario& scenario);
+RunResult run_closed_loop(const scenarios::Scenario& scenario);
 
 /// Splits a log into episodes by line and computes each one's indices.
 std::vector<LegResult> evaluate_legs(const std::vector<LogRow>& log,

@@ -22,10 +22,10 @@ nlohmann::json legs_json(const std::vector<LegResult>& legs);
 
 /// summary.json: "indices" (the first leg), "legs", "solver",
 /// "max_abs_r_ref_deg", "mission_complete", "wall_s" and the "scenario".
-nlohmann::json summary_json(const Scenario& scenario, const RunResult& result);
+nlohmann::json summary_json(const scenarios::Scenario& scenario, const RunResult& result);
 
 /// The scenario as the flat key/value map that `mpcg simulate --config` reads.
-nlohmann::json scenario_json(const Scenario& scenario);
+nlohmann::json scenario_json(const scenarios::Scenario& scenario);
 
 /// Reads a log.csv back (ours, or a real vehicle's). Needs the columns
 /// t, s, d, r_ref, r and line, in any order; the other LogRow columns are
@@ -37,7 +37,7 @@ std::vector<LogRow> read_log_csv(const std::filesystem::path& file);
 const std::vector<const char*>& required_log_columns();
 
 /// Writes log.csv and summary.json into `directory` (created if needed).
-void write_run(const std::filesystem::path& directory, const Scenario& scenario,
+void write_run(const std::filesystem::path& directory, const scenarios::Scenario& scenario,
                const RunResult& result);
 
 }  // namespace mpcg::simulation

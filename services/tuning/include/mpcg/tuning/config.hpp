@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "mpcg/indices/score.hpp"
-#include "mpcg/simulation/scenario.hpp"
+#include "mpcg/scenario/scenario.hpp"
 
 namespace mpcg::tuning {
 
@@ -65,7 +65,7 @@ struct Limits {
 };
 
 struct TuningConfig {
-  simulation::Scenario base;  ///< defaults overlaid with the `scenario:` mapping
+  scenarios::Scenario base;  ///< defaults overlaid with the `scenario:` mapping
   std::optional<Stage1Grid> stage1;
   std::optional<Stage2Grid> stage2;
   std::array<double, indices::kIndexCount> weights = indices::all_ones();
@@ -75,7 +75,7 @@ struct TuningConfig {
 /// Applies a YAML mapping of scenario settings. The key table lives with the
 /// command line (clients/mpcg/scenario_config), which this library cannot
 /// depend on, so the caller passes it in.
-using ScenarioLoader = std::function<void(simulation::Scenario&, const YAML::Node&)>;
+using ScenarioLoader = std::function<void(scenarios::Scenario&, const YAML::Node&)>;
 
 /// Parses a whole tuning config. Throws mpcg::InputError naming the key in
 /// dotted form: "stage1.Tp[2]", "stage2.initial_conditions[0].d0",

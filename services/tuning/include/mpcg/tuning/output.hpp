@@ -33,7 +33,7 @@ std::string report_markdown(const TuningConfig& config, const TuningResults& res
 /// The scenario as YAML in the keys of `mpcg simulate --config`: all of
 /// simulation::scenario_json plus the solver and run details it leaves out,
 /// numbers exact to the last bit.
-std::string scenario_yaml(const simulation::Scenario& scenario, const std::string& comment);
+std::string scenario_yaml(const scenarios::Scenario& scenario, const std::string& comment);
 
 /// Writes the files above into `directory` (created) and returns their paths.
 std::vector<std::filesystem::path> write_outputs(const std::filesystem::path& directory,

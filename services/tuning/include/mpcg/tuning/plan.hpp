@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "mpcg/simulation/scenario.hpp"
+#include "mpcg/scenario/scenario.hpp"
 #include "mpcg/tuning/config.hpp"
 
 namespace mpcg::tuning {
@@ -16,7 +16,7 @@ struct RunSpec {
   std::size_t index = 0;      ///< position in the stage's run list
   std::size_t candidate = 0;  ///< which parameter set
   std::size_t ic = 0;         ///< which initial condition
-  simulation::Scenario scenario;
+  scenarios::Scenario scenario;
 };
 
 struct StagePlan {

@@ -53,7 +53,7 @@ inline bool operator!=(const RunOutcome& a, const RunOutcome& b) {
 
 /// Grades a finished run: the first leg's indices, its solve times, and
 /// whether it converged under `limits`.
-RunOutcome classify(const simulation::Scenario& scenario, const simulation::RunResult& result,
+RunOutcome classify(const scenarios::Scenario& scenario, const simulation::RunResult& result,
                     const Limits& limits);
 
 /// The outcome of a run that threw.
@@ -61,10 +61,10 @@ RunOutcome failed_run(const std::string& message);
 
 /// Turns a scenario into an outcome. The real one is run_closed_loop +
 /// classify; tests inject fakes.
-using RunFunction = std::function<RunOutcome(const simulation::Scenario&)>;
+using RunFunction = std::function<RunOutcome(const scenarios::Scenario&)>;
 
 /// The same with the run's position in the list (e.g. to name its files).
-using IndexedRunFunction = std::function<RunOutcome(std::size_t, const simulation::Scenario&)>;
+using IndexedRunFunction = std::function<RunOutcome(std::size_t, const scenarios::Scenario&)>;
 
 /// The real run function for `limits`.
 RunFunction closed_loop_runner(const Limits& limits);
@@ -82,11 +82,11 @@ struct RunnerOptions {
 /// exception here. Must be called from a single-threaded process (fork). The
 /// progress is a bar redrawn in place when the stream is a terminal, else one
 /// line per ~10 % of the runs.
-std::vector<RunOutcome> run_all(const std::vector<simulation::Scenario>& scenarios,
+std::vector<RunOutcome> run_all(const std::vector<scenarios::Scenario>& scenarios,
                                 const RunFunction& run, const RunnerOptions& options = {});
 
 /// run_all with the index passed to the run function.
-std::vector<RunOutcome> run_all_indexed(const std::vector<simulation::Scenario>& scenarios,
+std::vector<RunOutcome> run_all_indexed(const std::vector<scenarios::Scenario>& scenarios,
                                         const IndexedRunFunction& run,
                                         const RunnerOptions& options = {});
 

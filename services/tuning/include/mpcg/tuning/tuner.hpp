@@ -56,7 +56,7 @@ void stage1_pick(const TuningConfig& config, const StageData& stage1, double& Tp
 /// The chosen scenario: the base with the picks of the complete stages (the
 /// horizon from stage 2's plan when stage 2 ran, else stage 1's pick), from
 /// the base scenario's initial condition.
-simulation::Scenario chosen_scenario(const TuningConfig& config, const TuningResults& results);
+scenarios::Scenario chosen_scenario(const TuningConfig& config, const TuningResults& results);
 
 /// Combines shard results of the same config. Each stage present in any part
 /// must be complete after the merge; a run present twice must have equal

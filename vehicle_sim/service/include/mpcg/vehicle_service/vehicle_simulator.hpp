@@ -15,7 +15,7 @@
 // yaw torque (dynamic), the last surge speed or surge force held. Counted
 // (one deadline miss per episode, safe_steps() per sample) and logged.
 //
-// The NavState reports what simulation::NavigationSource measures (the
+// The NavState reports what navigation::NavigationSource measures (the
 // truth unless the scenario adds a sensor or noise), drawn once per seq.
 #pragma once
 
@@ -27,8 +27,8 @@
 
 #include "mpcg/dds/messages.hpp"
 #include "mpcg/service/counters.hpp"
-#include "mpcg/simulation/navigation_source.hpp"
-#include "mpcg/simulation/scenario.hpp"
+#include "mpcg/navigation/navigation_source.hpp"
+#include "mpcg/scenario/scenario.hpp"
 #include "mpcg/vehicle/vehicle.hpp"
 
 namespace mpcg::vehicle_service {
@@ -37,7 +37,7 @@ class VehicleSimulator {
  public:
   /// Validates `scenario` (mpcg::InputError naming the key); command_timeout
   /// in s of wall time (> 0).
-  VehicleSimulator(const simulation::Scenario& scenario, std::string vehicle_id, bool lockstep,
+  VehicleSimulator(const scenarios::Scenario& scenario, std::string vehicle_id, bool lockstep,
                    double command_timeout = 1.0);
   ~VehicleSimulator();
 
@@ -92,9 +92,9 @@ class VehicleSimulator {
   vehicle::ActuatorCommand command_;
   std::uint64_t seq_ = 0;
   bool answered_ = false;
-  simulation::NavigationSource navigation_;
-  simulation::Scenario scenario_;  // for a fresh navigation on resume
-  simulation::Measurement measured_;
+  navigation::NavigationSource navigation_;
+  scenarios::Scenario scenario_;  // for a fresh navigation on resume
+  navigation::Measurement measured_;
   msg::NavSource source_ = msg::NavSource::kSimulator;
   bool seen_command_ = false;
   double command_at_ = 0.0;

@@ -1,0 +1,2 @@
+add_subdirectory(service)  # FaultChannel: the faults, no middleware
+add_subdirectory(app)      # the fault_proxy process

@@ -1,0 +1,96 @@
+// Parameters of the line-following MPC (paper eqs. (1)-(3), (7)-(9)).
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "mpcg/common/angles.hpp"
+
+namespace mpcg::mpc {
+
+/// The prediction model's cross-track dynamics.
+enum class PredictionModel {
+  kLinear,  ///< d' = U beta + nu_hat           (paper eq. 1, linearised)
+  kSin,     ///< d' = U sin(beta) + nu_hat      (paper eq. 1, full)
+};
+
+/// How Nsteps splits the horizon (shared/spec/scenarios.md).
+enum class HorizonMode {
+  /// ACADO's OCP(0, Tp, Nsteps): Nsteps equal control intervals of Tp / Nsteps.
+  kAcado,
+  /// The paper's other reading, Tc = Nsteps * Ts: Nsteps control intervals of
+  /// Ts, the last control held over the rest of the horizon.
+  kControlHorizon,
+};
+
+/// Radau IIA points per collocation element that the transcription supports.
+inline constexpr int kMinCollocationDegree = 1;
+inline constexpr int kMaxCollocationDegree = 5;
+
+struct IpoptSettings {
+  double tol = 1e-6;             ///< Ipopt "tol"
+  double acceptable_tol = 1e-4;  ///< Ipopt "acceptable_tol"
+  int max_iter = 100;            ///< Ipopt "max_iter"
+  /// s of wall time one solve may take before it is stopped and counted as
+  /// over budget. Enforced in Ipopt's intermediate callback, not with Ipopt's
+  /// max_cpu_time: Ipopt 3.11 counts that from the application's first solve,
+  /// so with ReOptimizeTNLP every later solve would be "over time".
+  double max_solve_time = 0.1;
+  bool warm_start = true;  ///< start from the shifted previous solution
+  int print_level = 0;
+  /// Further Ipopt options by name, passed as they are (numbers as text);
+  /// they override the ones above.
+  std::map<std::string, std::string> extra;
+};
+
+struct MpcSettings {
+  double Tp = 30.0;  ///< s, prediction horizon
+  int Nsteps = 10;   ///< control intervals
+  HorizonMode horizon_mode = HorizonMode::kAcado;
+  double Ts =
+      0.125;  ///< s, sampling time (used by the control-horizon mode and the warm-start shift)
+  PredictionModel model = PredictionModel::kLinear;
+  bool use_dint = true;  ///< include the integral state d_int (eq. 3)
+  double Kd = 1.0;
+  double Kbeta = 0.001;
+  double Kdint = 0.01;
+  double U = 0.5;                   ///< m/s, surge speed through the water
+  double r_max = deg_to_rad(20.0);  ///< rad/s, |r| <= r_max (eq. 9)
+  double beta_bound = kPi;          ///< rad, |beta| <= beta_bound (eq. 8)
+  double nu_hat = 0.0;              ///< m/s, current estimate across the line
+  /// m, anti-windup of d_int: the guidance integrates d only while |d| is
+  /// below this (0: always, the paper's eq. 3). Far from the line the linear
+  /// model's d' = U beta is wrong and d_int would wind up (docs/mpc.md).
+  double d_int_zone = 0.0;
+  int collocation_degree = 3;       ///< Radau IIA points per element, 1..5
+  int elements_per_interval = 1;    ///< collocation elements per control interval
+  IpoptSettings ipopt;
+};
+
+/// The settings for simulated time (mpcg simulate, lock-step runs). The
+/// per-solve wall-time budget is 2 s instead of the real-time 0.1 s: a
+/// simulated run must give the same trajectory however loaded the machine is
+/// (parallel tuning, CI), and its solve-time statistics still show what real
+/// time would have cost.
+MpcSettings simulated_time_settings();
+
+/// Most collocation elements per control interval times control intervals
+/// (Nsteps * elements_per_interval) validate() accepts. The NLP grows with
+/// it (the control-horizon tail at most doubles it); beyond this a single
+/// configuration message could make guidance allocate gigabytes, or overflow
+/// the int indices, instead of being rejected. The paper uses Nsteps <= 20.
+inline constexpr int kMaxIntervalElements = 1000;
+
+/// Throws mpcg::InputError naming the first bad field: Tp <= 0, Nsteps < 1,
+/// Ts <= 0, negative weights, r_max <= 0, U <= 0, a non-finite value, a
+/// degree outside 1..5, elements_per_interval < 1, Nsteps *
+/// elements_per_interval > kMaxIntervalElements, tolerances <= 0.
+void validate(const MpcSettings& settings);
+
+const char* to_string(PredictionModel model);
+const char* to_string(HorizonMode mode);
+/// Parse "linear"/"sin" and "acado"/"control-horizon"; throw InputError(field).
+PredictionModel parse_model(const std::string& text, const std::string& field = "model");
+HorizonMode parse_horizon_mode(const std::string& text, const std::string& field = "horizon-mode");
+
+}  // namespace mpcg::mpc

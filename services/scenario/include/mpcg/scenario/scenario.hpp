@@ -1,0 +1,81 @@
+// One closed-loop scenario: the mission, the vehicle, the environment and
+// the guidance parameters. The defaults are the paper's simulation
+// (section IV, shared/spec/scenarios.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <memory>
+
+#include "mpcg/control/low_level_controller.hpp"
+#include "mpcg/guidance/guidance_settings.hpp"
+#include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/navigation/navigation_source.hpp"
+#include "mpcg/path/line.hpp"
+#include "mpcg/vehicle/dynamic_model.hpp"
+#include "mpcg/vehicle/vehicle.hpp"
+
+namespace mpcg::scenarios {
+
+enum class VehicleKind { kKinematic, kDynamic };
+
+struct Scenario {
+  /// The MPC's parameters (Tp, Nsteps, weights, model, ...). Its U and r_max
+  /// are overwritten from `U` and `r_max` below, which the whole loop shares.
+  mpc::MpcSettings mpc = mpc::simulated_time_settings();
+
+  /// The mission: a line through the origin along the earth y axis.
+  std::vector<path::Point> waypoints{{0.0, 0.0}, {0.0, 100.0}};
+  double switch_distance = 0.0;  ///< m, switch legs this far before a line's end
+
+  // Initial state relative to the first line (the controller model's d0,
+  // beta0 of the paper; d_int0 = 0).
+  double d0 = 0.0;     ///< m
+  double beta0 = kPi;  ///< rad: pointing backwards along the line
+  double s0 = 0.0;     ///< m
+
+  double U = 0.5;                   ///< m/s, surge speed through the water
+  double r_max = deg_to_rad(20.0);  ///< rad/s, yaw-rate bound of the guidance
+  vehicle::Current current{0.2, 0.0};
+
+  double Ts = 0.125;               ///< s, guidance sample time
+  double duration = 120.0;         ///< s of simulated time
+  int rk4_substeps = 4;            ///< RK4 steps per Ts for the vehicle
+  double epsilon = 0.1;            ///< m, the steady-state zone of the indices
+  bool stop_when_complete = true;  ///< end the run when the last line's end is passed
+
+  guidance::LawKind guidance = guidance::LawKind::kMpc;
+  guidance::LcfParameters lcf;
+  guidance::IlosParameters ilos;  ///< LOS uses its lookahead with sigma = 0
+
+  navigation::NavigationSettings navigation;
+
+  VehicleKind vehicle = VehicleKind::kKinematic;
+  vehicle::DynamicParameters dynamics;
+  control::LowLevelGains low_level;
+};
+
+/// The MPC settings as the loop uses them (U, r_max, Ts from the scenario).
+mpc::MpcSettings effective_mpc(const Scenario& scenario);
+
+/// Throws mpcg::InputError naming the first bad field.
+void validate(const Scenario& scenario);
+
+const char* to_string(VehicleKind kind);
+VehicleKind parse_vehicle(const std::string& text, const std::string& field = "vehicle");
+
+/// The vehicle model a scenario asks for, with its current.
+std::unique_ptr<vehicle::VehicleModel> make_vehicle(const Scenario& scenario);
+
+/// The vehicle's state at t = 0: d0, beta0, s0 relative to the first line,
+/// surge U, no yaw rate (what both the in-process loop and vehicle_sim start from).
+vehicle::VehicleState initial_state(const Scenario& scenario);
+
+/// The paper's experiments (section V) in simulation, by name: "surface"
+/// (GPS) or "underwater" (USBL); the same as config/experiment-*.yaml.
+/// Throws mpcg::InputError ("scenario") for another name.
+Scenario experiment_scenario(const std::string& name);
+
+}  // namespace mpcg::scenarios

@@ -1,0 +1,96 @@
+#include "mpcg/scenario/scenario.hpp"
+
+#include <string>
+
+#include "mpcg/common/angles.hpp"
+#include "mpcg/common/input_error.hpp"
+#include "mpcg/path/line.hpp"
+#include "mpcg/vehicle/kinematic_model.hpp"
+
+namespace mpcg::scenarios {
+
+mpc::MpcSettings effective_mpc(const Scenario& scenario) {
+  mpc::MpcSettings settings = scenario.mpc;
+  settings.U = scenario.U;
+  settings.r_max = scenario.r_max;
+  settings.Ts = scenario.Ts;
+  return settings;
+}
+
+void validate(const Scenario& s) {
+  path::lines_from_waypoints(s.waypoints);  // throws for fewer than two distinct waypoints
+  require_non_negative("switch-distance", s.switch_distance);
+  require_finite("d0", s.d0);
+  require_finite("beta0", s.beta0);
+  require_finite("s0", s.s0);
+  require_positive("U", s.U);
+  require_positive("rmax-deg", s.r_max);
+  require_finite("current-x", s.current.x);
+  require_finite("current-y", s.current.y);
+  require_positive("Ts", s.Ts);
+  require_positive("duration", s.duration);
+  if (s.rk4_substeps < 1) throw InputError("rk4-substeps", "must be >= 1");
+  require_positive("epsilon", s.epsilon);
+  if (s.vehicle == VehicleKind::kDynamic) vehicle::validate(s.dynamics);
+  guidance::validate(s.lcf);
+  guidance::validate(s.ilos);
+  navigation::validate(s.navigation);
+  mpc::validate(effective_mpc(s));
+}
+
+const char* to_string(VehicleKind kind) {
+  return kind == VehicleKind::kKinematic ? "kinematic" : "dynamic";
+}
+
+VehicleKind parse_vehicle(const std::string& text, const std::string& field) {
+  if (text == "kinematic") return VehicleKind::kKinematic;
+  if (text == "dynamic") return VehicleKind::kDynamic;
+  throw InputError(field, "must be 'kinematic' or 'dynamic', got '" + text + "'");
+}
+
+std::unique_ptr<vehicle::VehicleModel> make_vehicle(const Scenario& scenario) {
+  if (scenario.vehicle == VehicleKind::kDynamic) {
+    return std::make_unique<vehicle::DynamicModel>(scenario.dynamics, scenario.current);
+  }
+  return std::make_unique<vehicle::KinematicModel>(scenario.current);
+}
+
+vehicle::VehicleState initial_state(const Scenario& scenario) {
+  const path::Line first = path::lines_from_waypoints(scenario.waypoints).front();
+  const path::Point p = first.point_at(scenario.s0, scenario.d0);
+  return {p.x, p.y, first.heading() + scenario.beta0, scenario.U, 0.0};
+}
+
+Scenario experiment_scenario(const std::string& name) {
+  navigation::SensorKind sensor;
+  if (name == "surface") {
+    sensor = navigation::SensorKind::kGps;
+  } else if (name == "underwater") {
+    sensor = navigation::SensorKind::kUsbl;
+  } else {
+    throw InputError("scenario",
+                     "expected 'surface', 'underwater' or a YAML file, got '" + name + "'");
+  }
+  Scenario s;
+  // Section V: no d_int, Kbeta = 0.1 (Kd = 1), U = 0.2 m/s, |r| <= 12 deg/s,
+  // negligible current; Tp, Nsteps and the model as chosen in section IV.
+  s.mpc.use_dint = false;
+  s.mpc.Kd = 1.0;
+  s.mpc.Kbeta = 0.1;
+  s.U = 0.2;
+  s.r_max = deg_to_rad(12.0);
+  s.current = {0.0, 0.0};
+  // Ours: 4 legs of 20 m, 5 m apart (7 lines with the cross legs), started
+  // 2 m to the right of the first leg, parallel to it.
+  s.waypoints = path::lawnmower_waypoints({0.0, 0.0}, 0.0, 20.0, 5.0, 4);
+  s.d0 = -2.0;
+  s.beta0 = 0.0;
+  s.duration = 800.0;
+  // The yaw-rate loop (P, Kp = 0.4) and the heading PID act on yaw torque.
+  s.vehicle = VehicleKind::kDynamic;
+  s.navigation.sensor = sensor;
+  s.navigation.seed = 1;
+  return s;
+}
+
+}  // namespace mpcg::scenarios

@@ -1,0 +1,219 @@
+#include "mpcg/scenario/scenario_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "mpcg/common/angles.hpp"
+#include "mpcg/common/input_error.hpp"
+#include "mpcg/common/parse.hpp"
+
+namespace mpcg::scenarios {
+
+namespace {
+
+// Builders for the table below: `field` gives the setting's place in a
+// Scenario, so each row names a key, its help and where it goes.
+template <typename Field>
+SettingSpec number(std::string key, std::string help, Field field) {
+  return {key, std::move(help), false,
+          [key, field](Scenario& s, const std::string& v) { field(s) = parse_number(key, v); }};
+}
+
+/// Given in degrees (per second), kept in radians.
+template <typename Field>
+SettingSpec degrees(std::string key, std::string help, Field field) {
+  return {key, std::move(help), false, [key, field](Scenario& s, const std::string& v) {
+            field(s) = deg_to_rad(parse_number(key, v));
+          }};
+}
+
+template <typename Field>
+SettingSpec integer(std::string key, std::string help, Field field) {
+  return {key, std::move(help), false,
+          [key, field](Scenario& s, const std::string& v) { field(s) = parse_integer(key, v); }};
+}
+
+template <typename Setter>
+SettingSpec custom(std::string key, std::string help, Setter setter, bool is_switch = false) {
+  return {key, std::move(help), is_switch,
+          [key, setter](Scenario& s, const std::string& v) { setter(s, key, v); }};
+}
+
+std::string normalise_key(std::string key) {
+  std::replace(key.begin(), key.end(), '_', '-');
+  return key;
+}
+
+const SettingSpec* find_setting(const std::string& key) {
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (spec.key == key) return &spec;
+  }
+  return nullptr;
+}
+
+// A scalar's text. yaml-cpp's as<std::string>() throws its own BadConversion
+// for a sequence or a mapping (`[0, {1: 2}]`, `? [a]: 1`); this names the field.
+std::string scalar_text(const YAML::Node& node, const std::string& field, const char* expected) {
+  if (!node.IsScalar()) throw InputError(field, expected);
+  return node.Scalar();
+}
+
+// A YAML value as the text the command line would carry.
+std::string yaml_scalar_text(const std::string& key, const YAML::Node& node) {
+  if (key == "waypoints" && node.IsSequence()) {
+    std::ostringstream text;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node point = node[i];
+      if (!point.IsSequence() || point.size() != 2) {
+        throw InputError("waypoints[" + std::to_string(i) + "]", "expected [x, y]");
+      }
+      const std::string field = "waypoints[" + std::to_string(i) + "]";
+      text << (i ? ";" : "") << scalar_text(point[0], field + ".x", "expected a number") << ","
+           << scalar_text(point[1], field + ".y", "expected a number");
+    }
+    return text.str();
+  }
+  return scalar_text(node, key, "expected a single value");
+}
+
+}  // namespace
+
+std::vector<path::Point> parse_waypoints(const std::string& text) {
+  std::vector<path::Point> points;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ';')) {
+    const std::string field = "waypoints[" + std::to_string(points.size()) + "]";
+    const auto comma = item.find(',');
+    if (comma == std::string::npos) throw InputError(field, "expected 'x,y', got '" + item + "'");
+    points.push_back({parse_number(field + ".x", item.substr(0, comma)),
+                      parse_number(field + ".y", item.substr(comma + 1))});
+  }
+  return points;
+}
+
+const std::vector<SettingSpec>& scenario_settings() {
+  // clang-format off
+  static const std::vector<SettingSpec> settings = {
+      number("Tp", "prediction horizon [s]", [](Scenario& s) -> double& { return s.mpc.Tp; }),
+      integer("Nsteps", "control intervals over the horizon", [](Scenario& s) -> int& { return s.mpc.Nsteps; }),
+      custom("horizon-mode", "acado (Nsteps intervals of Tp/Nsteps) | control-horizon (Tc = Nsteps*Ts)",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.horizon_mode = mpc::parse_horizon_mode(v, k); }),
+      number("Kd", "weight of d^2", [](Scenario& s) -> double& { return s.mpc.Kd; }),
+      number("Kbeta", "weight of beta^2", [](Scenario& s) -> double& { return s.mpc.Kbeta; }),
+      number("Kdint", "weight of d_int^2", [](Scenario& s) -> double& { return s.mpc.Kdint; }),
+      custom("model", "prediction model: linear | sin",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.model = mpc::parse_model(v, k); }),
+      custom("no-dint", "leave the integral state d_int out of the model",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); }, true),
+      number("nu-hat", "current estimate across the line fed to the model [m/s]", [](Scenario& s) -> double& { return s.mpc.nu_hat; }),
+      number("d-int-zone", "anti-windup: integrate d into d_int only while |d| < this [m]; 0 = always",
+             [](Scenario& s) -> double& { return s.mpc.d_int_zone; }),
+      integer("collocation-degree", "Radau IIA points per element (1-5)", [](Scenario& s) -> int& { return s.mpc.collocation_degree; }),
+      integer("elements-per-interval", "collocation elements per control interval",
+              [](Scenario& s) -> int& { return s.mpc.elements_per_interval; }),
+      number("tol", "Ipopt tolerance", [](Scenario& s) -> double& { return s.mpc.ipopt.tol; }),
+      integer("max-iter", "Ipopt iteration limit per solve", [](Scenario& s) -> int& { return s.mpc.ipopt.max_iter; }),
+      number("max-solve-time", "wall-time budget per solve [s]", [](Scenario& s) -> double& { return s.mpc.ipopt.max_solve_time; }),
+      number("d0", "initial cross-track error [m]", [](Scenario& s) -> double& { return s.d0; }),
+      number("beta0", "initial heading error [rad] (pi: pointing backwards)", [](Scenario& s) -> double& { return s.beta0; }),
+      number("s0", "initial along-track position [m]", [](Scenario& s) -> double& { return s.s0; }),
+      number("U", "surge speed through the water [m/s]", [](Scenario& s) -> double& { return s.U; }),
+      number("current-x", "current, earth x [m/s]", [](Scenario& s) -> double& { return s.current.x; }),
+      number("current-y", "current, earth y [m/s]", [](Scenario& s) -> double& { return s.current.y; }),
+      degrees("rmax-deg", "yaw-rate bound [deg/s]", [](Scenario& s) -> double& { return s.r_max; }),
+      number("duration", "simulated time [s]", [](Scenario& s) -> double& { return s.duration; }),
+      number("Ts", "guidance sample time [s]", [](Scenario& s) -> double& { return s.Ts; }),
+      number("epsilon", "steady-state zone of the indices [m]", [](Scenario& s) -> double& { return s.epsilon; }),
+      number("switch-distance", "switch legs this far before a line's end [m]", [](Scenario& s) -> double& { return s.switch_distance; }),
+      integer("rk4-substeps", "RK4 steps per sample for the vehicle", [](Scenario& s) -> int& { return s.rk4_substeps; }),
+      custom("vehicle", "vehicle model: kinematic | dynamic",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.vehicle = parse_vehicle(v, k); }),
+      custom("waypoints", "mission waypoints 'x1,y1;x2,y2;...' [m]",
+             [](Scenario& s, const std::string&, const std::string& v) { s.waypoints = parse_waypoints(v); }),
+      // Guidance laws and navigation (docs/baselines.md, docs/navigation.md).
+      custom("guidance", "guidance law: mpc | lcf | ilos | los",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.guidance = guidance::parse_law(v, k); }),
+      degrees("lcf-approach-angle-deg", "LCF approach angle theta_a [deg]", [](Scenario& s) -> double& { return s.lcf.approach_angle; }),
+      number("lcf-k-delta", "LCF approach-angle slope k_delta [1/m]", [](Scenario& s) -> double& { return s.lcf.k_delta; }),
+      number("lcf-k-target", "LCF virtual-target gain k1 [1/s]", [](Scenario& s) -> double& { return s.lcf.k_target; }),
+      number("los-lookahead", "(I)LOS lookahead distance Delta [m]", [](Scenario& s) -> double& { return s.ilos.lookahead; }),
+      number("ilos-sigma", "ILOS integral gain sigma [m/s]", [](Scenario& s) -> double& { return s.ilos.sigma; }),
+      custom("navigation", "position source: ideal | gps | usbl (through the navigation filter)",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.navigation.sensor = navigation::parse_sensor(v, k); }),
+      custom("seed", "seed of the sensor noise", [](Scenario& s, const std::string& k, const std::string& v) {
+               const double seed = parse_number(k, v);
+               if (seed < 0.0 || seed != std::floor(seed) || seed > 9007199254740992.0)
+                 throw InputError(k, "expected a whole number >= 0, got '" + v + "'");
+               s.navigation.seed = static_cast<std::uint64_t>(seed);
+             }),
+      // White Gaussian noise on what the sensors report (default 0: off).
+      number("position-noise", "noise on the reported position, sigma per axis [m]",
+             [](Scenario& s) -> double& { return s.navigation.position_sigma; }),
+      degrees("heading-noise-deg", "noise on the reported heading, sigma [deg]",
+              [](Scenario& s) -> double& { return s.navigation.heading_sigma; }),
+      degrees("yaw-rate-noise-deg", "noise on the reported yaw rate, sigma [deg/s]",
+              [](Scenario& s) -> double& { return s.navigation.yaw_rate_sigma; }),
+      number("surge-noise", "noise on the reported surge speed, sigma [m/s]",
+             [](Scenario& s) -> double& { return s.navigation.surge_sigma; }),
+  };
+  // clang-format on
+  return settings;
+}
+
+void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::string& source) {
+  if (settings.IsNull()) return;  // an empty file changes nothing
+  if (!settings.IsMap()) throw InputError("config", source + ": expected a mapping of settings");
+  for (const auto& entry : settings) {
+    const std::string key =
+        normalise_key(scalar_text(entry.first, "config", "a setting's name must be plain text"));
+    const SettingSpec* spec = find_setting(key);
+    if (spec == nullptr) {
+      // `"": 1` has no key to name: report it under the file's field.
+      throw InputError(key.empty() ? "config" : key, "unknown setting '" + key + "' in " + source);
+    }
+    spec->apply(scenario, yaml_scalar_text(key, entry.second));
+  }
+}
+
+void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& error) {
+    throw InputError("config", file.string() + ": " + error.what());
+  }
+  apply_yaml_node(scenario, root, file.string());
+}
+
+void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& only) {
+  command_ = &command;
+  command.add_option("--config", config_file_, "YAML file with any of the settings below")
+      ->check(CLI::ExistingFile);
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), spec.key) == only.end()) continue;
+    registered_.push_back(spec.key);
+    if (spec.is_switch) {
+      command.add_flag("--" + spec.key, switches_[spec.key], spec.help);
+    } else {
+      command.add_option("--" + spec.key, values_[spec.key], spec.help);
+    }
+  }
+}
+
+Scenario ScenarioOptions::build(Scenario scenario) const {
+  if (!config_file_.empty()) apply_yaml_file(scenario, config_file_);
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (std::find(registered_.begin(), registered_.end(), spec.key) == registered_.end()) continue;
+    if (command_->count("--" + spec.key) == 0) continue;  // not given: keep default/config
+    spec.apply(scenario,
+               spec.is_switch ? (switches_.at(spec.key) ? "true" : "false") : values_.at(spec.key));
+  }
+  validate(scenario);
+  return scenario;
+}
+
+}  // namespace mpcg::scenarios
