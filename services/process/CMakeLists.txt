@@ -1,7 +1,14 @@
-# What the DDS processes and clients share: common flags, participant,
-# stop flag, Status heartbeat; and child processes for the launcher and the
-# system tests.
-add_library(mpcg_process src/process_options.cpp src/child_process.cpp)
+# What the processes and clients share. Without middleware: the stop flag,
+# the monotonic clock, the wake-up and child processes (the launcher and the
+# system tests start processes with it) ...
+add_library(mpcg_process_runtime src/runtime.cpp src/child_process.cpp)
+target_include_directories(mpcg_process_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+mpcg_set_warnings(mpcg_process_runtime)
+
+# ... and on DDS: the common flags, the participant, streaming QoS, message
+# time and the Status heartbeat.
+add_library(mpcg_process src/process_options.cpp)
 target_include_directories(mpcg_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mpcg_process PUBLIC mpcg_dds mpcg_checks CLI11::CLI11 PRIVATE spdlog::spdlog)
+target_link_libraries(mpcg_process PUBLIC mpcg_process_runtime mpcg_dds mpcg_checks CLI11::CLI11
+                                   PRIVATE spdlog::spdlog)
 mpcg_set_warnings(mpcg_process)

@@ -3,21 +3,9 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <cstdlib>
 
 namespace mpcg::process {
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_stop_signal(int /*signal*/) {
-  g_stop.store(true);
-}
-
-}  // namespace
 
 void add_process_flags(CLI::App& app, ProcessOptions& options) {
   app.add_option("--dds", options.dds, "DDS vendor: cyclone | fastdds (default $MPCG_DDS_VENDOR)")
@@ -74,23 +62,6 @@ dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType
     qos.max_instances = 64;  // a reader's take buffer is instances x depth
   }
   return qos;
-}
-
-void install_stop_handlers() {
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-}
-
-bool stop_requested() {
-  return g_stop.load();
-}
-
-void request_stop() {
-  g_stop.store(true);
-}
-
-double monotonic_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 msg::Time wall_time() {

@@ -1,6 +1,7 @@
 // What every mpcg DDS process and client shares: the --dds, --domain,
-// --lockstep and --log-level flags, the participant they give, a stop flag
-// for SIGINT/SIGTERM, clocks, and the Status heartbeat.
+// --lockstep and --log-level flags, the participant they give, the streaming
+// QoS, message time and the Status heartbeat. What needs no DDS (stop flag,
+// monotonic clock, child processes) is in mpcg_process_runtime.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "mpcg/dds/participant.hpp"
+#include "mpcg/process/runtime.hpp"
 #include "mpcg/service/counters.hpp"
 
 namespace mpcg::process {
@@ -49,13 +51,6 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
 dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType type,
                            bool keep_every_sample);
 
-/// Installs SIGINT/SIGTERM handlers that set the stop flag.
-void install_stop_handlers();
-bool stop_requested();
-void request_stop();
-
-/// s on the monotonic clock (for timeouts and staleness).
-double monotonic_seconds();
 /// The wall clock as a message time (real-time stamps).
 msg::Time wall_time();
 
