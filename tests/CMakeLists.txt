@@ -45,6 +45,12 @@ mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cp
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
 add_subdirectory(dds)
 
+# The layering of docs/architecture.md, on the sources and the binaries.
+add_test(NAME layers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/check-layers.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:vehicle_sim>)
+set_tests_properties(layers PROPERTIES LABELS unit)
+
 # Faults under load in one process (label faults, in the default run): the
 # processes' services on a simulated clock with a FaultChannel in between.
 add_library(mpcg_fault_loop STATIC support/fault_loop.cpp)
