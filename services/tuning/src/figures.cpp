@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <stdexcept>
 
 #include "mpcg/simulation/run_output.hpp"
@@ -17,29 +16,11 @@ std::string g(double value) {
   return text;
 }
 
-const RunSpec& run_of(const StagePlan& plan, std::size_t candidate, std::size_t ic) {
-  return plan.runs[candidate * plan.initial_conditions + ic];
-}
-
-// The best-ranked candidate of each Tp, in the grid's Tp order.
-std::vector<std::size_t> best_per_tp(const StagePlan& plan, const StageScores& scores) {
-  std::vector<double> order;
-  std::map<double, std::size_t> best;
-  for (const CandidateScore& c : scores.candidates) {
-    const double tp = run_of(plan, c.candidate, 0).scenario.mpc.Tp;
-    if (!best.count(tp)) order.push_back(tp);
-    if (!best.count(tp) || c.rank < scores.candidates[best[tp]].rank) best[tp] = c.candidate;
-  }
-  std::vector<std::size_t> candidates;
-  for (double tp : order) candidates.push_back(best[tp]);
-  return candidates;
-}
-
 void add_stage1(const TuningConfig& config, const StageData& stage, std::vector<FigureRun>& runs) {
   const StageScores scores = score_stage(stage.plan, stage.all(), config.weights);
   for (std::size_t ic = 0; ic < stage.plan.initial_conditions; ++ic) {
-    for (std::size_t candidate : best_per_tp(stage.plan, scores)) {
-      const RunSpec& spec = run_of(stage.plan, candidate, ic);
+    for (std::size_t candidate : scores.best_per_tp(stage.plan)) {
+      const RunSpec& spec = stage.plan.run(candidate, ic);
       const mpc::MpcSettings& m = spec.scenario.mpc;
       runs.push_back({"s1-ic" + std::to_string(ic) + "-run" + std::to_string(spec.index),
                       "stage1-ic" + std::to_string(ic),
@@ -52,7 +33,7 @@ void add_stage2(const TuningConfig& config, const StageData& stage, std::vector<
   const StageScores scores = score_stage(stage.plan, stage.all(), config.weights);
   const std::vector<std::size_t> order = scores.ranking();
   for (std::size_t pos = 0; pos < std::min<std::size_t>(6, order.size()); ++pos) {
-    const RunSpec& spec = run_of(stage.plan, order[pos], 0);
+    const RunSpec& spec = stage.plan.run(order[pos], 0);
     const mpc::MpcSettings& m = spec.scenario.mpc;
     runs.push_back({"s2-run" + std::to_string(spec.index), "stage2",
                     "#" + std::to_string(pos + 1) + ": Kd = " + g(m.Kd) +

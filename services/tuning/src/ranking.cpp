@@ -1,6 +1,7 @@
 #include "mpcg/tuning/ranking.hpp"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
@@ -42,6 +43,24 @@ std::vector<CandidateScore> combine(const StagePlan& plan, const std::vector<Run
 }
 
 }  // namespace
+
+std::vector<std::size_t> StageScores::best_per_tp(const StagePlan& plan) const {
+  std::vector<double> order;
+  std::map<double, std::size_t> best_of_tp;
+  for (const CandidateScore& c : candidates) {
+    const double tp = plan.run(c.candidate, 0).scenario.mpc.Tp;
+    const auto found = best_of_tp.find(tp);
+    if (found == best_of_tp.end()) {
+      order.push_back(tp);
+      best_of_tp[tp] = c.candidate;
+    } else if (c.rank < candidates[found->second].rank) {
+      found->second = c.candidate;
+    }
+  }
+  std::vector<std::size_t> per_tp;
+  for (double tp : order) per_tp.push_back(best_of_tp[tp]);
+  return per_tp;
+}
 
 std::vector<std::size_t> StageScores::ranking() const {
   std::vector<std::size_t> order(candidates.size());

@@ -81,10 +81,6 @@ bool paper_ic(const RunSpec& run) {
   return run.scenario.d0 == 0.0 && std::abs(std::abs(run.scenario.beta0) - kPi) < 1e-6;
 }
 
-const RunSpec& run_of(const StagePlan& plan, std::size_t candidate, std::size_t ic) {
-  return plan.runs[candidate * plan.initial_conditions + ic];
-}
-
 std::string ic_text(const RunSpec& run) {
   return "d0 = " + g(run.scenario.d0) + " m, beta0 = " + format("%.5f", run.scenario.beta0) +
          " rad";
@@ -119,22 +115,15 @@ void write_table1(std::ostringstream& md, const StageData& stage, const StageSco
                   std::size_t ic) {
   const StagePlan& plan = stage.plan;
   const std::vector<RunOutcome> outcomes = stage.all();
-  // The best-ranked candidate of each Tp, in grid order of Tp.
-  std::vector<double> tps;
-  std::map<double, std::size_t> best;
-  for (const CandidateScore& c : scores.candidates) {
-    const double tp = run_of(plan, c.candidate, 0).scenario.mpc.Tp;
-    if (!best.count(tp)) tps.push_back(tp);
-    if (!best.count(tp) || c.rank < scores.candidates[best[tp]].rank) best[tp] = c.candidate;
-  }
-  const bool paper = paper_ic(run_of(plan, 0, ic));
-  md << "### " << ic_text(run_of(plan, 0, ic)) << "\n\n";
+  const bool paper = paper_ic(plan.run(0, ic));
+  md << "### " << ic_text(plan.run(0, ic)) << "\n\n";
   md << "| Tp [s] | Nsteps | row | " << kIndexHeader
      << " | Sigma_i,s | Sigma (all ICs) | rank | status | solve median / p95 / max [ms] |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (double tp : tps) {
-    const CandidateScore& c = scores.candidates[best[tp]];
-    const RunSpec& run = run_of(plan, c.candidate, ic);
+  for (std::size_t candidate : scores.best_per_tp(plan)) {
+    const CandidateScore& c = scores.candidates[candidate];
+    const RunSpec& run = plan.run(candidate, ic);
+    const double tp = run.scenario.mpc.Tp;
     md << "| " << g(tp) << " | " << run.scenario.mpc.Nsteps << " | ours |"
        << index_cells(outcomes[run.index]) << " "
        << format("%.1f", scores.runs[run.index].sigma_scaled) << " | " << format("%.1f", c.sigma)
@@ -159,13 +148,13 @@ void write_ranking(std::ostringstream& md, const StageData& stage, const StageSc
   const std::vector<std::size_t> order = scores.ranking();
   for (std::size_t pos = 0; pos < std::min(rows, order.size()); ++pos) {
     const CandidateScore& c = scores.candidates[order[pos]];
-    const mpc::MpcSettings& m = run_of(plan, c.candidate, 0).scenario.mpc;
+    const mpc::MpcSettings& m = plan.run(c.candidate, 0).scenario.mpc;
     md << "| " << c.rank << " | "
        << (one ? g(m.Tp) + " | " + std::to_string(m.Nsteps)
                : g(m.Kd) + " | " + g(m.Kbeta) + " | " + g(m.Kdint))
        << " | " << format("%.1f", c.sigma) << " | " << (c.eligible ? "yes" : "no") << " |";
     for (std::size_t ic = 0; ic < plan.initial_conditions; ++ic) {
-      md << " " << format("%.1f", scores.runs[run_of(plan, c.candidate, ic).index].sigma_scaled);
+      md << " " << format("%.1f", scores.runs[plan.run(c.candidate, ic).index].sigma_scaled);
     }
     md << " |\n";
   }
@@ -190,19 +179,19 @@ void write_stage2(std::ostringstream& md, const StageData& stage, const StageSco
   const std::vector<RunOutcome> outcomes = stage.all();
   md << "## Stage 2: cost function weights at Tp = " << g(plan.Tp) << " s, Nsteps = " << plan.Nsteps
      << " (analog of Table II)\n\n"
-     << "Best 6 candidates; index values from " << ic_text(run_of(plan, 0, 0)) << ".\n\n"
+     << "Best 6 candidates; index values from " << ic_text(plan.run(0, 0)) << ".\n\n"
      << "| rank | Kd | Kbeta | Kdint | " << kIndexHeader
      << " | Sigma_i,s | Sigma (all ICs) | status | solve median / p95 / max [ms] |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const std::vector<std::size_t> order = scores.ranking();
   std::optional<std::size_t> paper_pick;
   for (std::size_t c = 0; c < order.size(); ++c) {
-    const mpc::MpcSettings& m = run_of(plan, c, 0).scenario.mpc;
+    const mpc::MpcSettings& m = plan.run(c, 0).scenario.mpc;
     if (m.Kd == 1.0 && m.Kbeta == 5.0 && m.Kdint == 0.001) paper_pick = c;
   }
   for (std::size_t pos = 0; pos < std::min<std::size_t>(6, order.size()); ++pos) {
     const CandidateScore& c = scores.candidates[order[pos]];
-    const RunSpec& run = run_of(plan, c.candidate, 0);
+    const RunSpec& run = plan.run(c.candidate, 0);
     md << "| " << c.rank << " | " << g(run.scenario.mpc.Kd) << " | " << g(run.scenario.mpc.Kbeta)
        << " | " << g(run.scenario.mpc.Kdint) << " |" << index_cells(outcomes[run.index]) << " "
        << format("%.1f", scores.runs[run.index].sigma_scaled) << " | " << format("%.1f", c.sigma)
@@ -217,7 +206,7 @@ void write_stage2(std::ostringstream& md, const StageData& stage, const StageSco
   }
   if (paper_pick) {
     const CandidateScore& c = scores.candidates[*paper_pick];
-    const RunSpec& run = run_of(plan, *paper_pick, 0);
+    const RunSpec& run = plan.run(*paper_pick, 0);
     md << "\nThe paper's pick in our grid: rank " << c.rank << " of " << order.size() << ", Sigma "
        << format("%.1f", c.sigma) << ", status " << outcomes[run.index].status << ", t_s "
        << (outcomes[run.index].values[8] ? format("%.2f", *outcomes[run.index].values[8]) : "n/a")
@@ -254,11 +243,11 @@ void write_chosen(std::ostringstream& md, const TuningConfig& config,
 void write_turn(std::ostringstream& md, const TuningResults& results, const TuningConfig& config) {
   const StageData& stage = results.stage2 ? *results.stage2 : *results.stage1;
   const StageScores scores = score_stage(stage.plan, stage.all(), config.weights);
-  const RunOutcome outcome = *stage.outcomes[run_of(stage.plan, scores.best, 0).index];
+  const RunOutcome outcome = *stage.outcomes[stage.plan.run(scores.best, 0).index];
   auto value = [&](std::size_t j) {
     return outcome.values[j] ? format("%.2f", *outcome.values[j]) : std::string("n/a");
   };
-  md << "Turn phase of the pick (" << ic_text(run_of(stage.plan, scores.best, 0)) << "): H_par "
+  md << "Turn phase of the pick (" << ic_text(stage.plan.run(scores.best, 0)) << "): H_par "
      << value(0) << " m, H_perp " << value(1) << " m, A1 " << value(2)
      << " m s; the paper: 1.46, 1.17, 8.49 for every stabilising set.\n\n";
 }

@@ -30,6 +30,11 @@ struct StagePlan {
   /// re-expands the same runs. Stage 1: the base scenario's.
   double Tp = 0.0;
   int Nsteps = 0;
+
+  /// The run of `candidate` from initial condition `ic`.
+  const RunSpec& run(std::size_t candidate, std::size_t ic) const {
+    return runs[candidate * initial_conditions + ic];
+  }
 };
 
 /// Stage 1 over Tp x Nsteps with the base scenario's weights. Needs

@@ -29,6 +29,8 @@ struct StageScores {
   std::size_t best = 0;                    ///< the candidate ranked 1
   /// Candidates in rank order.
   std::vector<std::size_t> ranking() const;
+  /// Stage 1: the best-ranked candidate of each Tp, in the grid's Tp order.
+  std::vector<std::size_t> best_per_tp(const StagePlan& plan) const;
 };
 
 /// Scores a complete stage: outcomes[i] belongs to plan.runs[i]. Throws
