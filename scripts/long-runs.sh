@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long runs (issue 7, part 4). Two runs of the whole DDS system through
+# Long runs. Two runs of the whole DDS system through
 # `mpcg launch` (mission, guidance_server, low_level_controller, vehicle_sim,
 # recorder: five processes on Cyclone DDS, loopback):
 #

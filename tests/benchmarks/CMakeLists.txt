@@ -2,7 +2,7 @@ add_executable(bench_mpc bench_mpc.cpp)
 target_link_libraries(bench_mpc PRIVATE mpcg_simulation benchmark::benchmark)
 mpcg_set_warnings(bench_mpc)
 
-# Process benchmarks (issue 4, speed): they start build/bin/guidance_server
+# Process benchmarks: they start build/bin/guidance_server
 # and print tables; run by hand, never as tests. Loopback, domains 220..232.
 foreach(bench bench_dds_latency bench_fleet)
   add_executable(${bench} ${bench}.cpp)

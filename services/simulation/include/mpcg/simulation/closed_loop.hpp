@@ -27,7 +27,7 @@ struct LogRow {
   std::string solver_status;
   std::string reference_source;
   int iterations = 0;
-  // Appended columns (issue 6). s, d and beta above are the true position's
+  // The columns after iterations: s, d and beta above are the true position's
   // on the active line; guidance saw the navigation estimate below.
   double psi_ref = 0.0;             ///< heading reference (heading laws), else 0
   double x_nav = 0.0, y_nav = 0.0;  ///< the position guidance was given
