@@ -36,7 +36,7 @@ mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cp
 mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp LIBS mpcg_path)
 mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp LIBS mpcg_mpc)
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
-mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning mpcg_cli)
+mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning)
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_simulation)
@@ -68,7 +68,7 @@ gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults T
 # Integration: the closed loop, the command line, the paper's experiments.
 mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simulation)
 mpcg_add_integration_test(test_cli test_cli.cpp LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
-mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simulation mpcg_cli
+mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simulation
                           DEFINITIONS MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mpcg_add_integration_test(test_cli_experiments test_cli_experiments.cpp
                           LIBS nlohmann_json::nlohmann_json RUNS_MPCG)

@@ -34,9 +34,9 @@ endfunction()
 mpcg_add_fuzzer(fuzz_message_checks fuzz_message_checks.cpp LIBS mpcg_checks mpcg_messages)
 mpcg_add_fuzzer(fuzz_guidance_service fuzz_guidance_service.cpp LIBS mpcg_guidance_service)
 mpcg_add_fuzzer(fuzz_low_level_service fuzz_low_level_service.cpp LIBS mpcg_low_level_service)
-mpcg_add_fuzzer(fuzz_scenario_config fuzz_scenario_config.cpp LIBS mpcg_cli mpcg_checks
+mpcg_add_fuzzer(fuzz_scenario_config fuzz_scenario_config.cpp LIBS mpcg_simulation mpcg_checks
                 DICT yaml.dict)
-mpcg_add_fuzzer(fuzz_tuning_config fuzz_tuning_config.cpp LIBS mpcg_cli mpcg_tuning
+mpcg_add_fuzzer(fuzz_tuning_config fuzz_tuning_config.cpp LIBS mpcg_tuning
                 DICT yaml.dict)
 mpcg_add_fuzzer(fuzz_log_csv fuzz_log_csv.cpp LIBS mpcg_simulation DICT csv.dict)
 
