@@ -1,16 +1,23 @@
 #include "mpcg/navigation/navigation_filter.hpp"
 
+#include <cmath>
+
 #include "mpcg/common/input_error.hpp"
 
 namespace mpcg::navigation {
 
-void validate(const FilterSettings& s) {
-  require_positive("filter.position_noise", s.position_noise);
-  require_positive("filter.current_noise", s.current_noise);
-  require_positive("filter.initial_current_sigma", s.initial_current_sigma);
-  require_positive("filter.gate", s.gate);
+void validate(const FilterSettings& s, const std::string& prefix) {
+  require_positive(prefix + ".position_noise", s.position_noise);
+  require_positive(prefix + ".current_noise", s.current_noise);
+  require_positive(prefix + ".initial_current_sigma", s.initial_current_sigma);
+  require_positive(prefix + ".gate", s.gate);
   if (s.max_consecutive_rejections < 1)
-    throw InputError("filter.max_consecutive_rejections", "must be >= 1");
+    throw InputError(prefix + ".max_consecutive_rejections", "must be >= 1");
+}
+
+Eigen::Vector2d mean_water_velocity(double u0, double psi0, double u1, double psi1) {
+  return 0.5 * Eigen::Vector2d(u0 * std::cos(psi0) + u1 * std::cos(psi1),
+                               u0 * std::sin(psi0) + u1 * std::sin(psi1));
 }
 
 NavigationFilter::NavigationFilter(FilterSettings settings, double fix_sigma)

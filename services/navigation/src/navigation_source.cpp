@@ -1,9 +1,9 @@
 #include "mpcg/navigation/navigation_source.hpp"
 
-#include "mpcg/common/input_error.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "mpcg/common/input_error.hpp"
 
 namespace mpcg::navigation {
 
@@ -73,9 +73,8 @@ void NavigationSource::add_noise(vehicle::VehicleState& state) {
 void NavigationSource::propagate(double dt, const vehicle::VehicleState& before,
                                  const vehicle::VehicleState& after) {
   if (!filter_) return;
-  const double vx = 0.5 * (before.u * std::cos(before.psi) + after.u * std::cos(after.psi));
-  const double vy = 0.5 * (before.u * std::sin(before.psi) + after.u * std::sin(after.psi));
-  filter_->predict(dt, vx, vy);
+  const Eigen::Vector2d v = mean_water_velocity(before.u, before.psi, after.u, after.psi);
+  filter_->predict(dt, v.x(), v.y());
 }
 
 NavigationStatistics NavigationSource::statistics() const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <string>
 
 #include "mpcg/navigation/position_sensor.hpp"
 
@@ -27,8 +28,15 @@ struct FilterSettings {
   int max_consecutive_rejections = 5;
 };
 
-/// Throws mpcg::InputError naming the field ("filter.gate", ...).
-void validate(const FilterSettings& settings);
+/// Throws mpcg::InputError naming the field ("filter.gate", ...); `prefix`
+/// names the owner's section ("current-estimator" gives
+/// "current-estimator.gate").
+void validate(const FilterSettings& settings, const std::string& prefix = "filter");
+
+/// The mean water-relative velocity (earth frame) over an interval whose ends
+/// have surge u0, u1 (m/s) and heading psi0, psi1 (rad): the trapezoid of
+/// (u cos psi, u sin psi), what NavigationFilter::predict takes.
+Eigen::Vector2d mean_water_velocity(double u0, double psi0, double u1, double psi1);
 
 enum class FixOutcome { kInitialised, kAccepted, kRejected, kReinitialised };
 
@@ -47,12 +55,16 @@ class NavigationFilter {
   void predict(double dt, double vx, double vy);
   /// Gate and, if it passes, fuse one fix.
   FixOutcome update(const Fix& fix);
+  /// Forget the estimate: the next fix initialises again (the counters stay).
+  void reset() { initialised_ = false; }
 
   bool initialised() const { return initialised_; }
   double x() const { return state_(0); }
   double y() const { return state_(1); }
   double current_x() const { return state_(2); }
   double current_y() const { return state_(3); }
+  /// Covariance of (x, y, c_x, c_y); zero before the first fix.
+  const Eigen::Matrix4d& covariance() const { return covariance_; }
   /// Squared Mahalanobis distance of the last fix's innovation.
   double last_distance2() const { return last_distance2_; }
   int accepted() const { return accepted_; }

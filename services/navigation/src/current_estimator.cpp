@@ -1,0 +1,104 @@
+#include "mpcg/navigation/current_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mpcg/common/input_error.hpp"
+
+namespace mpcg::navigation {
+
+namespace {
+
+constexpr const char* kPrefix = "current-estimator";
+
+void require_at_most(const std::string& field, double value, double limit,
+                     const std::string& what) {
+  if (value > limit) throw InputError(field, "must be <= " + what);
+}
+
+const CurrentEstimatorSettings& validated(const CurrentEstimatorSettings& s) {
+  validate(s);
+  return s;
+}
+
+}  // namespace
+
+FilterSettings current_filter_defaults() {
+  FilterSettings s;
+  s.current_noise = 0.005;        // m/s / sqrt(s): 0.04 m/s drift in a minute
+  s.initial_current_sigma = 0.5;  // m/s: about a knot, no prior knowledge
+  return s;
+}
+
+void validate(const CurrentEstimatorSettings& s) {
+  const std::string p = kPrefix;
+  validate(s.filter, p);
+  require_at_most(p + ".position_noise", s.filter.position_noise, 10.0, "10 m/sqrt(s)");
+  require_at_most(p + ".current_noise", s.filter.current_noise, 1.0, "1 m/s/sqrt(s)");
+  require_at_most(p + ".initial_current_sigma", s.filter.initial_current_sigma, 5.0, "5 m/s");
+  require_positive(p + ".fix_sigma", s.fix_sigma);
+  require_at_most(p + ".fix_sigma", s.fix_sigma, 100.0, "100 m");
+  require_positive(p + ".max_gap", s.max_gap);
+  require_at_most(p + ".max_gap", s.max_gap, 3600.0, "3600 s");
+  if (s.min_samples < 2) throw InputError(p + ".min_samples", "must be >= 2");
+  require_positive(p + ".valid_sigma", s.valid_sigma);
+  require_at_most(p + ".valid_sigma", s.valid_sigma, s.filter.initial_current_sigma,
+                  "current-estimator.initial_current_sigma");
+}
+
+CurrentEstimator::CurrentEstimator(const CurrentEstimatorSettings& settings)
+    : settings_(validated(settings)), filter_(settings_.filter, settings_.fix_sigma) {}
+
+const CurrentEstimate& CurrentEstimator::update(const NavigationSample& sample) {
+  require_finite("sample.t", sample.t);
+  require_finite("sample.x", sample.x);
+  require_finite("sample.y", sample.y);
+  require_finite("sample.psi", sample.psi);
+  require_finite("sample.u", sample.u);
+  if (last_ && !(sample.t > last_->t)) {
+    ++estimate_.out_of_order;  // skipped: the last good sample stays the reference
+    return estimate_;
+  }
+  if (last_ && sample.t - last_->t > settings_.max_gap) {
+    filter_.reset();
+    ++estimate_.resets;
+  } else if (last_) {
+    const Eigen::Vector2d v = mean_water_velocity(last_->u, last_->psi, sample.u, sample.psi);
+    filter_.predict(sample.t - last_->t, v.x(), v.y());
+  }
+  last_ = sample;
+  switch (filter_.update({sample.t, sample.x, sample.y, false})) {
+    case FixOutcome::kRejected:
+      ++estimate_.rejected;
+      break;
+    case FixOutcome::kReinitialised:
+      ++estimate_.resets;
+      [[fallthrough]];
+    case FixOutcome::kInitialised:
+      estimate_.samples = 0;
+      [[fallthrough]];
+    case FixOutcome::kAccepted:
+      ++estimate_.samples;
+      ++estimate_.accepted;
+      break;
+  }
+  refresh();
+  return estimate_;
+}
+
+void CurrentEstimator::refresh() {
+  CurrentEstimate& e = estimate_;
+  e.nu_x = filter_.current_x();
+  e.nu_y = filter_.current_y();
+  e.covariance = filter_.covariance().bottomRightCorner<2, 2>();
+  e.sigma_x = std::sqrt(e.covariance(0, 0));
+  e.sigma_y = std::sqrt(e.covariance(1, 1));
+  const double largest =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(e.covariance, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .maxCoeff();
+  e.valid = e.samples >= settings_.min_samples &&
+            std::sqrt(std::max(largest, 0.0)) <= settings_.valid_sigma;
+}
+
+}  // namespace mpcg::navigation
