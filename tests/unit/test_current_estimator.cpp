@@ -3,10 +3,12 @@
 // input and settings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <set>
+#include <utility>
 
 #include "mpcg/common/angles.hpp"
 #include "mpcg/navigation/current_estimator.hpp"
@@ -19,8 +21,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A vehicle at u = 0.5 m/s, heading 45 deg, in the current current(t),
-// integrated exactly between samples of period `dt` (Euler over 100 steps a
-// sample, the current being piecewise constant over that).
+// sampled every `dt` s: the true position is integrated over 100 steps a
+// sample (exact for a current constant over each step), then `sigma` noise
+// and the outliers are added to what the estimator gets.
 struct Trajectory {
   std::function<Eigen::Vector2d(double)> current;
   double u = 0.5;
@@ -98,8 +101,6 @@ TEST(CurrentEstimator, ExactFixesConvergeWithinTwoCmPerSecondIn60s) {
                             grew += max_sigma(e) > last_sigma + 1e-12 ? 1 : 0;
                             last_sigma = max_sigma(e);
                           });
-  std::cout << "exact: error@60 " << r.error_at_end << " sigma@1 " << r.sigma_1 << " sigma@10 "
-            << r.sigma_10 << " sigma@60 " << max_sigma(r.at_end) << "\n";
   EXPECT_LT(r.error_at_end, 0.02);
   EXPECT_TRUE(r.at_end.valid);
   EXPECT_EQ(r.at_end.samples, 61);
@@ -109,6 +110,199 @@ TEST(CurrentEstimator, ExactFixesConvergeWithinTwoCmPerSecondIn60s) {
   EXPECT_GT(r.sigma_1, 0.3);
   EXPECT_LT(r.sigma_10, 0.05);
   EXPECT_LT(max_sigma(r.at_end), 0.02);
+}
+
+// GPS at 1 Hz, sigma 0.3 m, and four fixes 20 m off: the gate throws out
+// exactly those four and the estimate is within 5 cm/s after 120 s.
+TEST(CurrentEstimator, NoisyGpsWithOutliersConvergesWithinFiveCmPerSecondIn120s) {
+  Trajectory traj = trajectory(diagonal_current);
+  traj.sigma = 0.3;
+  traj.outliers = {20, 47, 75, 110};
+  double worst_after_60 = 0.0;
+  CurrentEstimator estimator({});
+  const RunResult r = run(
+      traj, 121, estimator,
+      [&](int k, double, const CurrentEstimate& e, const Eigen::Vector2d& truth) {
+        if (k >= 60)
+          worst_after_60 = std::max(
+              worst_after_60, std::max(std::abs(e.nu_x - truth.x()), std::abs(e.nu_y - truth.y())));
+      });
+  EXPECT_LT(r.error_at_end, 0.05);
+  EXPECT_LT(worst_after_60, 0.05);
+  EXPECT_EQ(r.at_end.rejected, 4);
+  EXPECT_EQ(r.at_end.accepted, 117);
+  EXPECT_EQ(r.at_end.resets, 0);
+  EXPECT_TRUE(r.at_end.valid);
+  EXPECT_LT(max_sigma(r.at_end), r.sigma_10);
+}
+
+// The same seeds for 20 runs: the error after 120 s stays within 5 cm/s on
+// every one (3 sigma of the filter's 0.017 m/s).
+TEST(CurrentEstimator, NoisyGpsConvergesForEverySeed) {
+  double worst = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Trajectory traj = trajectory(diagonal_current);
+    traj.sigma = 0.3;
+    traj.seed = seed;
+    CurrentEstimator estimator({});
+    worst = std::max(worst, run(traj, 121, estimator).error_at_end);
+  }
+  EXPECT_LT(worst, 0.05);
+}
+
+// The current turns from (0.2, 0) to (0, 0.2) at t = 200 s: the estimate
+// follows it.
+TEST(CurrentEstimator, FollowsACurrentThatSteps) {
+  auto step = [](double t) {
+    return t < 200.0 ? Eigen::Vector2d(0.2, 0.0) : Eigen::Vector2d(0.0, 0.2);
+  };
+  Trajectory traj = trajectory(step);
+  traj.sigma = 0.3;
+  CurrentEstimator estimator({});
+  double before = 0.0;
+  double settled = -1.0;  // first time after the step from which it stays within 0.05
+  const RunResult r = run(
+      traj, 401, estimator,
+      [&](int k, double t, const CurrentEstimate& e, const Eigen::Vector2d& truth) {
+        const double error = std::max(std::abs(e.nu_x - truth.x()), std::abs(e.nu_y - truth.y()));
+        if (k == 199) before = error;
+        if (t >= 200.0) {
+          if (error < 0.05 && settled < 0.0) settled = t - 200.0;
+          if (error >= 0.05) settled = -1.0;
+        }
+      });
+  EXPECT_LT(before, 0.05);
+  EXPECT_GE(settled, 0.0);
+  EXPECT_LT(settled, 60.0);
+  // The first fixes after the step fail the gate (they look like outliers);
+  // after 5 in a row the filter starts again from the prior.
+  EXPECT_EQ(r.at_end.resets, 1);
+  EXPECT_LT(r.error_at_end, 0.05);
+  EXPECT_TRUE(r.at_end.valid);
+}
+
+// Samples 0.2 to 2 s apart, on a vehicle that turns (psi and u change
+// every sample, so the dead reckoning is what separates the current from the
+// vehicle's own motion): within 2 cm/s after 120 s of exact fixes.
+TEST(CurrentEstimator, IrregularSampleTimesAndATurningVehicle) {
+  const Eigen::Vector2d current(-0.1, 0.15);
+  Random random(5);
+  CurrentEstimator estimator({});
+  double x = 0.0, y = 0.0, t = 0.0, psi = 0.0, u = 0.5;
+  int n = 0;
+  while (t < 120.0) {
+    estimator.update({t, x, y, psi, u});
+    ++n;
+    const double dt = random.uniform(0.2, 2.0);
+    const double r = 0.05, du = random.uniform(-0.1, 0.1) / dt;  // rad/s, m/s^2
+    for (int i = 0; i < 200; ++i) {  // u and psi linear over the interval, as the filter assumes
+      const double h = dt / 200.0;
+      const double psi_mid = psi + r * (i + 0.5) * h, u_mid = u + du * (i + 0.5) * h;
+      x += (u_mid * std::cos(psi_mid) + current.x()) * h;
+      y += (u_mid * std::sin(psi_mid) + current.y()) * h;
+    }
+    t += dt;
+    psi += r * dt;
+    u += du * dt;
+  }
+  const CurrentEstimate& e = estimator.estimate();
+  EXPECT_NEAR(e.nu_x, current.x(), 0.02);
+  EXPECT_NEAR(e.nu_y, current.y(), 0.02);
+  EXPECT_EQ(e.rejected, 0);
+  EXPECT_EQ(e.accepted, n);
+  EXPECT_TRUE(e.valid);
+}
+
+// A sample whose time is not after the previous one is skipped: counted,
+// and the estimate is as it was.
+TEST(CurrentEstimator, SkipsSamplesThatGoBackInTime) {
+  CurrentEstimator estimator({});
+  run(trajectory(diagonal_current), 61, estimator);  // t = 0 ... 60
+  const CurrentEstimate before = estimator.estimate();
+  estimator.update({59.5, 1000.0, 1000.0, 0.0, 0.5});  // back in time
+  estimator.update({60.0, -1000.0, 0.0, 0.0, 0.5});    // the same time again
+  const CurrentEstimate& after = estimator.estimate();
+  EXPECT_EQ(after.out_of_order, 2);
+  EXPECT_EQ(after.nu_x, before.nu_x);
+  EXPECT_EQ(after.nu_y, before.nu_y);
+  EXPECT_EQ(after.accepted, before.accepted);
+  EXPECT_EQ(after.rejected, 0);
+  EXPECT_TRUE(after.valid);
+}
+
+// A gap longer than max_gap (10 s) resets: the prior again, not valid, and
+// it converges anew from the samples after the gap.
+TEST(CurrentEstimator, ResetsAfterALongGap) {
+  CurrentEstimator estimator({});
+  const Eigen::Vector2d c(0.1414, 0.1414);
+  const double vx = 0.5 * std::cos(deg_to_rad(45.0)) + c.x(),
+               vy = 0.5 * std::sin(deg_to_rad(45.0)) + c.y();
+  const double psi = deg_to_rad(45.0);
+  for (int k = 0; k <= 60; ++k) estimator.update({k * 1.0, vx * k, vy * k, psi, 0.5});
+  ASSERT_TRUE(estimator.estimate().valid);
+  // 30 s without a sample; the vehicle meanwhile went somewhere else.
+  const CurrentEstimate& e = estimator.update({90.0, 500.0, -200.0, psi, 0.5});
+  EXPECT_EQ(e.resets, 1);
+  EXPECT_EQ(e.samples, 1);
+  EXPECT_FALSE(e.valid);
+  EXPECT_EQ(e.nu_x, 0.0);
+  EXPECT_DOUBLE_EQ(e.sigma_x, 0.5);  // the prior
+  for (int k = 1; k <= 60; ++k)
+    estimator.update({90.0 + k, 500.0 + vx * k, -200.0 + vy * k, psi, 0.5});
+  EXPECT_NEAR(estimator.estimate().nu_x, c.x(), 0.02);
+  EXPECT_NEAR(estimator.estimate().nu_y, c.y(), 0.02);
+  EXPECT_TRUE(estimator.estimate().valid);
+  EXPECT_EQ(estimator.estimate().rejected, 0);
+}
+
+// Not valid before min_samples, however small the covariance.
+TEST(CurrentEstimator, NotValidBeforeMinSamples) {
+  CurrentEstimatorSettings settings;
+  settings.min_samples = 50;
+  CurrentEstimator early(settings), enough(settings);
+  const RunResult r49 = run(trajectory(diagonal_current), 49, early);
+  EXPECT_FALSE(r49.at_end.valid);
+  EXPECT_LT(max_sigma(r49.at_end), settings.valid_sigma);
+  EXPECT_TRUE(run(trajectory(diagonal_current), 50, enough).at_end.valid);
+}
+
+TEST(CurrentEstimator, NonFiniteInputIsRefusedNamingTheField) {
+  CurrentEstimator estimator({});
+  estimator.update({0.0, 0.0, 0.0, 0.0, 0.5});
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(test::field_of([&] { estimator.update({kNaN, 0.0, 0.0, 0.0, 0.5}); }), "sample.t");
+  EXPECT_EQ(test::field_of([&] { estimator.update({1.0, inf, 0.0, 0.0, 0.5}); }), "sample.x");
+  EXPECT_EQ(test::field_of([&] { estimator.update({1.0, 0.0, kNaN, 0.0, 0.5}); }), "sample.y");
+  EXPECT_EQ(test::field_of([&] { estimator.update({1.0, 0.0, 0.0, -inf, 0.5}); }), "sample.psi");
+  EXPECT_EQ(test::field_of([&] { estimator.update({1.0, 0.0, 0.0, 0.0, kNaN}); }), "sample.u");
+  // None of them changed anything.
+  EXPECT_EQ(estimator.estimate().accepted, 1);
+  EXPECT_EQ(estimator.estimate().out_of_order, 0);
+}
+
+TEST(CurrentEstimator, BadSettingsAreRefusedNamingTheField) {
+  auto field = [](const std::function<void(CurrentEstimatorSettings&)>& edit) {
+    CurrentEstimatorSettings s;
+    edit(s);
+    return test::field_of([&] { CurrentEstimator estimator(s); });
+  };
+  EXPECT_EQ(field([](auto& s) { s.fix_sigma = 0.0; }), "current-estimator.fix_sigma");
+  EXPECT_EQ(field([](auto& s) { s.fix_sigma = 500.0; }), "current-estimator.fix_sigma");
+  EXPECT_EQ(field([](auto& s) { s.max_gap = -1.0; }), "current-estimator.max_gap");
+  EXPECT_EQ(field([](auto& s) { s.max_gap = 1e5; }), "current-estimator.max_gap");
+  EXPECT_EQ(field([](auto& s) { s.min_samples = 1; }), "current-estimator.min_samples");
+  EXPECT_EQ(field([](auto& s) { s.valid_sigma = kNaN; }), "current-estimator.valid_sigma");
+  EXPECT_EQ(field([](auto& s) { s.valid_sigma = 1.0; }), "current-estimator.valid_sigma");
+  EXPECT_EQ(field([](auto& s) { s.filter.gate = 0.0; }), "current-estimator.gate");
+  EXPECT_EQ(field([](auto& s) { s.filter.current_noise = 2.0; }),
+            "current-estimator.current_noise");
+  EXPECT_EQ(field([](auto& s) { s.filter.position_noise = -0.1; }),
+            "current-estimator.position_noise");
+  EXPECT_EQ(field([](auto& s) { s.filter.initial_current_sigma = 10.0; }),
+            "current-estimator.initial_current_sigma");
+  EXPECT_EQ(field([](auto& s) { s.filter.max_consecutive_rejections = 0; }),
+            "current-estimator.max_consecutive_rejections");
+  EXPECT_EQ(field([](auto&) {}), "<no InputError>");
 }
 
 }  // namespace
