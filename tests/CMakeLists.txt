@@ -33,7 +33,7 @@ mpcg_add_unit_test(test_common SOURCES unit/test_angles.cpp unit/test_input_erro
 mpcg_add_unit_test(test_vehicle SOURCES unit/test_kinematic_model.cpp unit/test_dynamic_model.cpp LIBS mpcg_vehicle)
 mpcg_add_unit_test(test_control SOURCES unit/test_pid.cpp unit/test_low_level_controller.cpp LIBS mpcg_control)
 mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cpp LIBS mpcg_indices)
-mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp LIBS mpcg_path)
+mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp unit/test_path_arcs.cpp LIBS mpcg_path)
 mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp LIBS mpcg_mpc)
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning)
