@@ -35,6 +35,74 @@ auto relabel(const std::string& prefix, Function&& function) {
   }
 }
 
+/// A GuidanceConfig member with no MpcSettings counterpart.
+struct NotASetting {};
+
+/// Where each GuidanceConfig member lives in MpcSettings, by the member's
+/// name: to_mpc_settings and to_guidance_config expand the message's member
+/// list (MPCG_MSG_GUIDANCE_CONFIG_FIELDS) over these, so a member added to
+/// the message without a place here does not compile.
+struct SettingOf {
+#define MPCG_SETTING(name, member) \
+  template <class Settings>        \
+  static auto& name(Settings& s) { \
+    return s.member;               \
+  }
+#define MPCG_NOT_A_SETTING(name)                    \
+  template <class Settings>                         \
+  static NotASetting name(Settings& /*settings*/) { \
+    return {};                                      \
+  }
+  MPCG_NOT_A_SETTING(vehicle_id)  // the key, checked on its own
+  MPCG_NOT_A_SETTING(config_id)   // the message's identity, not a setting
+  MPCG_SETTING(Tp, Tp)
+  MPCG_SETTING(Nsteps, Nsteps)
+  MPCG_SETTING(horizon_mode, horizon_mode)
+  MPCG_SETTING(Ts, Ts)
+  MPCG_SETTING(model, model)
+  MPCG_SETTING(use_dint, use_dint)
+  MPCG_SETTING(Kd, Kd)
+  MPCG_SETTING(Kbeta, Kbeta)
+  MPCG_SETTING(Kdint, Kdint)
+  MPCG_SETTING(r_max, r_max)
+  MPCG_SETTING(beta_bound, beta_bound)
+  MPCG_SETTING(nu_hat, nu_hat)
+  MPCG_SETTING(collocation_degree, collocation_degree)
+  MPCG_SETTING(elements_per_interval, elements_per_interval)
+  MPCG_SETTING(max_solve_time, ipopt.max_solve_time)
+  MPCG_SETTING(tol, ipopt.tol)
+  MPCG_SETTING(acceptable_tol, ipopt.acceptable_tol)
+  MPCG_SETTING(max_iter, ipopt.max_iter)
+  MPCG_SETTING(d_int_zone, d_int_zone)
+#undef MPCG_NOT_A_SETTING
+#undef MPCG_SETTING
+};
+
+template <class T>
+void copy_setting(const T& in, T& out) {
+  out = in;
+}
+template <class T>
+void copy_setting(const T& /*in*/, NotASetting /*out*/) {}
+template <class T>
+void copy_setting(NotASetting /*in*/, T& /*out*/) {}
+void copy_setting(msg::HorizonMode in, mpc::HorizonMode& out) {
+  out =
+      in == msg::HorizonMode::kAcado ? mpc::HorizonMode::kAcado : mpc::HorizonMode::kControlHorizon;
+}
+void copy_setting(mpc::HorizonMode in, msg::HorizonMode& out) {
+  out =
+      in == mpc::HorizonMode::kAcado ? msg::HorizonMode::kAcado : msg::HorizonMode::kControlHorizon;
+}
+void copy_setting(msg::PredictionModel in, mpc::PredictionModel& out) {
+  out = in == msg::PredictionModel::kLinear ? mpc::PredictionModel::kLinear
+                                            : mpc::PredictionModel::kSin;
+}
+void copy_setting(mpc::PredictionModel in, msg::PredictionModel& out) {
+  out = in == mpc::PredictionModel::kLinear ? msg::PredictionModel::kLinear
+                                            : msg::PredictionModel::kSin;
+}
+
 }  // namespace
 
 void check(const msg::NavState& nav, const NavLimits& limits) {
@@ -94,25 +162,9 @@ std::vector<path::Point> mission_waypoints(const msg::Mission& mission) {
 mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSettings base,
                                  double U) {
   require_id("GuidanceConfig", config.vehicle_id);
-  base.Tp = config.Tp;
-  base.Nsteps = config.Nsteps;
-  base.horizon_mode = config.horizon_mode == msg::HorizonMode::kAcado
-                          ? mpc::HorizonMode::kAcado
-                          : mpc::HorizonMode::kControlHorizon;
-  base.Ts = config.Ts;
-  base.model = config.model == msg::PredictionModel::kLinear ? mpc::PredictionModel::kLinear
-                                                             : mpc::PredictionModel::kSin;
-  base.use_dint = config.use_dint;
-  base.Kd = config.Kd;
-  base.Kbeta = config.Kbeta;
-  base.Kdint = config.Kdint;
-  base.r_max = config.r_max;
-  base.beta_bound = config.beta_bound;
-  base.nu_hat = config.nu_hat;
-  base.d_int_zone = config.d_int_zone;
-  base.collocation_degree = config.collocation_degree;
-  base.elements_per_interval = config.elements_per_interval;
-  base.ipopt.max_solve_time = config.max_solve_time;
+#define MPCG_TO_SETTING(name) copy_setting(config.name, SettingOf::name(base));
+  MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_TO_SETTING)
+#undef MPCG_TO_SETTING
   // The solver's own limits are named as the message spells them
   // ("GuidanceConfig.tol", not mpc::validate's "ipopt.tol").
   require_positive("GuidanceConfig.max_solve_time", config.max_solve_time);
@@ -122,9 +174,6 @@ mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSett
     throw InputError("GuidanceConfig.max_iter",
                      "must be >= 1, got " + std::to_string(config.max_iter));
   }
-  base.ipopt.tol = config.tol;
-  base.ipopt.acceptable_tol = config.acceptable_tol;
-  base.ipopt.max_iter = config.max_iter;
   base.U = U;
   relabel("GuidanceConfig.", [&] {
     mpc::validate(base);
@@ -133,30 +182,11 @@ mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSett
   return base;
 }
 
-msg::GuidanceConfig to_guidance_config(const mpc::MpcSettings& s) {
+msg::GuidanceConfig to_guidance_config(const mpc::MpcSettings& settings) {
   msg::GuidanceConfig config;
-  config.Tp = s.Tp;
-  config.Nsteps = s.Nsteps;
-  config.horizon_mode = s.horizon_mode == mpc::HorizonMode::kAcado
-                            ? msg::HorizonMode::kAcado
-                            : msg::HorizonMode::kControlHorizon;
-  config.Ts = s.Ts;
-  config.model = s.model == mpc::PredictionModel::kLinear ? msg::PredictionModel::kLinear
-                                                          : msg::PredictionModel::kSin;
-  config.use_dint = s.use_dint;
-  config.Kd = s.Kd;
-  config.Kbeta = s.Kbeta;
-  config.Kdint = s.Kdint;
-  config.r_max = s.r_max;
-  config.beta_bound = s.beta_bound;
-  config.nu_hat = s.nu_hat;
-  config.d_int_zone = s.d_int_zone;
-  config.collocation_degree = s.collocation_degree;
-  config.elements_per_interval = s.elements_per_interval;
-  config.max_solve_time = s.ipopt.max_solve_time;
-  config.tol = s.ipopt.tol;
-  config.acceptable_tol = s.ipopt.acceptable_tol;
-  config.max_iter = s.ipopt.max_iter;
+#define MPCG_FROM_SETTING(name) copy_setting(SettingOf::name(settings), config.name);
+  MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_FROM_SETTING)
+#undef MPCG_FROM_SETTING
   return config;
 }
 

@@ -5,6 +5,37 @@
 
 namespace mpcg::dds::detail {
 
+WriterStatus WriterBackend::status() const {
+  WriterStatus status = middleware_status();
+  status.written = written_.load(std::memory_order_relaxed);
+  return status;
+}
+
+ReaderStatus ReaderBackend::status() const {
+  ReaderStatus status = middleware_status();
+  status.alive_writers = alive_.load(std::memory_order_relaxed);
+  status.liveliness_lost = liveliness_lost_.load(std::memory_order_relaxed);
+  status.invalid_samples = invalid_.load(std::memory_order_relaxed);
+  status.received = received_.load(std::memory_order_relaxed);
+  std::lock_guard<std::mutex> lock(reason_mutex_);
+  status.last_invalid_reason = last_invalid_reason_;
+  return status;
+}
+
+void ReaderBackend::liveliness_changed(std::uint32_t alive, std::int32_t not_alive_change) {
+  alive_.store(alive, std::memory_order_relaxed);
+  if (not_alive_change > 0) {
+    liveliness_lost_.fetch_add(static_cast<std::uint64_t>(not_alive_change),
+                               std::memory_order_relaxed);
+  }
+}
+
+void ReaderBackend::count_invalid(const char* reason) {
+  invalid_.fetch_add(1, std::memory_order_relaxed);
+  std::lock_guard<std::mutex> lock(reason_mutex_);
+  last_invalid_reason_ = reason;
+}
+
 bool ReaderBackend::wait_for_data(std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock<std::mutex> lock(mutex_);

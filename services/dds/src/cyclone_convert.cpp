@@ -1,7 +1,10 @@
 #include "cyclone_convert.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "dispatch.hpp"
 #include "mpcg/dds/topics.hpp"
@@ -35,251 +38,101 @@ static_assert(mpcg_PROCESS_STATE_FAILED == static_cast<int>(msg::ProcessState::k
 
 namespace {
 
-/// `in` fits (validate_bounds ran); the array is zero-filled first.
-template <std::size_t N>
-void copy_string(const std::string& in, char (&out)[N]) {
-  std::memset(out, 0, N);
-  std::memcpy(out, in.data(), std::min(in.size(), N - 1));
-}
+// Member converters, plain -> C (to_c) and C -> plain (from_c), one overload
+// per kind of member. The messages' converters below expand their member
+// lists over these, so that the lists in messages.hpp are the only ones.
 
-template <std::size_t N>
-std::string read_string(const char (&in)[N]) {
-  std::size_t length = 0;
-  while (length < N && in[length] != '\0') ++length;
-  return std::string(in, length);
+/// Numbers and booleans: the generated member has the plain member's type.
+template <class T>
+std::enable_if_t<std::is_arithmetic_v<T>> to_c(const T& in, T& out, CycloneScratch& /*scratch*/) {
+  out = in;
 }
-
-mpcg_Time to_c(const msg::Time& in) {
-  return mpcg_Time{in.sec, in.nanosec};
-}
-msg::Time from_c(const mpcg_Time& in) {
-  return msg::Time{in.sec, in.nanosec};
-}
-
-template <class CEnum, class Enum>
-CEnum to_c_enum(Enum value) {
-  return static_cast<CEnum>(static_cast<std::uint32_t>(value));
+template <class T>
+std::enable_if_t<std::is_arithmetic_v<T>> from_c(const T& in, T& out) {
+  out = in;
 }
 
 template <class Enum, class CEnum>
-Enum from_c_enum(CEnum value) {
-  return static_cast<Enum>(static_cast<std::uint32_t>(value));
+std::enable_if_t<std::is_enum_v<Enum>> to_c(Enum in, CEnum& out, CycloneScratch& /*scratch*/) {
+  out = static_cast<CEnum>(static_cast<std::uint32_t>(in));
+}
+template <class CEnum, class Enum>
+std::enable_if_t<std::is_enum_v<Enum>> from_c(CEnum in, Enum& out) {
+  out = static_cast<Enum>(static_cast<std::uint32_t>(in));
+}
+
+/// `in` fits (validate_bounds ran); the array is zero-filled first.
+template <std::size_t N>
+void to_c(const std::string& in, char (&out)[N], CycloneScratch& /*scratch*/) {
+  std::memset(out, 0, N);
+  std::memcpy(out, in.data(), std::min(in.size(), N - 1));
+}
+template <std::size_t N>
+void from_c(const char (&in)[N], std::string& out) {
+  std::size_t length = 0;
+  while (length < N && in[length] != '\0') ++length;
+  out.assign(in, length);
+}
+
+#define MPCG_CYCLONE_TO_C(name) to_c(in.name, out.name, scratch);
+#define MPCG_CYCLONE_FROM_C(name) from_c(in.name, out.name);
+#define MPCG_CYCLONE_CONVERT(Struct, FIELDS)                                      \
+  void to_c(const msg::Struct& in, mpcg_##Struct& out, CycloneScratch& scratch) { \
+    FIELDS(MPCG_CYCLONE_TO_C)                                                     \
+  }                                                                               \
+  void from_c(const mpcg_##Struct& in, msg::Struct& out) {                        \
+    FIELDS(MPCG_CYCLONE_FROM_C)                                                   \
+  }
+
+MPCG_CYCLONE_CONVERT(Time, MPCG_MSG_TIME_FIELDS)
+MPCG_CYCLONE_CONVERT(Point2, MPCG_MSG_POINT2_FIELDS)
+MPCG_CYCLONE_CONVERT(LawnmowerPattern, MPCG_MSG_LAWNMOWER_PATTERN_FIELDS)
+MPCG_CYCLONE_CONVERT(HorizonPoint, MPCG_MSG_HORIZON_POINT_FIELDS)
+
+/// The C sequence points into `buffer` (not owned: _release = false).
+template <class Plain, class CElement, class CSequence>
+void to_c_sequence(const std::vector<Plain>& in, std::vector<CElement>& buffer, CSequence& out,
+                   CycloneScratch& scratch) {
+  buffer.clear();
+  for (const Plain& element : in) {
+    buffer.emplace_back();
+    to_c(element, buffer.back(), scratch);
+  }
+  out._length = static_cast<std::uint32_t>(buffer.size());
+  out._maximum = out._length;
+  out._buffer = buffer.empty() ? nullptr : buffer.data();
+  out._release = false;
+}
+
+template <class CSequence, class Plain>
+void from_c_sequence(const CSequence& in, std::vector<Plain>& out) {
+  out.clear();
+  out.resize(in._length);
+  for (std::uint32_t i = 0; i < in._length; ++i) from_c(in._buffer[i], out[i]);
+}
+
+void to_c(const std::vector<msg::Point2>& in, dds_sequence_mpcg_Point2& out,
+          CycloneScratch& scratch) {
+  to_c_sequence(in, scratch.points, out, scratch);
+}
+void from_c(const dds_sequence_mpcg_Point2& in, std::vector<msg::Point2>& out) {
+  from_c_sequence(in, out);
+}
+void to_c(const std::vector<msg::HorizonPoint>& in, dds_sequence_mpcg_HorizonPoint& out,
+          CycloneScratch& scratch) {
+  to_c_sequence(in, scratch.horizon, out, scratch);
+}
+void from_c(const dds_sequence_mpcg_HorizonPoint& in, std::vector<msg::HorizonPoint>& out) {
+  from_c_sequence(in, out);
 }
 
 }  // namespace
 
-void to_c(const msg::NavState& in, mpcg_NavState& out, CycloneScratch& /*scratch*/) {
-  copy_string(in.vehicle_id, out.vehicle_id);
-  out.stamp = to_c(in.stamp);
-  out.seq = in.seq;
-  out.x = in.x;
-  out.y = in.y;
-  out.psi = in.psi;
-  out.u = in.u;
-  out.r = in.r;
-  out.depth = in.depth;
-  out.source = to_c_enum<mpcg_NavSource>(in.source);
-  out.quality = in.quality;
-}
-
-void from_c(const mpcg_NavState& in, msg::NavState& out) {
-  out.vehicle_id = read_string(in.vehicle_id);
-  out.stamp = from_c(in.stamp);
-  out.seq = in.seq;
-  out.x = in.x;
-  out.y = in.y;
-  out.psi = in.psi;
-  out.u = in.u;
-  out.r = in.r;
-  out.depth = in.depth;
-  out.source = from_c_enum<msg::NavSource>(in.source);
-  out.quality = in.quality;
-}
-
-void to_c(const msg::Mission& in, mpcg_Mission& out, CycloneScratch& scratch) {
-  copy_string(in.vehicle_id, out.vehicle_id);
-  out.mission_id = in.mission_id;
-  out.kind = to_c_enum<mpcg_MissionKind>(in.kind);
-  scratch.points.clear();
-  for (const auto& p : in.waypoints) scratch.points.push_back(mpcg_Point2{p.x, p.y});
-  out.waypoints._length = static_cast<std::uint32_t>(scratch.points.size());
-  out.waypoints._maximum = out.waypoints._length;
-  out.waypoints._buffer = scratch.points.empty() ? nullptr : scratch.points.data();
-  out.waypoints._release = false;
-  out.lawnmower.origin = mpcg_Point2{in.lawnmower.origin.x, in.lawnmower.origin.y};
-  out.lawnmower.heading = in.lawnmower.heading;
-  out.lawnmower.leg_length = in.lawnmower.leg_length;
-  out.lawnmower.spacing = in.lawnmower.spacing;
-  out.lawnmower.legs = in.lawnmower.legs;
-  out.surge_speed = in.surge_speed;
-  out.guidance_law = to_c_enum<mpcg_GuidanceLaw>(in.guidance_law);
-  out.switch_distance = in.switch_distance;
-}
-
-void from_c(const mpcg_Mission& in, msg::Mission& out) {
-  out.vehicle_id = read_string(in.vehicle_id);
-  out.mission_id = in.mission_id;
-  out.kind = from_c_enum<msg::MissionKind>(in.kind);
-  out.waypoints.clear();
-  out.waypoints.reserve(in.waypoints._length);
-  for (std::uint32_t i = 0; i < in.waypoints._length; ++i) {
-    out.waypoints.push_back(msg::Point2{in.waypoints._buffer[i].x, in.waypoints._buffer[i].y});
-  }
-  out.lawnmower.origin = msg::Point2{in.lawnmower.origin.x, in.lawnmower.origin.y};
-  out.lawnmower.heading = in.lawnmower.heading;
-  out.lawnmower.leg_length = in.lawnmower.leg_length;
-  out.lawnmower.spacing = in.lawnmower.spacing;
-  out.lawnmower.legs = in.lawnmower.legs;
-  out.surge_speed = in.surge_speed;
-  out.guidance_law = from_c_enum<msg::GuidanceLaw>(in.guidance_law);
-  out.switch_distance = in.switch_distance;
-}
-
-void to_c(const msg::GuidanceConfig& in, mpcg_GuidanceConfig& out, CycloneScratch& /*scratch*/) {
-  copy_string(in.vehicle_id, out.vehicle_id);
-  out.config_id = in.config_id;
-  out.Tp = in.Tp;
-  out.Nsteps = in.Nsteps;
-  out.horizon_mode = to_c_enum<mpcg_HorizonMode>(in.horizon_mode);
-  out.Ts = in.Ts;
-  out.model = to_c_enum<mpcg_PredictionModel>(in.model);
-  out.use_dint = in.use_dint;
-  out.Kd = in.Kd;
-  out.Kbeta = in.Kbeta;
-  out.Kdint = in.Kdint;
-  out.r_max = in.r_max;
-  out.beta_bound = in.beta_bound;
-  out.nu_hat = in.nu_hat;
-  out.collocation_degree = in.collocation_degree;
-  out.elements_per_interval = in.elements_per_interval;
-  out.max_solve_time = in.max_solve_time;
-  out.tol = in.tol;
-  out.acceptable_tol = in.acceptable_tol;
-  out.max_iter = in.max_iter;
-  out.d_int_zone = in.d_int_zone;
-}
-
-void from_c(const mpcg_GuidanceConfig& in, msg::GuidanceConfig& out) {
-  out.vehicle_id = read_string(in.vehicle_id);
-  out.config_id = in.config_id;
-  out.Tp = in.Tp;
-  out.Nsteps = in.Nsteps;
-  out.horizon_mode = from_c_enum<msg::HorizonMode>(in.horizon_mode);
-  out.Ts = in.Ts;
-  out.model = from_c_enum<msg::PredictionModel>(in.model);
-  out.use_dint = in.use_dint;
-  out.Kd = in.Kd;
-  out.Kbeta = in.Kbeta;
-  out.Kdint = in.Kdint;
-  out.r_max = in.r_max;
-  out.beta_bound = in.beta_bound;
-  out.nu_hat = in.nu_hat;
-  out.collocation_degree = in.collocation_degree;
-  out.elements_per_interval = in.elements_per_interval;
-  out.max_solve_time = in.max_solve_time;
-  out.tol = in.tol;
-  out.acceptable_tol = in.acceptable_tol;
-  out.max_iter = in.max_iter;
-  out.d_int_zone = in.d_int_zone;
-}
-
-void to_c(const msg::YawRateReference& in, mpcg_YawRateReference& out, CycloneScratch& scratch) {
-  copy_string(in.vehicle_id, out.vehicle_id);
-  out.stamp = to_c(in.stamp);
-  out.seq = in.seq;
-  out.mission_id = in.mission_id;
-  out.guidance_law = to_c_enum<mpcg_GuidanceLaw>(in.guidance_law);
-  out.r_ref = in.r_ref;
-  out.u_ref = in.u_ref;
-  out.psi_ref = in.psi_ref;
-  out.active_line = in.active_line;
-  out.mission_complete = in.mission_complete;
-  out.d = in.d;
-  out.beta = in.beta;
-  out.d_int = in.d_int;
-  out.solver_status = to_c_enum<mpcg_SolverStatus>(in.solver_status);
-  out.iterations = in.iterations;
-  out.solve_time = in.solve_time;
-  scratch.horizon.clear();
-  for (const auto& p : in.horizon)
-    scratch.horizon.push_back(mpcg_HorizonPoint{p.t, p.d, p.beta, p.r});
-  out.horizon._length = static_cast<std::uint32_t>(scratch.horizon.size());
-  out.horizon._maximum = out.horizon._length;
-  out.horizon._buffer = scratch.horizon.empty() ? nullptr : scratch.horizon.data();
-  out.horizon._release = false;
-}
-
-void from_c(const mpcg_YawRateReference& in, msg::YawRateReference& out) {
-  out.vehicle_id = read_string(in.vehicle_id);
-  out.stamp = from_c(in.stamp);
-  out.seq = in.seq;
-  out.mission_id = in.mission_id;
-  out.guidance_law = from_c_enum<msg::GuidanceLaw>(in.guidance_law);
-  out.r_ref = in.r_ref;
-  out.u_ref = in.u_ref;
-  out.psi_ref = in.psi_ref;
-  out.active_line = in.active_line;
-  out.mission_complete = in.mission_complete;
-  out.d = in.d;
-  out.beta = in.beta;
-  out.d_int = in.d_int;
-  out.solver_status = from_c_enum<msg::SolverStatus>(in.solver_status);
-  out.iterations = in.iterations;
-  out.solve_time = in.solve_time;
-  out.horizon.clear();
-  out.horizon.reserve(in.horizon._length);
-  for (std::uint32_t i = 0; i < in.horizon._length; ++i) {
-    const mpcg_HorizonPoint& p = in.horizon._buffer[i];
-    out.horizon.push_back(msg::HorizonPoint{p.t, p.d, p.beta, p.r});
-  }
-}
-
-void to_c(const msg::ActuatorCommand& in, mpcg_ActuatorCommand& out, CycloneScratch& /*scratch*/) {
-  copy_string(in.vehicle_id, out.vehicle_id);
-  out.stamp = to_c(in.stamp);
-  out.seq = in.seq;
-  out.surge_speed = in.surge_speed;
-  out.yaw_rate = in.yaw_rate;
-  out.surge_force = in.surge_force;
-  out.yaw_torque = in.yaw_torque;
-  out.mode = to_c_enum<mpcg_ActuatorMode>(in.mode);
-}
-
-void from_c(const mpcg_ActuatorCommand& in, msg::ActuatorCommand& out) {
-  out.vehicle_id = read_string(in.vehicle_id);
-  out.stamp = from_c(in.stamp);
-  out.seq = in.seq;
-  out.surge_speed = in.surge_speed;
-  out.yaw_rate = in.yaw_rate;
-  out.surge_force = in.surge_force;
-  out.yaw_torque = in.yaw_torque;
-  out.mode = from_c_enum<msg::ActuatorMode>(in.mode);
-}
-
-void to_c(const msg::Status& in, mpcg_Status& out, CycloneScratch& /*scratch*/) {
-  copy_string(in.vehicle_id, out.vehicle_id);
-  copy_string(in.process, out.process);
-  out.stamp = to_c(in.stamp);
-  out.state = to_c_enum<mpcg_ProcessState>(in.state);
-  out.rejected_messages = in.rejected_messages;
-  out.deadline_misses = in.deadline_misses;
-  out.solver_failures = in.solver_failures;
-  out.published = in.published;
-  out.received = in.received;
-  copy_string(in.text, out.text);
-}
-
-void from_c(const mpcg_Status& in, msg::Status& out) {
-  out.vehicle_id = read_string(in.vehicle_id);
-  out.process = read_string(in.process);
-  out.stamp = from_c(in.stamp);
-  out.state = from_c_enum<msg::ProcessState>(in.state);
-  out.rejected_messages = in.rejected_messages;
-  out.deadline_misses = in.deadline_misses;
-  out.solver_failures = in.solver_failures;
-  out.published = in.published;
-  out.received = in.received;
-  out.text = read_string(in.text);
-}
+MPCG_CYCLONE_CONVERT(NavState, MPCG_MSG_NAV_STATE_FIELDS)
+MPCG_CYCLONE_CONVERT(Mission, MPCG_MSG_MISSION_FIELDS)
+MPCG_CYCLONE_CONVERT(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS)
+MPCG_CYCLONE_CONVERT(YawRateReference, MPCG_MSG_YAW_RATE_REFERENCE_FIELDS)
+MPCG_CYCLONE_CONVERT(ActuatorCommand, MPCG_MSG_ACTUATOR_COMMAND_FIELDS)
+MPCG_CYCLONE_CONVERT(Status, MPCG_MSG_STATUS_FIELDS)
 
 }  // namespace mpcg::dds::detail

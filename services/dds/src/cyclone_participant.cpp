@@ -2,7 +2,6 @@
 #include <dds/dds.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -12,7 +11,6 @@
 
 #include "cyclone_convert.hpp"
 #include "dispatch.hpp"
-#include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/participant.hpp"
 #include "vendor_factories.hpp"
 
@@ -131,10 +129,16 @@ QosPtr make_qos(const QosProfile& profile, bool writer) {
 
 // ------------------------------------------------------------- participant
 
-class CycloneParticipant final : public Participant {
+template <class Msg>
+class CycloneWriter;
+template <class Msg>
+class CycloneReader;
+
+class CycloneParticipant final
+    : public TypedParticipant<CycloneParticipant, CycloneWriter, CycloneReader> {
  public:
   CycloneParticipant(int domain_id, const ParticipantOptions& options)
-      : Participant(domain_id, options) {
+      : TypedParticipant(domain_id, options) {
     const std::string config = domain_config(options);
     if (!config.empty()) {
       DomainRegistry::instance().acquire(domain_id, config);
@@ -164,37 +168,18 @@ class CycloneParticipant final : public Participant {
 
   dds_entity_t topic(MessageType type, const std::string& name,
                      const dds_topic_descriptor_t* descriptor) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = topics_.find(name);
-    if (it != topics_.end()) {
-      if (it->second.type != type) {
-        throw DdsError("topic '" + name + "' exists with type " + type_name(it->second.type) +
-                       ", not " + type_name(type));
-      }
-      return it->second.handle;
-    }
-    const dds_entity_t topic =
-        dds_create_topic(participant_, descriptor, name.c_str(), nullptr, nullptr);
-    if (topic < 0) fail("cannot create topic '" + name + "'", topic);
-    topics_[name] = TopicEntry{type, topic};
-    return topic;
+    return topics_.find_or_create(name, type, [&] {
+      const dds_entity_t topic =
+          dds_create_topic(participant_, descriptor, name.c_str(), nullptr, nullptr);
+      if (topic < 0) fail("cannot create topic '" + name + "'", topic);
+      return topic;
+    });
   }
 
- protected:
-  std::unique_ptr<WriterBackend> make_writer(MessageType type, const std::string& topic,
-                                             const QosProfile& qos) override;
-  std::unique_ptr<ReaderBackend> make_reader(MessageType type, const std::string& topic,
-                                             const QosProfile& qos) override;
-
  private:
-  struct TopicEntry {
-    MessageType type;
-    dds_entity_t handle;
-  };
   dds_entity_t participant_ = 0;
   bool registered_ = false;
-  std::mutex mutex_;
-  std::map<std::string, TopicEntry> topics_;
+  TopicTable<dds_entity_t> topics_;
 };
 
 // ------------------------------------------------------------------ writer
@@ -206,7 +191,7 @@ class CycloneWriter final : public WriterBackend {
 
   CycloneWriter(std::shared_ptr<CycloneParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : participant_(std::move(participant)), topic_(topic) {
+      : WriterBackend(topic), participant_(std::move(participant)) {
     const dds_entity_t t =
         participant_->topic(MessageTraits<Msg>::kType, topic, CycloneType<Msg>::descriptor());
     const QosPtr qos = make_qos(profile, true);
@@ -221,8 +206,8 @@ class CycloneWriter final : public WriterBackend {
     CycloneScratch scratch;
     to_c(*static_cast<const Msg*>(sample), c, scratch);
     const dds_return_t rc = dds_write(writer_, &c);
-    if (rc < 0) fail("write on '" + topic_ + "' failed", rc);
-    written_.fetch_add(1, std::memory_order_relaxed);
+    if (rc < 0) fail("write on '" + topic() + "' failed", rc);
+    count_written();
   }
 
   void dispose(const void* sample) override {
@@ -230,10 +215,11 @@ class CycloneWriter final : public WriterBackend {
     CycloneScratch scratch;
     to_c(*static_cast<const Msg*>(sample), c, scratch);
     const dds_return_t rc = dds_dispose(writer_, &c);
-    if (rc < 0) fail("dispose on '" + topic_ + "' failed", rc);
+    if (rc < 0) fail("dispose on '" + topic() + "' failed", rc);
   }
 
-  WriterStatus status() const override {
+ protected:
+  WriterStatus middleware_status() const override {
     WriterStatus status;
     dds_publication_matched_status_t matched{};
     if (dds_get_publication_matched_status(writer_, &matched) == DDS_RETCODE_OK) {
@@ -251,17 +237,12 @@ class CycloneWriter final : public WriterBackend {
     if (dds_get_offered_incompatible_qos_status(writer_, &incompatible) == DDS_RETCODE_OK) {
       status.incompatible_qos = incompatible.total_count;
     }
-    status.written = written_.load(std::memory_order_relaxed);
     return status;
   }
 
-  const std::string& topic() const override { return topic_; }
-
  private:
   std::shared_ptr<CycloneParticipant> participant_;
-  std::string topic_;
   dds_entity_t writer_ = 0;
-  std::atomic<std::uint64_t> written_{0};
 };
 
 // ------------------------------------------------------------------ reader
@@ -273,8 +254,8 @@ class CycloneReader final : public ReaderBackend {
 
   CycloneReader(std::shared_ptr<CycloneParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : participant_(std::move(participant)),
-        topic_(topic),
+      : ReaderBackend(topic),
+        participant_(std::move(participant)),
         batch_(static_cast<std::size_t>(profile.max_instances) *
                static_cast<std::size_t>(profile.history_depth)) {
     const dds_entity_t t =
@@ -309,24 +290,16 @@ class CycloneReader final : public ReaderBackend {
       std::fill(buffer.begin(), buffer.end(), nullptr);
       const dds_return_t n = take ? dds_take(reader_, buffer.data(), infos.data(), batch_, max)
                                   : dds_read(reader_, buffer.data(), infos.data(), batch_, max);
-      if (n < 0) fail((take ? "take on '" : "read on '") + topic_ + "' failed", n);
+      if (n < 0) fail((take ? "take on '" : "read on '") + topic() + "' failed", n);
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
         Sample<Msg> sample;
         from_c(*static_cast<const C*>(buffer[static_cast<std::size_t>(i)]), sample.data);
-        try {
-          validate_bounds(sample.data);
-        } catch (const InputError& error) {
-          invalid_.fetch_add(1, std::memory_order_relaxed);
-          std::lock_guard<std::mutex> lock(reason_mutex_);
-          last_invalid_reason_ = error.what();
-          continue;
-        }
+        if (!admit(sample.data)) continue;
         const dds_sample_info_t& info = infos[static_cast<std::size_t>(i)];
         sample.info.source_timestamp_ns = info.source_timestamp;
         sample.info.instance_alive = info.instance_state == DDS_IST_ALIVE;
         samples.push_back(std::move(sample));
-        received_.fetch_add(1, std::memory_order_relaxed);
       }
       if (n > 0) dds_return_loan(reader_, buffer.data(), n);
       if (!take || static_cast<std::size_t>(n) < batch_) break;
@@ -335,7 +308,8 @@ class CycloneReader final : public ReaderBackend {
 
   bool has_unread() override { return dds_triggered(unread_) > 0; }
 
-  ReaderStatus status() const override {
+ protected:
+  ReaderStatus middleware_status() const override {
     ReaderStatus status;
     dds_subscription_matched_status_t matched{};
     if (dds_get_subscription_matched_status(reader_, &matched) == DDS_RETCODE_OK) {
@@ -357,16 +331,8 @@ class CycloneReader final : public ReaderBackend {
     if (dds_get_requested_incompatible_qos_status(reader_, &incompatible) == DDS_RETCODE_OK) {
       status.incompatible_qos = incompatible.total_count;
     }
-    status.alive_writers = alive_.load(std::memory_order_relaxed);
-    status.liveliness_lost = liveliness_lost_.load(std::memory_order_relaxed);
-    status.invalid_samples = invalid_.load(std::memory_order_relaxed);
-    status.received = received_.load(std::memory_order_relaxed);
-    std::lock_guard<std::mutex> lock(reason_mutex_);
-    status.last_invalid_reason = last_invalid_reason_;
     return status;
   }
-
-  const std::string& topic() const override { return topic_; }
 
  private:
   static void on_data_available(dds_entity_t /*reader*/, void* arg) {
@@ -375,49 +341,18 @@ class CycloneReader final : public ReaderBackend {
 
   static void on_liveliness_changed(dds_entity_t /*reader*/,
                                     const dds_liveliness_changed_status_t status, void* arg) {
-    auto* self = static_cast<CycloneReader*>(arg);
-    self->alive_.store(status.alive_count, std::memory_order_relaxed);
-    if (status.not_alive_count_change > 0) {
-      self->liveliness_lost_.fetch_add(static_cast<std::uint64_t>(status.not_alive_count_change),
-                                       std::memory_order_relaxed);
-    }
+    static_cast<CycloneReader*>(arg)->liveliness_changed(status.alive_count,
+                                                         status.not_alive_count_change);
   }
 
   std::shared_ptr<CycloneParticipant> participant_;
-  std::string topic_;
   std::size_t batch_;
   dds_entity_t reader_ = 0;
   dds_entity_t unread_ = 0;
-  std::atomic<std::uint32_t> alive_{0};
-  std::atomic<std::uint64_t> liveliness_lost_{0};
-  std::atomic<std::uint64_t> invalid_{0};
-  std::atomic<std::uint64_t> received_{0};
-  mutable std::mutex reason_mutex_;
-  std::string last_invalid_reason_;
   std::mutex fetch_mutex_;  // guards the buffers below
   std::vector<void*> buffer_;
   std::vector<dds_sample_info_t> infos_;
 };
-
-std::unique_ptr<WriterBackend> CycloneParticipant::make_writer(MessageType type,
-                                                               const std::string& topic,
-                                                               const QosProfile& qos) {
-  auto self = std::static_pointer_cast<CycloneParticipant>(shared_from_this());
-  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<WriterBackend> {
-    using Msg = typename decltype(tag)::type;
-    return std::make_unique<CycloneWriter<Msg>>(self, topic, qos);
-  });
-}
-
-std::unique_ptr<ReaderBackend> CycloneParticipant::make_reader(MessageType type,
-                                                               const std::string& topic,
-                                                               const QosProfile& qos) {
-  auto self = std::static_pointer_cast<CycloneParticipant>(shared_from_this());
-  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<ReaderBackend> {
-    using Msg = typename decltype(tag)::type;
-    return std::make_unique<CycloneReader<Msg>>(self, topic, qos);
-  });
-}
 
 }  // namespace
 

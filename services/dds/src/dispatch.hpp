@@ -1,8 +1,15 @@
 // Internal: calls a generic function with the plain message type of a
-// MessageType, so that each vendor writes its typed entities once.
+// MessageType, so that each vendor writes its typed entities once, and makes
+// them for every vendor alike.
 #pragma once
 
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
 #include "mpcg/dds/messages.hpp"
+#include "mpcg/dds/participant.hpp"
 #include "mpcg/dds/topics.hpp"
 
 namespace mpcg::dds::detail {
@@ -15,21 +22,78 @@ struct TypeTag {
 template <class F>
 auto visit_message_type(MessageType type, F&& f) {
   switch (type) {
-    case MessageType::kNavState:
-      return f(TypeTag<msg::NavState>{});
-    case MessageType::kMission:
-      return f(TypeTag<msg::Mission>{});
-    case MessageType::kGuidanceConfig:
-      return f(TypeTag<msg::GuidanceConfig>{});
-    case MessageType::kYawRateReference:
-      return f(TypeTag<msg::YawRateReference>{});
-    case MessageType::kActuatorCommand:
-      return f(TypeTag<msg::ActuatorCommand>{});
-    case MessageType::kStatus:
-      break;
+#define MPCG_DDS_VISIT_CASE(Struct, Enumerator, topic) \
+  case MessageType::Enumerator:                        \
+    return f(TypeTag<msg::Struct>{});
+    MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_VISIT_CASE)
+#undef MPCG_DDS_VISIT_CASE
   }
+  // Only a value outside the enumerators gets here.
   return f(TypeTag<msg::Status>{});
 }
+
+/// What every vendor's participant does alike: make its typed writer or
+/// reader, VendorWriter<Msg> or VendorReader<Msg>, for the plain type of a
+/// MessageType. Self is the vendor's participant, which the entities keep
+/// alive; each is constructed from (std::shared_ptr<Self>, topic, QoS).
+template <class Self, template <class> class VendorWriter, template <class> class VendorReader>
+class TypedParticipant : public Participant {
+ public:
+  using Participant::Participant;
+
+ protected:
+  std::unique_ptr<WriterBackend> make_writer(MessageType type, const std::string& topic,
+                                             const QosProfile& qos) override {
+    return make_entity<WriterBackend, VendorWriter>(type, topic, qos);
+  }
+  std::unique_ptr<ReaderBackend> make_reader(MessageType type, const std::string& topic,
+                                             const QosProfile& qos) override {
+    return make_entity<ReaderBackend, VendorReader>(type, topic, qos);
+  }
+
+ private:
+  template <class Base, template <class> class Entity>
+  std::unique_ptr<Base> make_entity(MessageType type, const std::string& topic,
+                                    const QosProfile& qos) {
+    auto self = std::static_pointer_cast<Self>(shared_from_this());
+    return visit_message_type(type, [&](auto tag) -> std::unique_ptr<Base> {
+      using Msg = typename decltype(tag)::type;
+      return std::make_unique<Entity<Msg>>(self, topic, qos);
+    });
+  }
+};
+
+/// A participant's topics by name. A name is one topic of one type, the
+/// same for every vendor; `Handle` is the vendor's topic.
+template <class Handle>
+class TopicTable {
+ public:
+  /// The topic `name`, made by `create()` (under the table's lock) the first
+  /// time; throws DdsError if it exists with another type.
+  template <class Create>
+  Handle find_or_create(const std::string& name, MessageType type, Create&& create) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(name);
+    if (it != topics_.end()) {
+      if (it->second.type != type) {
+        throw DdsError("topic '" + name + "' exists with type " + type_name(it->second.type) +
+                       ", not " + type_name(type));
+      }
+      return it->second.handle;
+    }
+    const Handle handle = create();
+    topics_[name] = Entry{type, handle};
+    return handle;
+  }
+
+ private:
+  struct Entry {
+    MessageType type;
+    Handle handle;
+  };
+  std::mutex mutex_;
+  std::map<std::string, Entry> topics_;
+};
 
 /// Equality of two C strings at compile time (for the static_asserts that tie
 /// the generated code to messages.hpp and topics.hpp).

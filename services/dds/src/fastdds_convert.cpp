@@ -1,7 +1,10 @@
 #include "fastdds_convert.hpp"
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "dispatch.hpp"
 #include "mpcg/dds/topics.hpp"
@@ -35,257 +38,74 @@ static_assert(::mpcg::PROCESS_STATE_FAILED ==
 
 namespace {
 
-::mpcg::Time to_fast(const msg::Time& in) {
-  ::mpcg::Time out;
-  out.sec(in.sec);
-  out.nanosec(in.nanosec);
-  return out;
-}
+// Member converters, plain -> generated (to_fast) and back (from_fast), one
+// overload per kind of member, over which the messages' converters below
+// expand their member lists from messages.hpp.
 
-msg::Time from_fast(const ::mpcg::Time& in) {
-  return msg::Time{in.sec(), in.nanosec()};
+/// Numbers and booleans: the generated member has the plain member's type.
+template <class T>
+std::enable_if_t<std::is_arithmetic_v<T>> to_fast(const T& in, T& out) {
+  out = in;
 }
-
-::mpcg::Point2 to_fast(const msg::Point2& in) {
-  ::mpcg::Point2 out;
-  out.x(in.x);
-  out.y(in.y);
-  return out;
-}
-
-msg::Point2 from_fast(const ::mpcg::Point2& in) {
-  return msg::Point2{in.x(), in.y()};
-}
-
-template <class FixedString>
-std::string read_string(const FixedString& in) {
-  return std::string(in.c_str(), in.size());
-}
-
-template <class GeneratedEnum, class Enum>
-GeneratedEnum to_fast_enum(Enum value) {
-  return static_cast<GeneratedEnum>(static_cast<std::uint32_t>(value));
+template <class T>
+std::enable_if_t<std::is_arithmetic_v<T>> from_fast(const T& in, T& out) {
+  out = in;
 }
 
 template <class Enum, class GeneratedEnum>
-Enum from_fast_enum(GeneratedEnum value) {
-  return static_cast<Enum>(static_cast<std::uint32_t>(value));
+std::enable_if_t<std::is_enum_v<Enum>> to_fast(Enum in, GeneratedEnum& out) {
+  out = static_cast<GeneratedEnum>(static_cast<std::uint32_t>(in));
+}
+template <class GeneratedEnum, class Enum>
+std::enable_if_t<std::is_enum_v<Enum>> from_fast(GeneratedEnum in, Enum& out) {
+  out = static_cast<Enum>(static_cast<std::uint32_t>(in));
+}
+
+template <std::size_t N>
+void to_fast(const std::string& in, eprosima::fastrtps::fixed_string<N>& out) {
+  out = in;
+}
+template <std::size_t N>
+void from_fast(const eprosima::fastrtps::fixed_string<N>& in, std::string& out) {
+  out.assign(in.c_str(), in.size());
+}
+
+#define MPCG_FASTDDS_TO_FAST(name) to_fast(in.name, out.name());
+#define MPCG_FASTDDS_FROM_FAST(name) from_fast(in.name(), out.name);
+#define MPCG_FASTDDS_CONVERT(Struct, FIELDS)                   \
+  void to_fast(const msg::Struct& in, ::mpcg::Struct& out) {   \
+    FIELDS(MPCG_FASTDDS_TO_FAST)                               \
+  }                                                            \
+  void from_fast(const ::mpcg::Struct& in, msg::Struct& out) { \
+    FIELDS(MPCG_FASTDDS_FROM_FAST)                             \
+  }
+
+MPCG_FASTDDS_CONVERT(Time, MPCG_MSG_TIME_FIELDS)
+MPCG_FASTDDS_CONVERT(Point2, MPCG_MSG_POINT2_FIELDS)
+MPCG_FASTDDS_CONVERT(LawnmowerPattern, MPCG_MSG_LAWNMOWER_PATTERN_FIELDS)
+MPCG_FASTDDS_CONVERT(HorizonPoint, MPCG_MSG_HORIZON_POINT_FIELDS)
+
+// After the element converters, which the calls inside must see.
+template <class Plain, class Generated>
+void to_fast(const std::vector<Plain>& in, std::vector<Generated>& out) {
+  out.clear();
+  out.resize(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) to_fast(in[i], out[i]);
+}
+template <class Generated, class Plain>
+void from_fast(const std::vector<Generated>& in, std::vector<Plain>& out) {
+  out.clear();
+  out.resize(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) from_fast(in[i], out[i]);
 }
 
 }  // namespace
 
-void to_fast(const msg::NavState& in, ::mpcg::NavState& out) {
-  out.vehicle_id() = in.vehicle_id;
-  out.stamp(to_fast(in.stamp));
-  out.seq(in.seq);
-  out.x(in.x);
-  out.y(in.y);
-  out.psi(in.psi);
-  out.u(in.u);
-  out.r(in.r);
-  out.depth(in.depth);
-  out.source(to_fast_enum<::mpcg::NavSource>(in.source));
-  out.quality(in.quality);
-}
-
-void from_fast(const ::mpcg::NavState& in, msg::NavState& out) {
-  out.vehicle_id = read_string(in.vehicle_id());
-  out.stamp = from_fast(in.stamp());
-  out.seq = in.seq();
-  out.x = in.x();
-  out.y = in.y();
-  out.psi = in.psi();
-  out.u = in.u();
-  out.r = in.r();
-  out.depth = in.depth();
-  out.source = from_fast_enum<msg::NavSource>(in.source());
-  out.quality = in.quality();
-}
-
-void to_fast(const msg::Mission& in, ::mpcg::Mission& out) {
-  out.vehicle_id() = in.vehicle_id;
-  out.mission_id(in.mission_id);
-  out.kind(to_fast_enum<::mpcg::MissionKind>(in.kind));
-  out.waypoints().clear();
-  out.waypoints().reserve(in.waypoints.size());
-  for (const auto& p : in.waypoints) out.waypoints().push_back(to_fast(p));
-  ::mpcg::LawnmowerPattern pattern;
-  pattern.origin(to_fast(in.lawnmower.origin));
-  pattern.heading(in.lawnmower.heading);
-  pattern.leg_length(in.lawnmower.leg_length);
-  pattern.spacing(in.lawnmower.spacing);
-  pattern.legs(in.lawnmower.legs);
-  out.lawnmower(pattern);
-  out.surge_speed(in.surge_speed);
-  out.guidance_law(to_fast_enum<::mpcg::GuidanceLaw>(in.guidance_law));
-  out.switch_distance(in.switch_distance);
-}
-
-void from_fast(const ::mpcg::Mission& in, msg::Mission& out) {
-  out.vehicle_id = read_string(in.vehicle_id());
-  out.mission_id = in.mission_id();
-  out.kind = from_fast_enum<msg::MissionKind>(in.kind());
-  out.waypoints.clear();
-  out.waypoints.reserve(in.waypoints().size());
-  for (const auto& p : in.waypoints()) out.waypoints.push_back(from_fast(p));
-  const ::mpcg::LawnmowerPattern& pattern = in.lawnmower();
-  out.lawnmower.origin = from_fast(pattern.origin());
-  out.lawnmower.heading = pattern.heading();
-  out.lawnmower.leg_length = pattern.leg_length();
-  out.lawnmower.spacing = pattern.spacing();
-  out.lawnmower.legs = pattern.legs();
-  out.surge_speed = in.surge_speed();
-  out.guidance_law = from_fast_enum<msg::GuidanceLaw>(in.guidance_law());
-  out.switch_distance = in.switch_distance();
-}
-
-void to_fast(const msg::GuidanceConfig& in, ::mpcg::GuidanceConfig& out) {
-  out.vehicle_id() = in.vehicle_id;
-  out.config_id(in.config_id);
-  out.Tp(in.Tp);
-  out.Nsteps(in.Nsteps);
-  out.horizon_mode(to_fast_enum<::mpcg::HorizonMode>(in.horizon_mode));
-  out.Ts(in.Ts);
-  out.model(to_fast_enum<::mpcg::PredictionModel>(in.model));
-  out.use_dint(in.use_dint);
-  out.Kd(in.Kd);
-  out.Kbeta(in.Kbeta);
-  out.Kdint(in.Kdint);
-  out.r_max(in.r_max);
-  out.beta_bound(in.beta_bound);
-  out.nu_hat(in.nu_hat);
-  out.collocation_degree(in.collocation_degree);
-  out.elements_per_interval(in.elements_per_interval);
-  out.max_solve_time(in.max_solve_time);
-  out.tol(in.tol);
-  out.acceptable_tol(in.acceptable_tol);
-  out.max_iter(in.max_iter);
-  out.d_int_zone(in.d_int_zone);
-}
-
-void from_fast(const ::mpcg::GuidanceConfig& in, msg::GuidanceConfig& out) {
-  out.vehicle_id = read_string(in.vehicle_id());
-  out.config_id = in.config_id();
-  out.Tp = in.Tp();
-  out.Nsteps = in.Nsteps();
-  out.horizon_mode = from_fast_enum<msg::HorizonMode>(in.horizon_mode());
-  out.Ts = in.Ts();
-  out.model = from_fast_enum<msg::PredictionModel>(in.model());
-  out.use_dint = in.use_dint();
-  out.Kd = in.Kd();
-  out.Kbeta = in.Kbeta();
-  out.Kdint = in.Kdint();
-  out.r_max = in.r_max();
-  out.beta_bound = in.beta_bound();
-  out.nu_hat = in.nu_hat();
-  out.collocation_degree = in.collocation_degree();
-  out.elements_per_interval = in.elements_per_interval();
-  out.max_solve_time = in.max_solve_time();
-  out.tol = in.tol();
-  out.acceptable_tol = in.acceptable_tol();
-  out.max_iter = in.max_iter();
-  out.d_int_zone = in.d_int_zone();
-}
-
-void to_fast(const msg::YawRateReference& in, ::mpcg::YawRateReference& out) {
-  out.vehicle_id() = in.vehicle_id;
-  out.stamp(to_fast(in.stamp));
-  out.seq(in.seq);
-  out.mission_id(in.mission_id);
-  out.guidance_law(to_fast_enum<::mpcg::GuidanceLaw>(in.guidance_law));
-  out.r_ref(in.r_ref);
-  out.u_ref(in.u_ref);
-  out.psi_ref(in.psi_ref);
-  out.active_line(in.active_line);
-  out.mission_complete(in.mission_complete);
-  out.d(in.d);
-  out.beta(in.beta);
-  out.d_int(in.d_int);
-  out.solver_status(to_fast_enum<::mpcg::SolverStatus>(in.solver_status));
-  out.iterations(in.iterations);
-  out.solve_time(in.solve_time);
-  out.horizon().clear();
-  out.horizon().reserve(in.horizon.size());
-  for (const auto& p : in.horizon) {
-    ::mpcg::HorizonPoint point;
-    point.t(p.t);
-    point.d(p.d);
-    point.beta(p.beta);
-    point.r(p.r);
-    out.horizon().push_back(point);
-  }
-}
-
-void from_fast(const ::mpcg::YawRateReference& in, msg::YawRateReference& out) {
-  out.vehicle_id = read_string(in.vehicle_id());
-  out.stamp = from_fast(in.stamp());
-  out.seq = in.seq();
-  out.mission_id = in.mission_id();
-  out.guidance_law = from_fast_enum<msg::GuidanceLaw>(in.guidance_law());
-  out.r_ref = in.r_ref();
-  out.u_ref = in.u_ref();
-  out.psi_ref = in.psi_ref();
-  out.active_line = in.active_line();
-  out.mission_complete = in.mission_complete();
-  out.d = in.d();
-  out.beta = in.beta();
-  out.d_int = in.d_int();
-  out.solver_status = from_fast_enum<msg::SolverStatus>(in.solver_status());
-  out.iterations = in.iterations();
-  out.solve_time = in.solve_time();
-  out.horizon.clear();
-  out.horizon.reserve(in.horizon().size());
-  for (const auto& p : in.horizon()) {
-    out.horizon.push_back(msg::HorizonPoint{p.t(), p.d(), p.beta(), p.r()});
-  }
-}
-
-void to_fast(const msg::ActuatorCommand& in, ::mpcg::ActuatorCommand& out) {
-  out.vehicle_id() = in.vehicle_id;
-  out.stamp(to_fast(in.stamp));
-  out.seq(in.seq);
-  out.surge_speed(in.surge_speed);
-  out.yaw_rate(in.yaw_rate);
-  out.surge_force(in.surge_force);
-  out.yaw_torque(in.yaw_torque);
-  out.mode(to_fast_enum<::mpcg::ActuatorMode>(in.mode));
-}
-
-void from_fast(const ::mpcg::ActuatorCommand& in, msg::ActuatorCommand& out) {
-  out.vehicle_id = read_string(in.vehicle_id());
-  out.stamp = from_fast(in.stamp());
-  out.seq = in.seq();
-  out.surge_speed = in.surge_speed();
-  out.yaw_rate = in.yaw_rate();
-  out.surge_force = in.surge_force();
-  out.yaw_torque = in.yaw_torque();
-  out.mode = from_fast_enum<msg::ActuatorMode>(in.mode());
-}
-
-void to_fast(const msg::Status& in, ::mpcg::Status& out) {
-  out.vehicle_id() = in.vehicle_id;
-  out.process() = in.process;
-  out.stamp(to_fast(in.stamp));
-  out.state(to_fast_enum<::mpcg::ProcessState>(in.state));
-  out.rejected_messages(in.rejected_messages);
-  out.deadline_misses(in.deadline_misses);
-  out.solver_failures(in.solver_failures);
-  out.published(in.published);
-  out.received(in.received);
-  out.text() = in.text;
-}
-
-void from_fast(const ::mpcg::Status& in, msg::Status& out) {
-  out.vehicle_id = read_string(in.vehicle_id());
-  out.process = read_string(in.process());
-  out.stamp = from_fast(in.stamp());
-  out.state = from_fast_enum<msg::ProcessState>(in.state());
-  out.rejected_messages = in.rejected_messages();
-  out.deadline_misses = in.deadline_misses();
-  out.solver_failures = in.solver_failures();
-  out.published = in.published();
-  out.received = in.received();
-  out.text = read_string(in.text());
-}
+MPCG_FASTDDS_CONVERT(NavState, MPCG_MSG_NAV_STATE_FIELDS)
+MPCG_FASTDDS_CONVERT(Mission, MPCG_MSG_MISSION_FIELDS)
+MPCG_FASTDDS_CONVERT(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS)
+MPCG_FASTDDS_CONVERT(YawRateReference, MPCG_MSG_YAW_RATE_REFERENCE_FIELDS)
+MPCG_FASTDDS_CONVERT(ActuatorCommand, MPCG_MSG_ACTUATOR_COMMAND_FIELDS)
+MPCG_FASTDDS_CONVERT(Status, MPCG_MSG_STATUS_FIELDS)
 
 }  // namespace mpcg::dds::detail

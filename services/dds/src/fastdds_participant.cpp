@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -23,7 +22,6 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -32,7 +30,6 @@
 
 #include "dispatch.hpp"
 #include "fastdds_convert.hpp"
-#include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/participant.hpp"
 #include "vendor_factories.hpp"
 
@@ -171,10 +168,16 @@ void apply_security(const SecurityFiles& security, fdds::DomainParticipantQos& q
 
 // ------------------------------------------------------------- participant
 
-class FastDdsParticipant final : public Participant {
+template <class Msg>
+class FastDdsWriter;
+template <class Msg>
+class FastDdsReader;
+
+class FastDdsParticipant final
+    : public TypedParticipant<FastDdsParticipant, FastDdsWriter, FastDdsReader> {
  public:
   FastDdsParticipant(int domain_id, const ParticipantOptions& options)
-      : Participant(domain_id, options) {
+      : TypedParticipant(domain_id, options) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     // The XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE) are read lazily, by
     // the first create_participant(): load them first, or the default QoS
@@ -237,33 +240,20 @@ class FastDdsParticipant final : public Participant {
   template <class Msg>
   fdds::Topic* topic(const std::string& name) {
     constexpr MessageType type = MessageTraits<Msg>::kType;
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = topics_.find(name);
-    if (it != topics_.end()) {
-      if (it->second.type != type) {
-        throw DdsError("topic '" + name + "' exists with type " + type_name(it->second.type) +
-                       ", not " + type_name(type));
+    return topics_.find_or_create(name, type, [&] {
+      if (registered_.count(type) == 0) {
+        fdds::TypeSupport support(new typename FastDdsType<Msg>::PubSub());
+        if (support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+          fail(std::string("cannot register type ") + type_name(type));
+        }
+        registered_.insert(type);
       }
-      return it->second.topic;
-    }
-    if (registered_.count(type) == 0) {
-      fdds::TypeSupport support(new typename FastDdsType<Msg>::PubSub());
-      if (support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
-        fail(std::string("cannot register type ") + type_name(type));
-      }
-      registered_.insert(type);
-    }
-    fdds::Topic* topic = participant_->create_topic(name, type_name(type), fdds::TOPIC_QOS_DEFAULT);
-    if (topic == nullptr) fail("cannot create topic '" + name + "'");
-    topics_[name] = TopicEntry{type, topic};
-    return topic;
+      fdds::Topic* topic =
+          participant_->create_topic(name, type_name(type), fdds::TOPIC_QOS_DEFAULT);
+      if (topic == nullptr) fail("cannot create topic '" + name + "'");
+      return topic;
+    });
   }
-
- protected:
-  std::unique_ptr<WriterBackend> make_writer(MessageType type, const std::string& topic,
-                                             const QosProfile& qos) override;
-  std::unique_ptr<ReaderBackend> make_reader(MessageType type, const std::string& topic,
-                                             const QosProfile& qos) override;
 
  private:
   void destroy() {
@@ -273,16 +263,11 @@ class FastDdsParticipant final : public Participant {
     participant_ = nullptr;
   }
 
-  struct TopicEntry {
-    MessageType type;
-    fdds::Topic* topic;
-  };
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
-  std::mutex mutex_;
-  std::map<std::string, TopicEntry> topics_;
-  std::set<MessageType> registered_;
+  TopicTable<fdds::Topic*> topics_;
+  std::set<MessageType> registered_;  // guarded by the topic table's lock
 };
 
 // ------------------------------------------------------------------ writer
@@ -294,7 +279,7 @@ class FastDdsWriter final : public WriterBackend {
 
   FastDdsWriter(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : participant_(std::move(participant)), topic_(topic) {
+      : WriterBackend(topic), participant_(std::move(participant)) {
     fdds::Topic* t = participant_->template topic<Msg>(topic);
     writer_ = participant_->publisher()->create_datawriter(
         t, writer_qos(participant_->publisher(), profile), nullptr);
@@ -308,9 +293,9 @@ class FastDdsWriter final : public WriterBackend {
     to_fast(*static_cast<const Msg*>(sample), generated);
     const ReturnCode_t rc = writer_->write(&generated, fdds::HANDLE_NIL);
     if (rc != ReturnCode_t::RETCODE_OK) {
-      fail("write on '" + topic_ + "' failed (code " + std::to_string(rc()) + ")");
+      fail("write on '" + topic() + "' failed (code " + std::to_string(rc()) + ")");
     }
-    written_.fetch_add(1, std::memory_order_relaxed);
+    count_written();
   }
 
   void dispose(const void* sample) override {
@@ -318,11 +303,12 @@ class FastDdsWriter final : public WriterBackend {
     to_fast(*static_cast<const Msg*>(sample), generated);
     const ReturnCode_t rc = writer_->dispose(&generated, fdds::HANDLE_NIL);
     if (rc != ReturnCode_t::RETCODE_OK) {
-      fail("dispose on '" + topic_ + "' failed (code " + std::to_string(rc()) + ")");
+      fail("dispose on '" + topic() + "' failed (code " + std::to_string(rc()) + ")");
     }
   }
 
-  WriterStatus status() const override {
+ protected:
+  WriterStatus middleware_status() const override {
     WriterStatus status;
     fdds::PublicationMatchedStatus matched;
     if (writer_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK) {
@@ -340,17 +326,12 @@ class FastDdsWriter final : public WriterBackend {
     if (writer_->get_offered_incompatible_qos_status(incompatible) == ReturnCode_t::RETCODE_OK) {
       status.incompatible_qos = count(incompatible.total_count);
     }
-    status.written = written_.load(std::memory_order_relaxed);
     return status;
   }
 
-  const std::string& topic() const override { return topic_; }
-
  private:
   std::shared_ptr<FastDdsParticipant> participant_;
-  std::string topic_;
   fdds::DataWriter* writer_ = nullptr;
-  std::atomic<std::uint64_t> written_{0};
 };
 
 // ------------------------------------------------------------------ reader
@@ -362,7 +343,7 @@ class FastDdsReader final : public ReaderBackend {
 
   FastDdsReader(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : participant_(std::move(participant)), topic_(topic), listener_(*this) {
+      : ReaderBackend(topic), participant_(std::move(participant)), listener_(*this) {
     fdds::Topic* t = participant_->template topic<Msg>(topic);
     reader_ = participant_->subscriber()->create_datareader(
         t, reader_qos(participant_->subscriber(), profile), &listener_);
@@ -379,7 +360,7 @@ class FastDdsReader final : public ReaderBackend {
       const ReturnCode_t rc = take ? reader_->take(data, infos) : reader_->read(data, infos);
       if (rc == ReturnCode_t::RETCODE_NO_DATA) return;
       if (rc != ReturnCode_t::RETCODE_OK) {
-        fail((take ? "take on '" : "read on '") + topic_ + "' failed (code " +
+        fail((take ? "take on '" : "read on '") + topic() + "' failed (code " +
              std::to_string(rc()) + ")");
       }
       const auto n = static_cast<std::size_t>(data.length());
@@ -389,18 +370,10 @@ class FastDdsReader final : public ReaderBackend {
         if (!info.valid_data) continue;
         Sample<Msg> sample;
         from_fast(data[index], sample.data);
-        try {
-          validate_bounds(sample.data);
-        } catch (const InputError& error) {
-          invalid_.fetch_add(1, std::memory_order_relaxed);
-          std::lock_guard<std::mutex> lock(reason_mutex_);
-          last_invalid_reason_ = error.what();
-          continue;
-        }
+        if (!admit(sample.data)) continue;
         sample.info.source_timestamp_ns = info.source_timestamp.to_ns();
         sample.info.instance_alive = info.instance_state == fdds::ALIVE_INSTANCE_STATE;
         samples.push_back(std::move(sample));
-        received_.fetch_add(1, std::memory_order_relaxed);
       }
       reader_->return_loan(data, infos);
       if (!take) return;
@@ -409,7 +382,8 @@ class FastDdsReader final : public ReaderBackend {
 
   bool has_unread() override { return reader_->get_unread_count() > 0; }
 
-  ReaderStatus status() const override {
+ protected:
+  ReaderStatus middleware_status() const override {
     ReaderStatus status;
     fdds::SubscriptionMatchedStatus matched;
     if (reader_->get_subscription_matched_status(matched) == ReturnCode_t::RETCODE_OK) {
@@ -431,16 +405,8 @@ class FastDdsReader final : public ReaderBackend {
     if (reader_->get_requested_incompatible_qos_status(incompatible) == ReturnCode_t::RETCODE_OK) {
       status.incompatible_qos = count(incompatible.total_count);
     }
-    status.alive_writers = alive_.load(std::memory_order_relaxed);
-    status.liveliness_lost = liveliness_lost_.load(std::memory_order_relaxed);
-    status.invalid_samples = invalid_.load(std::memory_order_relaxed);
-    status.received = received_.load(std::memory_order_relaxed);
-    std::lock_guard<std::mutex> lock(reason_mutex_);
-    status.last_invalid_reason = last_invalid_reason_;
     return status;
   }
-
-  const std::string& topic() const override { return topic_; }
 
  private:
   class Listener final : public fdds::DataReaderListener {
@@ -449,12 +415,8 @@ class FastDdsReader final : public ReaderBackend {
     void on_data_available(fdds::DataReader* /*reader*/) override { owner_.notify_data(); }
     void on_liveliness_changed(fdds::DataReader* /*reader*/,
                                const fdds::LivelinessChangedStatus& status) override {
-      owner_.alive_.store(static_cast<std::uint32_t>(std::max(0, status.alive_count)),
-                          std::memory_order_relaxed);
-      if (status.not_alive_count_change > 0) {
-        owner_.liveliness_lost_.fetch_add(static_cast<std::uint64_t>(status.not_alive_count_change),
-                                          std::memory_order_relaxed);
-      }
+      owner_.liveliness_changed(static_cast<std::uint32_t>(std::max(0, status.alive_count)),
+                                status.not_alive_count_change);
     }
 
    private:
@@ -462,36 +424,9 @@ class FastDdsReader final : public ReaderBackend {
   };
 
   std::shared_ptr<FastDdsParticipant> participant_;
-  std::string topic_;
   Listener listener_;
   fdds::DataReader* reader_ = nullptr;
-  std::atomic<std::uint32_t> alive_{0};
-  std::atomic<std::uint64_t> liveliness_lost_{0};
-  std::atomic<std::uint64_t> invalid_{0};
-  std::atomic<std::uint64_t> received_{0};
-  mutable std::mutex reason_mutex_;
-  std::string last_invalid_reason_;
 };
-
-std::unique_ptr<WriterBackend> FastDdsParticipant::make_writer(MessageType type,
-                                                               const std::string& topic,
-                                                               const QosProfile& qos) {
-  auto self = std::static_pointer_cast<FastDdsParticipant>(shared_from_this());
-  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<WriterBackend> {
-    using Msg = typename decltype(tag)::type;
-    return std::make_unique<FastDdsWriter<Msg>>(self, topic, qos);
-  });
-}
-
-std::unique_ptr<ReaderBackend> FastDdsParticipant::make_reader(MessageType type,
-                                                               const std::string& topic,
-                                                               const QosProfile& qos) {
-  auto self = std::static_pointer_cast<FastDdsParticipant>(shared_from_this());
-  return visit_message_type(type, [&](auto tag) -> std::unique_ptr<ReaderBackend> {
-    using Msg = typename decltype(tag)::type;
-    return std::make_unique<FastDdsReader<Msg>>(self, topic, qos);
-  });
-}
 
 }  // namespace
 

@@ -8,36 +8,22 @@ namespace mpcg::dds {
 
 const char* default_topic(MessageType type) {
   switch (type) {
-    case MessageType::kNavState:
-      return kTopicNavState;
-    case MessageType::kMission:
-      return kTopicMission;
-    case MessageType::kGuidanceConfig:
-      return kTopicGuidanceConfig;
-    case MessageType::kYawRateReference:
-      return kTopicYawRateReference;
-    case MessageType::kActuatorCommand:
-      return kTopicActuatorCommand;
-    case MessageType::kStatus:
-      return kTopicStatus;
+#define MPCG_DDS_TOPIC_CASE(Struct, Enumerator, topic) \
+  case MessageType::Enumerator:                        \
+    return topic;
+    MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_TOPIC_CASE)
+#undef MPCG_DDS_TOPIC_CASE
   }
   return "";
 }
 
 const char* type_name(MessageType type) {
   switch (type) {
-    case MessageType::kNavState:
-      return "mpcg::NavState";
-    case MessageType::kMission:
-      return "mpcg::Mission";
-    case MessageType::kGuidanceConfig:
-      return "mpcg::GuidanceConfig";
-    case MessageType::kYawRateReference:
-      return "mpcg::YawRateReference";
-    case MessageType::kActuatorCommand:
-      return "mpcg::ActuatorCommand";
-    case MessageType::kStatus:
-      return "mpcg::Status";
+#define MPCG_DDS_TYPE_NAME_CASE(Struct, Enumerator, topic) \
+  case MessageType::Enumerator:                            \
+    return "mpcg::" #Struct;
+    MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_TYPE_NAME_CASE)
+#undef MPCG_DDS_TYPE_NAME_CASE
   }
   return "";
 }

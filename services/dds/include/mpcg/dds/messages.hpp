@@ -10,9 +10,48 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
+// Each struct below is followed by MPCG_MSG_<STRUCT>_FIELDS(X), which calls
+// X(member) for every member in declaration (and IDL) order: the one list
+// that operator==, the vendor converters and the configuration checks
+// expand, so that none of them can miss a member. A static_assert after each
+// list fails the build when a member is added to a struct but not to its list.
+
 namespace mpcg::msg {
+
+namespace detail {
+
+/// Converts to any member type, to count an aggregate's members.
+struct AnyMember {
+  template <class T>
+  operator T&() const;  // NOLINT(google-explicit-constructor): only in decltype
+};
+
+template <std::size_t>
+using AnyMemberAt = AnyMember;
+
+template <class T, class Indices, class = void>
+struct BraceInitializable : std::false_type {};
+template <class T, std::size_t... I>
+struct BraceInitializable<T, std::index_sequence<I...>,
+                          std::void_t<decltype(T{AnyMemberAt<I>{}...})>> : std::true_type {};
+
+/// True if the aggregate T has exactly N members: it takes N initializers
+/// but not N + 1.
+template <class T, std::size_t N>
+inline constexpr bool kHasMembers = BraceInitializable<T, std::make_index_sequence<N>>::value &&
+                                    !BraceInitializable<T, std::make_index_sequence<N + 1>>::value;
+
+}  // namespace detail
+
+/// Expands to `+ 1` per member, for the counts checked below.
+#define MPCG_MSG_COUNT_FIELD(name) +1
+#define MPCG_MSG_CHECK_FIELDS(Struct, FIELDS)                                             \
+  static_assert(::mpcg::msg::detail::kHasMembers<Struct, 0 FIELDS(MPCG_MSG_COUNT_FIELD)>, \
+                #Struct " has a member that " #FIELDS " does not list")
 
 // Bounds: characters for strings (without the terminator), elements for
 // sequences. The same numbers as the IDL constants (checked at compile time
@@ -33,11 +72,19 @@ struct Time {
   static Time from_seconds(double seconds);
   double seconds() const { return static_cast<double>(sec) + 1e-9 * nanosec; }
 };
+// clang-format off
+#define MPCG_MSG_TIME_FIELDS(X) X(sec) X(nanosec)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(Time, MPCG_MSG_TIME_FIELDS);
 
 struct Point2 {
   double x = 0.0;  ///< m, earth frame
   double y = 0.0;  ///< m, earth frame
 };
+// clang-format off
+#define MPCG_MSG_POINT2_FIELDS(X) X(x) X(y)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(Point2, MPCG_MSG_POINT2_FIELDS);
 
 // ---------------------------------------------------------------- NavState
 
@@ -57,6 +104,11 @@ struct NavState {
   NavSource source = NavSource::kSimulator;
   double quality = 1.0;  ///< 0 (unusable) .. 1 (best)
 };
+// clang-format off
+#define MPCG_MSG_NAV_STATE_FIELDS(X) X(vehicle_id) X(stamp) X(seq) X(x) X(y) X(psi) X(u) \
+  X(r) X(depth) X(source) X(quality)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(NavState, MPCG_MSG_NAV_STATE_FIELDS);
 
 // ----------------------------------------------------------------- Mission
 
@@ -73,6 +125,11 @@ struct LawnmowerPattern {
   double spacing = 0.0;     ///< m
   std::int32_t legs = 0;
 };
+// clang-format off
+#define MPCG_MSG_LAWNMOWER_PATTERN_FIELDS(X) X(origin) X(heading) X(leg_length) X(spacing) \
+  X(legs)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(LawnmowerPattern, MPCG_MSG_LAWNMOWER_PATTERN_FIELDS);
 
 /// mission client -> guidance_server; reliable, transient-local.
 struct Mission {
@@ -85,6 +142,11 @@ struct Mission {
   GuidanceLaw guidance_law = GuidanceLaw::kMpc;
   double switch_distance = 0.0;  ///< m
 };
+// clang-format off
+#define MPCG_MSG_MISSION_FIELDS(X) X(vehicle_id) X(mission_id) X(kind) X(waypoints) \
+  X(lawnmower) X(surge_speed) X(guidance_law) X(switch_distance)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(Mission, MPCG_MSG_MISSION_FIELDS);
 
 // ---------------------------------------------------------- GuidanceConfig
 
@@ -116,6 +178,13 @@ struct GuidanceConfig {
   std::int32_t max_iter = 100;   ///< Ipopt "max_iter" per solve
   double d_int_zone = 0.0;       ///< m, anti-windup zone of d_int (0: always integrate)
 };
+// clang-format off
+#define MPCG_MSG_GUIDANCE_CONFIG_FIELDS(X) X(vehicle_id) X(config_id) X(Tp) X(Nsteps) \
+  X(horizon_mode) X(Ts) X(model) X(use_dint) X(Kd) X(Kbeta) X(Kdint) X(r_max) X(beta_bound) \
+  X(nu_hat) X(collocation_degree) X(elements_per_interval) X(max_solve_time) X(tol) \
+  X(acceptable_tol) X(max_iter) X(d_int_zone)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS);
 
 // -------------------------------------------------------- YawRateReference
 
@@ -137,6 +206,10 @@ struct HorizonPoint {
   double beta = 0.0;  ///< rad
   double r = 0.0;     ///< rad/s
 };
+// clang-format off
+#define MPCG_MSG_HORIZON_POINT_FIELDS(X) X(t) X(d) X(beta) X(r)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(HorizonPoint, MPCG_MSG_HORIZON_POINT_FIELDS);
 
 /// guidance_server -> low_level_controller, one per NavState.
 struct YawRateReference {
@@ -158,6 +231,12 @@ struct YawRateReference {
   double solve_time = 0.0;            ///< s
   std::vector<HorizonPoint> horizon;  ///< at most kMaxHorizonPoints
 };
+// clang-format off
+#define MPCG_MSG_YAW_RATE_REFERENCE_FIELDS(X) X(vehicle_id) X(stamp) X(seq) X(mission_id) \
+  X(guidance_law) X(r_ref) X(u_ref) X(psi_ref) X(active_line) X(mission_complete) X(d) \
+  X(beta) X(d_int) X(solver_status) X(iterations) X(solve_time) X(horizon)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(YawRateReference, MPCG_MSG_YAW_RATE_REFERENCE_FIELDS);
 
 // --------------------------------------------------------- ActuatorCommand
 
@@ -174,6 +253,11 @@ struct ActuatorCommand {
   double yaw_torque = 0.0;   ///< N m, dynamic vehicles
   ActuatorMode mode = ActuatorMode::kIdle;
 };
+// clang-format off
+#define MPCG_MSG_ACTUATOR_COMMAND_FIELDS(X) X(vehicle_id) X(stamp) X(seq) X(surge_speed) \
+  X(yaw_rate) X(surge_force) X(yaw_torque) X(mode)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(ActuatorCommand, MPCG_MSG_ACTUATOR_COMMAND_FIELDS);
 
 // ------------------------------------------------------------------ Status
 
@@ -192,48 +276,30 @@ struct Status {
   std::uint64_t received = 0;   ///< samples accepted
   std::string text;             ///< at most kStatusTextMax characters
 };
+// clang-format off
+#define MPCG_MSG_STATUS_FIELDS(X) X(vehicle_id) X(process) X(stamp) X(state) \
+  X(rejected_messages) X(deadline_misses) X(solver_failures) X(published) X(received) \
+  X(text)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(Status, MPCG_MSG_STATUS_FIELDS);
 
-// Field-by-field equality (exact, doubles included).
-bool operator==(const Time& a, const Time& b);
-bool operator==(const Point2& a, const Point2& b);
-bool operator==(const LawnmowerPattern& a, const LawnmowerPattern& b);
-bool operator==(const HorizonPoint& a, const HorizonPoint& b);
-bool operator==(const NavState& a, const NavState& b);
-bool operator==(const Mission& a, const Mission& b);
-bool operator==(const GuidanceConfig& a, const GuidanceConfig& b);
-bool operator==(const YawRateReference& a, const YawRateReference& b);
-bool operator==(const ActuatorCommand& a, const ActuatorCommand& b);
-bool operator==(const Status& a, const Status& b);
-inline bool operator!=(const Time& a, const Time& b) {
-  return !(a == b);
-}
-inline bool operator!=(const Point2& a, const Point2& b) {
-  return !(a == b);
-}
-inline bool operator!=(const LawnmowerPattern& a, const LawnmowerPattern& b) {
-  return !(a == b);
-}
-inline bool operator!=(const HorizonPoint& a, const HorizonPoint& b) {
-  return !(a == b);
-}
-inline bool operator!=(const NavState& a, const NavState& b) {
-  return !(a == b);
-}
-inline bool operator!=(const Mission& a, const Mission& b) {
-  return !(a == b);
-}
-inline bool operator!=(const GuidanceConfig& a, const GuidanceConfig& b) {
-  return !(a == b);
-}
-inline bool operator!=(const YawRateReference& a, const YawRateReference& b) {
-  return !(a == b);
-}
-inline bool operator!=(const ActuatorCommand& a, const ActuatorCommand& b) {
-  return !(a == b);
-}
-inline bool operator!=(const Status& a, const Status& b) {
-  return !(a == b);
-}
+// Member-by-member equality (exact, doubles included) over the lists above.
+#define MPCG_MSG_DECLARE_EQUALITY(Struct)                    \
+  bool operator==(const Struct& a, const Struct& b);         \
+  inline bool operator!=(const Struct& a, const Struct& b) { \
+    return !(a == b);                                        \
+  }
+MPCG_MSG_DECLARE_EQUALITY(Time)
+MPCG_MSG_DECLARE_EQUALITY(Point2)
+MPCG_MSG_DECLARE_EQUALITY(LawnmowerPattern)
+MPCG_MSG_DECLARE_EQUALITY(HorizonPoint)
+MPCG_MSG_DECLARE_EQUALITY(NavState)
+MPCG_MSG_DECLARE_EQUALITY(Mission)
+MPCG_MSG_DECLARE_EQUALITY(GuidanceConfig)
+MPCG_MSG_DECLARE_EQUALITY(YawRateReference)
+MPCG_MSG_DECLARE_EQUALITY(ActuatorCommand)
+MPCG_MSG_DECLARE_EQUALITY(Status)
+#undef MPCG_MSG_DECLARE_EQUALITY
 
 const char* to_string(NavSource value);
 const char* to_string(MissionKind value);

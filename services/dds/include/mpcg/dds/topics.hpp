@@ -14,13 +14,21 @@ inline constexpr const char* kTopicYawRateReference = "mpcg/yaw_rate_reference";
 inline constexpr const char* kTopicActuatorCommand = "mpcg/actuator_command";
 inline constexpr const char* kTopicStatus = "mpcg/status";
 
+/// Every topic type: X(Struct, Enumerator, default topic), the list that the
+/// MessageType enumerators, MessageTraits, the topic and type names and each
+/// vendor's type map expand, in this order.
+#define MPCG_DDS_MESSAGE_TYPES(X)                                \
+  X(NavState, kNavState, kTopicNavState)                         \
+  X(Mission, kMission, kTopicMission)                            \
+  X(GuidanceConfig, kGuidanceConfig, kTopicGuidanceConfig)       \
+  X(YawRateReference, kYawRateReference, kTopicYawRateReference) \
+  X(ActuatorCommand, kActuatorCommand, kTopicActuatorCommand)    \
+  X(Status, kStatus, kTopicStatus)
+
 enum class MessageType {
-  kNavState,
-  kMission,
-  kGuidanceConfig,
-  kYawRateReference,
-  kActuatorCommand,
-  kStatus,
+#define MPCG_DDS_ENUMERATOR(Struct, Enumerator, topic) Enumerator,
+  MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_ENUMERATOR)
+#undef MPCG_DDS_ENUMERATOR
 };
 
 /// The topic a message type is published on by default.
@@ -32,29 +40,12 @@ const char* type_name(MessageType type);
 template <class T>
 struct MessageTraits;
 
-template <>
-struct MessageTraits<msg::NavState> {
-  static constexpr MessageType kType = MessageType::kNavState;
-};
-template <>
-struct MessageTraits<msg::Mission> {
-  static constexpr MessageType kType = MessageType::kMission;
-};
-template <>
-struct MessageTraits<msg::GuidanceConfig> {
-  static constexpr MessageType kType = MessageType::kGuidanceConfig;
-};
-template <>
-struct MessageTraits<msg::YawRateReference> {
-  static constexpr MessageType kType = MessageType::kYawRateReference;
-};
-template <>
-struct MessageTraits<msg::ActuatorCommand> {
-  static constexpr MessageType kType = MessageType::kActuatorCommand;
-};
-template <>
-struct MessageTraits<msg::Status> {
-  static constexpr MessageType kType = MessageType::kStatus;
-};
+#define MPCG_DDS_MESSAGE_TRAITS(Struct, Enumerator, topic)        \
+  template <>                                                     \
+  struct MessageTraits<msg::Struct> {                             \
+    static constexpr MessageType kType = MessageType::Enumerator; \
+  };
+MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_MESSAGE_TRAITS)
+#undef MPCG_DDS_MESSAGE_TRAITS
 
 }  // namespace mpcg::dds

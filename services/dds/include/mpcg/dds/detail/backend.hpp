@@ -2,6 +2,7 @@
 // outside services/dds; the typed Writer<T> and Reader<T> wrap it.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -9,40 +10,85 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/status.hpp"
+#include "mpcg/dds/validate.hpp"
 
 namespace mpcg::dds::detail {
 
 class WriterBackend {
  public:
+  explicit WriterBackend(std::string topic) : topic_(std::move(topic)) {}
   virtual ~WriterBackend() = default;
   /// `sample` points at the writer's plain message type, bounds checked.
   virtual void write(const void* sample) = 0;
   virtual void dispose(const void* sample) = 0;
-  virtual WriterStatus status() const = 0;
-  virtual const std::string& topic() const = 0;
+  /// The middleware's counters and the ones kept here.
+  WriterStatus status() const;
+  const std::string& topic() const { return topic_; }
+
+ protected:
+  /// The middleware's own counters (matching, deadline, liveliness, QoS).
+  virtual WriterStatus middleware_status() const = 0;
+  /// Called by the vendor after each successful write.
+  void count_written() { written_.fetch_add(1, std::memory_order_relaxed); }
+
+ private:
+  std::string topic_;
+  std::atomic<std::uint64_t> written_{0};
 };
 
 class ReaderBackend {
  public:
+  explicit ReaderBackend(std::string topic) : topic_(std::move(topic)) {}
   virtual ~ReaderBackend() = default;
   /// Appends the valid samples to `out`, a std::vector<Sample<T>>* of the
   /// reader's plain type; removes them from the reader if `take`.
   virtual void fetch(void* out, bool take) = 0;
   /// True if the reader holds a sample that was neither read nor taken.
   virtual bool has_unread() = 0;
-  virtual ReaderStatus status() const = 0;
-  virtual const std::string& topic() const = 0;
+  /// The middleware's counters and the ones kept here.
+  ReaderStatus status() const;
+  const std::string& topic() const { return topic_; }
 
   bool wait_for_data(std::chrono::nanoseconds timeout);
   void set_on_data(std::function<void()> callback);
 
  protected:
+  /// The middleware's own counters (matching, deadline, lost, rejected, QoS).
+  virtual ReaderStatus middleware_status() const = 0;
   /// Called by the vendor's listener thread when data arrives.
   void notify_data();
+  /// Called by the vendor's listener thread when writers' liveliness changes.
+  void liveliness_changed(std::uint32_t alive, std::int32_t not_alive_change);
+  /// Bounds-checks a received sample and counts it, as received or (with the
+  /// reason) as invalid. The vendor hands out only the samples it admits:
+  /// neither middleware checks enum ranges on receipt, Fast DDS no bounds.
+  template <class Msg>
+  bool admit(const Msg& data) {
+    try {
+      validate_bounds(data);
+    } catch (const InputError& error) {
+      count_invalid(error.what());
+      return false;
+    }
+    received_.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
 
  private:
+  void count_invalid(const char* reason);
+
+  std::string topic_;
+  std::atomic<std::uint32_t> alive_{0};
+  std::atomic<std::uint64_t> liveliness_lost_{0};
+  std::atomic<std::uint64_t> invalid_{0};
+  std::atomic<std::uint64_t> received_{0};
+  mutable std::mutex reason_mutex_;
+  std::string last_invalid_reason_;
+  // The data-arrival signal of wait_for_data and set_on_data.
   std::mutex mutex_;
   std::condition_variable cv_;
   std::uint64_t events_ = 0;
