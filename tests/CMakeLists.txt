@@ -40,6 +40,7 @@ mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning mpc
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_simulation)
+mpcg_add_unit_test(test_messages SOURCES unit/test_messages.cpp LIBS mpcg_checks)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service mpcg_low_level_service)
 mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cpp LIBS mpcg_vehicle_service)
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)

@@ -1,0 +1,130 @@
+// Every member of every message counts: in operator== (a changed message is
+// not taken for a repeat) and in the GuidanceConfig <-> MpcSettings mapping.
+// Both walk the member lists of messages.hpp, as the code under test does.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "mpcg/checks/message_checks.hpp"
+#include "mpcg/dds/messages.hpp"
+
+namespace mpcg::msg {
+namespace {
+
+// A small change to a member that keeps a configuration valid.
+void change(std::string& value) {
+  value += "x";
+}
+void change(bool& value) {
+  value = !value;
+}
+template <class T>
+std::enable_if_t<std::is_integral_v<T>> change(T& value) {
+  value = static_cast<T>(value + 1);
+}
+void change(double& value) {
+  value = 0.9 * value + 0.001;
+}
+template <class Enum>
+std::enable_if_t<std::is_enum_v<Enum>> change(Enum& value) {
+  value = static_cast<Enum>(static_cast<std::uint32_t>(value) + 1);
+}
+void change(Time& value) {
+  change(value.sec);
+}
+void change(Point2& value) {
+  change(value.x);
+}
+void change(LawnmowerPattern& value) {
+  change(value.legs);
+}
+template <class T>
+void change(std::vector<T>& value) {
+  value.emplace_back();
+}
+
+#define MPCG_EXPECT_MEMBER_COMPARED(name)  \
+  {                                        \
+    auto changed = original;               \
+    change(changed.name);                  \
+    EXPECT_NE(original, changed) << #name; \
+    EXPECT_EQ(changed, changed) << #name;  \
+  }
+
+template <class Message>
+void expect_equal_to_itself(const Message& original) {
+  const Message copy = original;
+  EXPECT_EQ(original, copy);
+}
+
+TEST(Messages, EqualityComparesEveryMember) {
+  {
+    const Time original;
+    expect_equal_to_itself(original);
+    MPCG_MSG_TIME_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const Point2 original;
+    MPCG_MSG_POINT2_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const LawnmowerPattern original;
+    MPCG_MSG_LAWNMOWER_PATTERN_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const HorizonPoint original;
+    MPCG_MSG_HORIZON_POINT_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const NavState original;
+    expect_equal_to_itself(original);
+    MPCG_MSG_NAV_STATE_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const Mission original;
+    expect_equal_to_itself(original);
+    MPCG_MSG_MISSION_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const GuidanceConfig original;
+    expect_equal_to_itself(original);
+    MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const YawRateReference original;
+    expect_equal_to_itself(original);
+    MPCG_MSG_YAW_RATE_REFERENCE_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const ActuatorCommand original;
+    expect_equal_to_itself(original);
+    MPCG_MSG_ACTUATOR_COMMAND_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+  {
+    const Status original;
+    expect_equal_to_itself(original);
+    MPCG_MSG_STATUS_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
+  }
+}
+
+// vehicle_id and config_id name the message; the rest are settings.
+#define MPCG_EXPECT_SETTING_KEPT(name)                                                        \
+  if (std::string(#name) != "vehicle_id" && std::string(#name) != "config_id") {              \
+    GuidanceConfig config;                                                                    \
+    config.vehicle_id = "v1";                                                                 \
+    change(config.name);                                                                      \
+    GuidanceConfig back =                                                                     \
+        checks::to_guidance_config(checks::to_mpc_settings(config, mpc::MpcSettings{}, 1.0)); \
+    back.vehicle_id = config.vehicle_id;                                                      \
+    EXPECT_EQ(back, config) << #name;                                                         \
+  }
+
+TEST(MessageChecks, GuidanceConfigKeepsEveryMemberThroughMpcSettings) {
+  MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_EXPECT_SETTING_KEPT)
+}
+
+}  // namespace
+}  // namespace mpcg::msg
