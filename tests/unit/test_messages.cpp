@@ -54,60 +54,25 @@ void change(std::vector<T>& value) {
     EXPECT_EQ(changed, changed) << #name;  \
   }
 
-template <class Message>
-void expect_equal_to_itself(const Message& original) {
-  const Message copy = original;
-  EXPECT_EQ(original, copy);
-}
+#define MPCG_EXPECT_EVERY_MEMBER_COMPARED(Struct, FIELDS) \
+  do {                                                    \
+    const Struct original;                                \
+    const Struct copy = original;                         \
+    EXPECT_EQ(original, copy) << #Struct;                 \
+    FIELDS(MPCG_EXPECT_MEMBER_COMPARED)                   \
+  } while (false)
 
 TEST(Messages, EqualityComparesEveryMember) {
-  {
-    const Time original;
-    expect_equal_to_itself(original);
-    MPCG_MSG_TIME_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const Point2 original;
-    MPCG_MSG_POINT2_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const LawnmowerPattern original;
-    MPCG_MSG_LAWNMOWER_PATTERN_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const HorizonPoint original;
-    MPCG_MSG_HORIZON_POINT_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const NavState original;
-    expect_equal_to_itself(original);
-    MPCG_MSG_NAV_STATE_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const Mission original;
-    expect_equal_to_itself(original);
-    MPCG_MSG_MISSION_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const GuidanceConfig original;
-    expect_equal_to_itself(original);
-    MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const YawRateReference original;
-    expect_equal_to_itself(original);
-    MPCG_MSG_YAW_RATE_REFERENCE_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const ActuatorCommand original;
-    expect_equal_to_itself(original);
-    MPCG_MSG_ACTUATOR_COMMAND_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
-  {
-    const Status original;
-    expect_equal_to_itself(original);
-    MPCG_MSG_STATUS_FIELDS(MPCG_EXPECT_MEMBER_COMPARED)
-  }
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(Time, MPCG_MSG_TIME_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(Point2, MPCG_MSG_POINT2_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(LawnmowerPattern, MPCG_MSG_LAWNMOWER_PATTERN_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(HorizonPoint, MPCG_MSG_HORIZON_POINT_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(NavState, MPCG_MSG_NAV_STATE_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(Mission, MPCG_MSG_MISSION_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(YawRateReference, MPCG_MSG_YAW_RATE_REFERENCE_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(ActuatorCommand, MPCG_MSG_ACTUATOR_COMMAND_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(Status, MPCG_MSG_STATUS_FIELDS);
 }
 
 // vehicle_id and config_id name the message; the rest are settings.
