@@ -1,6 +1,7 @@
 #include "cyclone_convert.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -74,14 +75,45 @@ void from_c(const char (&in)[N], std::string& out) {
   out.assign(in, length);
 }
 
+/// Where a member of a generated C struct lies.
+struct MemberLayout {
+  std::size_t offset;
+  std::size_t size;
+  std::size_t align;
+};
+
+/// True if `members`, in order, fill a struct of `size` and `align` with
+/// padding only: the generated struct has no member that the list lacks
+/// (short of one hidden in padding) and the list has the IDL's order.
+template <std::size_t N>
+constexpr bool fill_struct(const MemberLayout (&members)[N], std::size_t size, std::size_t align) {
+  std::size_t end = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const std::size_t a = members[i].align;
+    if (members[i].offset != (end + a - 1) / a * a) return false;
+    end = members[i].offset + members[i].size;
+  }
+  return (end + align - 1) / align * align == size;
+}
+
+#define MPCG_CYCLONE_LAYOUT(name) \
+  MemberLayout{offsetof(C, name), sizeof(C::name), alignof(decltype(C::name))},
 #define MPCG_CYCLONE_TO_C(name) to_c(in.name, out.name, scratch);
 #define MPCG_CYCLONE_FROM_C(name) from_c(in.name, out.name);
-#define MPCG_CYCLONE_CONVERT(Struct, FIELDS)                                      \
-  void to_c(const msg::Struct& in, mpcg_##Struct& out, CycloneScratch& scratch) { \
-    FIELDS(MPCG_CYCLONE_TO_C)                                                     \
-  }                                                                               \
-  void from_c(const mpcg_##Struct& in, msg::Struct& out) {                        \
-    FIELDS(MPCG_CYCLONE_FROM_C)                                                   \
+// The layout check ties the member lists of messages.hpp to the IDL.
+#define MPCG_CYCLONE_CONVERT(Struct, FIELDS)                                                \
+  struct Struct##Layout {                                                                   \
+    using C = mpcg_##Struct;                                                                \
+    static constexpr MemberLayout kMembers[] = {FIELDS(MPCG_CYCLONE_LAYOUT)};               \
+  };                                                                                        \
+  static_assert(                                                                            \
+      fill_struct(Struct##Layout::kMembers, sizeof(mpcg_##Struct), alignof(mpcg_##Struct)), \
+      "the IDL's " #Struct " has a member that " #FIELDS " does not list");                 \
+  void to_c(const msg::Struct& in, mpcg_##Struct& out, CycloneScratch& scratch) {           \
+    FIELDS(MPCG_CYCLONE_TO_C)                                                               \
+  }                                                                                         \
+  void from_c(const mpcg_##Struct& in, msg::Struct& out) {                                  \
+    FIELDS(MPCG_CYCLONE_FROM_C)                                                             \
   }
 
 MPCG_CYCLONE_CONVERT(Time, MPCG_MSG_TIME_FIELDS)
