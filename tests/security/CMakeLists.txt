@@ -18,7 +18,7 @@ find_package(OpenSSL REQUIRED)  # the certificates' subject hashes
 add_executable(test_security test_security.cpp)
 target_link_libraries(test_security PRIVATE mpcg_process nlohmann_json::nlohmann_json
                                             OpenSSL::Crypto GTest::gtest_main)
-target_include_directories(test_security PRIVATE ${PROJECT_SOURCE_DIR}/tests/system)
+target_include_directories(test_security PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 target_compile_definitions(test_security PRIVATE
   MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
   MPCG_PROBE="$<TARGET_FILE:security_probe>"

@@ -3,6 +3,7 @@
 // same domain get nothing in and nothing out, cross-vendor secure runs, and
 // the cross-vendor handshake direction (the trap of dds-interop.md).
 // Domains 200-205 (CMakeLists.txt).
+#include <gtest/gtest.h>
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 #include <openssl/x509.h>
@@ -17,10 +18,12 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/participant.hpp"
 #include "mpcg/process/process_options.hpp"
-#include "system_test_util.hpp"
+#include "support/processes.hpp"
 
-namespace mpcg::system_test {
+namespace mpcg::security_test {
 namespace {
+
+using namespace mpcg::test;
 
 using namespace std::chrono_literals;
 
@@ -362,4 +365,4 @@ TEST(SecureHandshake, FastDdsStartingFailsWithCyclone0102) {
 }
 
 }  // namespace
-}  // namespace mpcg::system_test
+}  // namespace mpcg::security_test

@@ -17,6 +17,7 @@ target_compile_definitions(test_system PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:m
                                                MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_system mpcg guidance_server low_level_controller vehicle_sim nav_feeder
                  fault_proxy)
+target_include_directories(test_system PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 mpcg_set_warnings(test_system)
 set_target_properties(test_system PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_system DISCOVERY_TIMEOUT 60 PROPERTIES LABELS system TIMEOUT 300)

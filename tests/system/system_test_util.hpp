@@ -1,84 +1,32 @@
-// Helpers of the system tests: paths of the executables, a scratch
-// directory per test, log.csv reading, and children that are always ended.
+// Helpers of the system tests: those of every test that runs the built
+// executables (support/processes.hpp), and a guidance_server with a Fast DDS
+// client facing it.
 #pragma once
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <nlohmann/json.hpp>
-#include <sstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mpcg/dds/participant.hpp"
 #include "mpcg/process/child_process.hpp"
+#include "support/processes.hpp"
 
 namespace mpcg::system_test {
 
 namespace fs = std::filesystem;
 
-inline std::string bin(const std::string& name) {
-  return (fs::path(MPCG_BIN_DIR) / name).string();
-}
-
-/// A fresh directory for one test (removed first if left from a former run).
-inline fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("mpcg-system-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-using Row = std::map<std::string, std::string>;
-
-inline std::vector<Row> read_log(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream head(line);
-  for (std::string cell; std::getline(head, cell, ',');) header.push_back(cell);
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::stringstream cells(line);
-    Row row;
-    std::size_t i = 0;
-    for (std::string cell; std::getline(cells, cell, ',') && i < header.size(); ++i) {
-      row[header[i]] = cell;
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-inline double number(const Row& row, const std::string& key) {
-  return std::stod(row.at(key));
-}
-
-inline nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
-
-inline void write_file(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-}
-
-/// Runs a command to its end (bounded); its exit status, or -1 on timeout.
-inline int run(const std::string& name, const std::vector<std::string>& argv, const fs::path& log,
-               std::chrono::seconds timeout = std::chrono::seconds(240)) {
-  process::ChildProcess child(name, argv, log.string());
-  const std::optional<int> status = child.wait_for(timeout);
-  if (!status) {
-    child.stop();
-    return -1;
-  }
-  return *status;
-}
+using test::bin;
+using test::file_text;
+using test::number;
+using test::read_json;
+using test::read_log;
+using test::Row;
+using test::run;
+using test::scratch;
+using test::write_file;
 
 inline std::vector<std::string> with_dds(std::vector<std::string> argv, int domain) {
   argv.insert(argv.end(), {"--dds", "cyclone", "--domain", std::to_string(domain)});
@@ -110,12 +58,5 @@ struct GuidanceServerClient {
 
 /// The yaw-rate bound of the scenarios here (the default 20 deg/s).
 constexpr double kRmax = 20.0 * 3.14159265358979323846 / 180.0;
-
-inline std::string file_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 }  // namespace mpcg::system_test
