@@ -1,6 +1,6 @@
 # The paper's surface experiment (section V, Fig. 4) in simulation: e-URoPe
 # on the surface with GPS fixes (sigma 0.3 m, 1 Hz),
-# shared/spec/scenarios.md. The same as the built-in name 'surface':
+# docs/scenarios.md. The same as the built-in name 'surface':
 #   build/bin/mpcg compare config/experiment-surface.yaml --out runs/compare-surface
 # 'guidance' is overridden per scheme by mpcg compare (mpc, lcf, ilos).
 

@@ -1,4 +1,4 @@
-# The paper's two-stage tuning (section IV.B-C; shared/spec/scenarios.md).
+# The paper's two-stage tuning (section IV.B-C; docs/scenarios.md).
 #   build/bin/mpcg tune config/paper-tuning.yaml --out runs/paper-tuning
 # Stage 1: 6 x 5 candidates x 2 initial conditions = 60 runs; stage 2: 125
 # runs at the stage-1 pick. Format and scoring: docs/tuning.md.

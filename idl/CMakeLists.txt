@@ -38,7 +38,7 @@ foreach(idl ${MPCG_IDL_FILES})
   list(APPEND cyclone_sources ${cyclone_dir}/${name}.c)
 
   # Plain fastddsgen type names (module::Type, the same as idlc's); no
-  # -typeros2, no -typeobject (shared/spec/dds-interop.md).
+  # -typeros2, no -typeobject (docs/interop.md).
   add_custom_command(
     OUTPUT ${fastdds_dir}/${name}.cxx ${fastdds_dir}/${name}.h
            ${fastdds_dir}/${name}PubSubTypes.cxx ${fastdds_dir}/${name}PubSubTypes.h

@@ -23,7 +23,7 @@
 #
 # Why two certificates per process: Cyclone DDS 0.10.2 cannot parse the
 # classic-DH handshake request that Fast DDS 2.9.1 sends when Fast DDS starts
-# the handshake (shared/spec/dds-interop.md). The side whose identity has the
+# the handshake (docs/interop.md). The side whose identity has the
 # smaller SHA-256 of its DER subject name starts. Every *.cyclone.cert here
 # has a hash whose top bit is 0 and every *.fastdds.cert one whose top bit is
 # 1 (a nonce in the OU is redrawn until it is so), so Cyclone always starts

@@ -18,7 +18,7 @@ CommandRunner add_record_command(CLI::App& app);
 CommandRunner add_monitor_command(CLI::App& app);
 CommandRunner add_launch_command(CLI::App& app);
 
-/// The default mission (shared/spec/scenarios.md): a lawnmower of 4 legs of
+/// The default mission (docs/scenarios.md): a lawnmower of 4 legs of
 /// 20 m, 5 m apart, from the origin along +x, at the scenario's U.
 msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double surge_speed);
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The docker/ set-up for real, on a machine without a Docker engine or a
-# reachable registry (shared/spec/containers.md): Podman serves the Docker
+# reachable registry (docs/containers.md): Podman serves the Docker
 # API, a debootstrapped Debian 12 is the base image, docker-compose runs the
 # mixed-vendor composition on the host network in lock-step, and the
 # recorder's summary.json is checked. As root. Cleans up every container,

@@ -1,6 +1,6 @@
 # The paper's underwater experiment (section V, Fig. 5) in simulation: e-URoPe
 # at 1.4 m depth with USBL fixes (sigma 0.1 m, one per 2 s, 2 % outliers of 3-10 m),
-# shared/spec/scenarios.md. The same as the built-in name 'underwater':
+# docs/scenarios.md. The same as the built-in name 'underwater':
 #   build/bin/mpcg compare config/experiment-underwater.yaml --out runs/compare-underwater
 # 'guidance' is overridden per scheme by mpcg compare (mpc, lcf, ilos).
 

@@ -1,4 +1,4 @@
-// Line-following performance indices of one episode (shared/spec/indices.md).
+// Line-following performance indices of one episode (docs/indices.md).
 //
 // An episode starts at a run's start or at a switch to a new line and holds
 // one sample per Ts. Phases: turn [t0, t1], approach [t1, t2], settling

@@ -14,7 +14,7 @@ enum class PredictionModel {
   kSin,     ///< d' = U sin(beta) + nu_hat      (paper eq. 1, full)
 };
 
-/// How Nsteps splits the horizon (shared/spec/scenarios.md).
+/// How Nsteps splits the horizon (docs/scenarios.md).
 enum class HorizonMode {
   /// ACADO's OCP(0, Tp, Nsteps): Nsteps equal control intervals of Tp / Nsteps.
   kAcado,

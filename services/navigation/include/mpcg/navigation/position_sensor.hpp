@@ -1,5 +1,5 @@
 // Position fixes as a real vehicle gets them: GPS on the surface, USBL under
-// water (shared/spec/scenarios.md, section V), or ideal (the true position
+// water (docs/scenarios.md, section V), or ideal (the true position
 // every sample).
 #pragma once
 

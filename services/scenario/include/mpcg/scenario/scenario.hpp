@@ -1,6 +1,6 @@
 // One closed-loop scenario: the mission, the vehicle, the environment and
 // the guidance parameters. The defaults are the paper's simulation
-// (section IV, shared/spec/scenarios.md).
+// (section IV, docs/scenarios.md).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The tuning configuration: a base scenario and the grids of the paper's two
-// tuning stages (section IV.B-C, shared/spec/scenarios.md), read from YAML.
+// tuning stages (section IV.B-C, docs/scenarios.md), read from YAML.
 //
 //   scenario:            # any setting `mpcg simulate --config` accepts
 //     Tp: 30
