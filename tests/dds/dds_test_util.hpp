@@ -4,8 +4,10 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mpcg/dds/participant.hpp"
@@ -28,6 +30,39 @@ inline constexpr auto kDataTimeout = 5s;
 
 inline const char* vendor_label(Vendor vendor) {
   return vendor == Vendor::kCyclone ? "Cyclone" : "FastDds";
+}
+
+/// The vendor of the writing and of the reading side, and the pair's index
+/// within its suite (part of the domain id).
+struct VendorPair {
+  Vendor writer;
+  Vendor reader;
+  int index;
+};
+
+inline void PrintTo(const VendorPair& value, std::ostream* out) {
+  *out << to_string(value.writer) << " -> " << to_string(value.reader);
+}
+
+/// A subscribing and a publishing participant on one domain with a reader
+/// and a writer of T; the test waits for them to match.
+template <class T>
+struct Link {
+  std::shared_ptr<Participant> subscriber;
+  std::shared_ptr<Participant> publisher;
+  Reader<T> reader;
+  Writer<T> writer;
+};
+
+/// The subscriber (and its reader) is made first, as the tests always did.
+template <class T>
+Link<T> make_link(Vendor writer_vendor, Vendor reader_vendor, int domain,
+                  const ParticipantOptions& options = {}) {
+  auto subscriber = make_participant(reader_vendor, domain, options);
+  auto publisher = make_participant(writer_vendor, domain, options);
+  Reader<T> reader = subscriber->create_reader<T>();
+  Writer<T> writer = publisher->create_writer<T>();
+  return {std::move(subscriber), std::move(publisher), std::move(reader), std::move(writer)};
 }
 
 // Samples with every field away from its default, doubles not exactly

@@ -168,10 +168,9 @@ class DdsBoundsOnWrite : public ::testing::TestWithParam<Vendor> {
 };
 
 TEST_P(DdsBoundsOnWrite, OversizedSamplesAreRejectedBeforeWriting) {
-  auto participant = make_participant(GetParam(), domain());
-  auto peer = make_participant(GetParam(), domain());
-  auto reader = peer->create_reader<msg::Mission>();
-  auto writer = participant->create_writer<msg::Mission>();
+  auto link = make_link<msg::Mission>(GetParam(), GetParam(), domain());
+  auto& reader = link.reader;
+  auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
   ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
 
@@ -193,7 +192,7 @@ TEST_P(DdsBoundsOnWrite, OversizedSamplesAreRejectedBeforeWriting) {
   EXPECT_EQ(reader.status().invalid_samples, 0u);
 
   // The status text bound, on another topic of the same participant.
-  auto status_writer = participant->create_writer<msg::Status>();
+  auto status_writer = link.publisher->create_writer<msg::Status>();
   msg::Status status = sample_status();
   status.text = std::string(msg::kStatusTextMax + 1, 't');
   expect_input_error("Status.text", [&] { status_writer.write(status); });

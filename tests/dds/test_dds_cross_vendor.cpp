@@ -3,7 +3,6 @@
 // liveliness, on Cyclone -> Fast DDS and Fast DDS -> Cyclone.
 #include <gtest/gtest.h>
 
-#include <ostream>
 #include <string>
 #include <thread>
 
@@ -12,15 +11,7 @@
 namespace mpcg::dds::test {
 namespace {
 
-struct Direction {
-  Vendor writer;
-  Vendor reader;
-  int index;  ///< 0..1, part of the domain id
-};
-
-void PrintTo(const Direction& value, std::ostream* out) {
-  *out << to_string(value.writer) << " -> " << to_string(value.reader);
-}
+using Direction = VendorPair;  // index 0..1
 
 // Domains 140..149: 140 + 2 * test + direction.
 constexpr int kDomainBase = 140;
@@ -32,10 +23,9 @@ class DdsCrossVendor : public ::testing::TestWithParam<Direction> {
 
 TEST_P(DdsCrossVendor, MissionKeysAreKeptApart) {
   const Direction dir = GetParam();
-  auto subscriber = make_participant(dir.reader, domain(0));
-  auto publisher = make_participant(dir.writer, domain(0));
-  auto reader = subscriber->create_reader<msg::Mission>();
-  auto writer = publisher->create_writer<msg::Mission>();
+  auto link = make_link<msg::Mission>(dir.writer, dir.reader, domain(0));
+  auto& reader = link.reader;
+  auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
   ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
 
@@ -93,10 +83,9 @@ TEST_P(DdsCrossVendor, LateJoinerGetsTransientLocalMission) {
 
 TEST_P(DdsCrossVendor, StatusKeyHasTwoFields) {
   const Direction dir = GetParam();
-  auto subscriber = make_participant(dir.reader, domain(2));
-  auto publisher = make_participant(dir.writer, domain(2));
-  auto reader = subscriber->create_reader<msg::Status>();
-  auto writer = publisher->create_writer<msg::Status>();
+  auto link = make_link<msg::Status>(dir.writer, dir.reader, domain(2));
+  auto& reader = link.reader;
+  auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
   ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
 

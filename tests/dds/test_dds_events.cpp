@@ -25,11 +25,10 @@ TEST_P(DdsEvents, DeadlineMissesAreCounted) {
   ParticipantOptions options;
   options.timing.ts = 0.025;
   options.timing.deadline_periods = 4.0;  // 100 ms
-  auto subscriber = make_participant(GetParam(), domain(0), options);
-  auto publisher = make_participant(GetParam(), domain(0), options);
-  EXPECT_DOUBLE_EQ(subscriber->default_qos(MessageType::kNavState).deadline, 0.1);
-  auto reader = subscriber->create_reader<msg::NavState>();
-  auto writer = publisher->create_writer<msg::NavState>();
+  auto link = make_link<msg::NavState>(GetParam(), GetParam(), domain(0), options);
+  EXPECT_DOUBLE_EQ(link.subscriber->default_qos(MessageType::kNavState).deadline, 0.1);
+  auto& reader = link.reader;
+  auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
   ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
   EXPECT_EQ(reader.status().deadline_missed, 0u);
@@ -47,10 +46,9 @@ TEST_P(DdsEvents, NoDeadlineMissesWhileWritingInTime) {
   ParticipantOptions options;
   options.timing.ts = 0.05;
   options.timing.deadline_periods = 4.0;  // 200 ms, written every 20 ms
-  auto subscriber = make_participant(GetParam(), domain(1), options);
-  auto publisher = make_participant(GetParam(), domain(1), options);
-  auto reader = subscriber->create_reader<msg::YawRateReference>();
-  auto writer = publisher->create_writer<msg::YawRateReference>();
+  auto link = make_link<msg::YawRateReference>(GetParam(), GetParam(), domain(1), options);
+  auto& reader = link.reader;
+  auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
   ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
   msg::YawRateReference ref = sample_reference("auv-1", 0);
@@ -92,10 +90,9 @@ TEST_P(DdsEvents, CallbackSeesEverySampleOfAStream) {
 }
 
 TEST_P(DdsEvents, KeysAreKeptApartAndDisposeIsSeen) {
-  auto subscriber = make_participant(GetParam(), domain(3));
-  auto publisher = make_participant(GetParam(), domain(3));
-  auto reader = subscriber->create_reader<msg::NavState>();
-  auto writer = publisher->create_writer<msg::NavState>();
+  auto link = make_link<msg::NavState>(GetParam(), GetParam(), domain(3));
+  auto& reader = link.reader;
+  auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
   ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
   for (int i = 0; i < 3; ++i) {

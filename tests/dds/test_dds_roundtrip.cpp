@@ -3,7 +3,6 @@
 // cross-vendor interop (Cyclone C writer -> Fast DDS reader and back).
 #include <gtest/gtest.h>
 
-#include <ostream>
 #include <string>
 #include <tuple>
 
@@ -12,17 +11,7 @@
 namespace mpcg::dds::test {
 namespace {
 
-struct VendorPair {
-  Vendor writer;
-  Vendor reader;
-  int index;  ///< 0..3, part of the domain id
-};
-
-void PrintTo(const VendorPair& value, std::ostream* out) {
-  *out << to_string(value.writer) << " -> " << to_string(value.reader);
-}
-
-// Domains 110..133: 110 + 4 * message type + vendor pair.
+// Domains 110..133: 110 + 4 * message type + vendor pair (VendorPair::index 0..3).
 constexpr int kDomainBase = 110;
 
 class DdsRoundTrip : public ::testing::TestWithParam<VendorPair> {
@@ -33,10 +22,9 @@ class DdsRoundTrip : public ::testing::TestWithParam<VendorPair> {
   void expect_round_trip(int type_index, const T& sent) {
     const VendorPair pair = GetParam();
     const int domain_id = domain(type_index);
-    auto subscriber = make_participant(pair.reader, domain_id);
-    auto publisher = make_participant(pair.writer, domain_id);
-    Reader<T> reader = subscriber->create_reader<T>();
-    Writer<T> writer = publisher->create_writer<T>();
+    Link<T> link = make_link<T>(pair.writer, pair.reader, domain_id);
+    Reader<T>& reader = link.reader;
+    Writer<T>& writer = link.writer;
     ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout)) << "no reader matched";
     ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout)) << "no writer matched";
 

@@ -15,10 +15,7 @@ namespace mpcg::vehicle {
 namespace {
 
 ActuatorCommand force_and_torque(double force, double torque) {
-  ActuatorCommand command;
-  command.surge_force = force;
-  command.yaw_torque = torque;
-  return command;
+  return {0.0, 0.0, force, torque};  // surge_speed, yaw_rate, surge_force, yaw_torque
 }
 
 VehicleState run(const DynamicModel& model, VehicleState s, const ActuatorCommand& command,

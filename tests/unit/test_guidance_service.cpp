@@ -147,12 +147,21 @@ TEST(GuidanceService, AClockStepIsNotTimeThatPassed) {
   EXPECT_EQ(steady.counters().clock_steps, 0u);
 }
 
-TEST(GuidanceService, StaleNavigationGivesASafeReference) {
+GuidanceServiceOptions stale_after(double seconds) {
   GuidanceServiceOptions options;
-  options.stale_after = 0.5;
-  GuidanceService service(options);
+  options.stale_after = seconds;
+  return options;
+}
+
+/// Vehicle "a" on a line mission, its NavState seq 0 answered at 10 s.
+void answer_first_nav_at_ten(GuidanceService& service) {
   service.on_mission(line_mission("a"));
   service.on_nav_state(nav_at("a", 0, 0, 3, 0), 10.0);
+}
+
+TEST(GuidanceService, StaleNavigationGivesASafeReference) {
+  GuidanceService service(stale_after(0.5));
+  answer_first_nav_at_ten(service);
   EXPECT_TRUE(service.stale_references(10.4).empty());
   const auto stale = service.stale_references(10.6);
   ASSERT_EQ(stale.size(), 1u);
@@ -168,11 +177,8 @@ TEST(GuidanceService, StaleNavigationGivesASafeReference) {
 TEST(GuidanceService, RepeatsKeepTheVehicleAlive) {
   // Lock-step: an unanswered NavState comes again every few ms; that is a
   // sign of life, however long ago its seq first arrived.
-  GuidanceServiceOptions options;
-  options.stale_after = 0.5;
-  GuidanceService service(options);
-  service.on_mission(line_mission("a"));
-  service.on_nav_state(nav_at("a", 0, 0, 3, 0), 10.0);
+  GuidanceService service(stale_after(0.5));
+  answer_first_nav_at_ten(service);
   service.on_nav_state(nav_at("a", 0, 0, 3, 0), 10.4);
   EXPECT_TRUE(service.stale_references(10.8).empty());
   EXPECT_EQ(service.stale_references(11.0).size(), 1u);

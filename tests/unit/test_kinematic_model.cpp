@@ -13,10 +13,7 @@ namespace mpcg::vehicle {
 namespace {
 
 ActuatorCommand speed_and_rate(double u, double r) {
-  ActuatorCommand command;
-  command.surge_speed = u;
-  command.yaw_rate = r;
-  return command;
+  return {u, r, 0.0, 0.0};  // surge_speed, yaw_rate, surge_force, yaw_torque
 }
 
 /// Closed form of eqs. (4)-(6) for constant u and r != 0.

@@ -27,13 +27,7 @@ path::PathFollower two_lines() {
 }
 
 Navigation at(double t, double x, double y, double psi) {
-  Navigation n;
-  n.t = t;
-  n.x = x;
-  n.y = y;
-  n.psi = psi;
-  n.u = 0.5;
-  return n;
+  return {t, x, y, psi, 0.5, 0.0};  // t, x, y, psi, u, r
 }
 
 TEST(MpcGuidance, IntegratesCrossTrackErrorWithTheTrapezoidRule) {
@@ -85,7 +79,7 @@ TEST(MpcGuidance, PassesTheMeasuredStateAndItsIntegralToTheSolver) {
 }
 
 TEST(MpcGuidance, ResetsTheIntegralAndTheWarmStartOnALineSwitch) {
-  mpc::MpcSettings settings;  // warm start on
+  mpc::MpcSettings settings;             // warm start on
   settings.ipopt.max_solve_time = 10.0;  // success must not depend on machine load
   MpcGuidance guidance(settings, two_lines(), 0.5);
   const double psi = kPi / 2.0 + 0.1;
