@@ -19,11 +19,16 @@ constexpr int kDomainBase = 140;
 class DdsCrossVendor : public ::testing::TestWithParam<Direction> {
  protected:
   int domain(int test_index) const { return kDomainBase + 2 * test_index + GetParam().index; }
+
+  /// A reader and a writer of T in this direction on test `test_index`'s domain.
+  template <class T>
+  Link<T> link_on(int test_index) const {
+    return make_link<T>(GetParam().writer, GetParam().reader, domain(test_index));
+  }
 };
 
 TEST_P(DdsCrossVendor, MissionKeysAreKeptApart) {
-  const Direction dir = GetParam();
-  auto link = make_link<msg::Mission>(dir.writer, dir.reader, domain(0));
+  auto link = link_on<msg::Mission>(0);
   auto& reader = link.reader;
   auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
@@ -82,8 +87,7 @@ TEST_P(DdsCrossVendor, LateJoinerGetsTransientLocalMission) {
 }
 
 TEST_P(DdsCrossVendor, StatusKeyHasTwoFields) {
-  const Direction dir = GetParam();
-  auto link = make_link<msg::Status>(dir.writer, dir.reader, domain(2));
+  auto link = link_on<msg::Status>(2);
   auto& reader = link.reader;
   auto& writer = link.writer;
   ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "fault_loop.hpp"
+#include "fault_mix.hpp"
 #include "mpcg/path/line.hpp"
 
 namespace mpcg::faults {
@@ -35,6 +36,12 @@ FaultSettings faults_between(double start, double stop, std::uint64_t seed) {
   f.start = start;
   f.stop = stop;
   f.seed = seed;
+  return f;
+}
+
+FaultSettings in_the_first_30_s(FaultSettings f) {
+  f.start = 0.0;
+  f.stop = 30.0;
   return f;
 }
 
@@ -137,13 +144,8 @@ TEST(FaultsInProcess, ClockJumpsForwardAndBack) {
 }
 
 TEST(FaultsInProcess, EverythingAtOnce) {
-  FaultSettings f = faults_between(0.0, 30.0, 2024);
-  f.drop = 0.3;
-  f.delay_probability = 0.3;
-  f.delay_max = 0.6;
+  FaultSettings f = in_the_first_30_s(test::lossy_mix(2024, 0.6, 0.2, 4));
   f.duplicate = 0.2;
-  f.reorder_probability = 0.2;
-  f.reorder_window = 4;
   f.clock_jumps = {{8.0, 5.0}, {16.0, -12.0}, {24.0, 3600.0}};
   const FaultLoopResult r = run(f, "everything, 0-30 s");
   EXPECT_EQ(r.faults.clock_jumps, 3u);
@@ -151,12 +153,7 @@ TEST(FaultsInProcess, EverythingAtOnce) {
 }
 
 TEST(FaultsInProcess, TheSameSeedRepeatsTheRun) {
-  FaultSettings f = faults_between(0.0, 30.0, 77);
-  f.drop = 0.3;
-  f.delay_probability = 0.3;
-  f.delay_max = 0.3;
-  f.reorder_probability = 0.1;
-  f.reorder_window = 2;
+  const FaultSettings f = in_the_first_30_s(test::lossy_mix(77, 0.3, 0.1, 2));
   FaultLoopOptions options;
   options.scenario = lawnmower();
   options.scenario.duration = 50.0;

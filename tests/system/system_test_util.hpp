@@ -12,6 +12,7 @@
 
 #include "mpcg/dds/participant.hpp"
 #include "mpcg/process/child_process.hpp"
+#include "support/missions.hpp"
 #include "support/processes.hpp"
 
 namespace mpcg::system_test {
@@ -20,6 +21,7 @@ namespace fs = std::filesystem;
 
 using test::bin;
 using test::file_text;
+using test::line_mission;
 using test::number;
 using test::read_json;
 using test::read_log;

@@ -22,8 +22,9 @@ TEST(GuidanceRestart, MissionResumesAndTheControllerHeldSafely) {
   // its line with beta near -pi/2, where the linear model's d' = U beta is far
   // off and, with d_int winding up against the current, it never recovers
   // (docs/mpc.md, "Known limits"). This test is about the restart.
-  write_file(config,
-             "duration: 400\nbeta0: 0\nmodel: sin\nwaypoints: [[0, 0], [20, 0], [20, 5], [0, 5]]\n");
+  write_file(
+      config,
+      "duration: 400\nbeta0: 0\nmodel: sin\nwaypoints: [[0, 0], [20, 0], [20, 5], [0, 5]]\n");
   dds::ParticipantOptions lockstep;
   lockstep.timing.deadline_periods = 0.0;  // lock-step writers offer no deadline
   auto participant = dds::make_participant(dds::Vendor::kCyclone, domain, lockstep);
@@ -91,11 +92,7 @@ TEST(MalformedMessages, AreRejectedCountedAndHarmless) {
   GuidanceServerClient client(domain, dir);
   auto& [server, participant, missions, configs, navs, refs, statuses] = client;
 
-  msg::Mission good;
-  good.vehicle_id = "good";
-  good.mission_id = 1;
-  good.waypoints = {{0, 0}, {50, 0}};
-  good.surge_speed = 0.5;
+  const msg::Mission good = line_mission("good", {{0, 0}, {50, 0}});
   msg::Mission empty = good;
   empty.vehicle_id = "empty";
   empty.waypoints.clear();

@@ -310,11 +310,7 @@ TEST(GuidanceConfigSolverLimits, BadToleranceRejectedMaxIterApplied) {
   GuidanceServerClient client(domain, dir);
   auto& [server, participant, missions, configs, navs, refs, statuses] = client;
 
-  msg::Mission mission;
-  mission.vehicle_id = "cfg";
-  mission.mission_id = 1;
-  mission.waypoints = {{0, 0}, {500, 0}};
-  mission.surge_speed = 0.5;
+  const msg::Mission mission = line_mission("cfg", {{0, 0}, {500, 0}});
   missions.write(mission);
   msg::GuidanceConfig config;
   config.vehicle_id = "cfg";

@@ -6,6 +6,7 @@
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/faults/fault_channel.hpp"
+#include "support/fault_mix.hpp"
 
 namespace mpcg::faults {
 namespace {
@@ -158,14 +159,8 @@ TEST(FaultChannel, FaultsOnlyInsideTheWindow) {
 }
 
 TEST(FaultChannel, TheSameSeedGivesTheSameFaults) {
-  FaultSettings s;
-  s.drop = 0.3;
+  FaultSettings s = test::lossy_mix(42, 0.3, 0.1, 3);
   s.duplicate = 0.1;
-  s.delay_probability = 0.3;
-  s.delay_max = 0.3;
-  s.reorder_probability = 0.1;
-  s.reorder_window = 3;
-  s.seed = 42;
   FaultChannel<msg::NavState> a(s), b(s);
   const auto out_a = pass(a, 500), out_b = pass(b, 500);
   ASSERT_EQ(out_a.size(), out_b.size());

@@ -7,19 +7,12 @@
 
 #include "mpcg/guidance_service/guidance_service.hpp"
 #include "mpcg/guidance_service/resume.hpp"
+#include "support/missions.hpp"
 
 namespace mpcg::guidance_service {
 namespace {
 
-msg::Mission line_mission(const std::string& id,
-                          std::vector<msg::Point2> points = {{0, 0}, {50, 0}}) {
-  msg::Mission m;
-  m.vehicle_id = id;
-  m.mission_id = 1;
-  m.waypoints = std::move(points);
-  m.surge_speed = 0.5;
-  return m;
-}
+using test::line_mission;
 
 msg::NavState nav_at(const std::string& id, std::uint64_t seq, double x, double y, double psi) {
   msg::NavState n;

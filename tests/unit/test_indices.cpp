@@ -41,6 +41,16 @@ std::string rejected_field(const std::vector<Sample>& episode, const IndexOption
   return "";
 }
 
+/// Never settled in the zone: H2, A3_star and t_s undefined, entered_zone and
+/// settled false.
+void expect_never_in_the_zone(const EpisodeIndices& e) {
+  EXPECT_FALSE(e.H2);
+  EXPECT_FALSE(e.A3_star);
+  EXPECT_FALSE(e.t_s);
+  EXPECT_FALSE(e.entered_zone);
+  EXPECT_FALSE(e.settled);
+}
+
 TEST(IndexKeys, MatchTheOutputColumns) {
   const char* expected[kIndexCount] = {"H_par",   "H_perp", "A1",      "A2",  "chi_mean",
                                        "chi_max", "H2",     "A3_star", "t_s", "dr_mean"};
@@ -182,13 +192,9 @@ TEST(ComputeIndices, TurnThatNeverEndsLeavesEverythingElseUndefined) {
   EXPECT_FALSE(e.chi_mean);
   EXPECT_FALSE(e.chi_max);
   EXPECT_FALSE(e.approach_rate);
-  EXPECT_FALSE(e.H2);
-  EXPECT_FALSE(e.A3_star);
-  EXPECT_FALSE(e.t_s);
   EXPECT_FALSE(e.dr_mean);
   EXPECT_FALSE(e.dr_step_mean);
-  EXPECT_FALSE(e.entered_zone);
-  EXPECT_FALSE(e.settled);
+  expect_never_in_the_zone(e);
   EXPECT_NEAR(e.max_abs_r_ref_deg, 15.0, 1e-9);  // whole-episode statistics stay
 }
 
@@ -217,13 +223,9 @@ TEST(ComputeIndices, NeverEntersTheZone) {
   EXPECT_NEAR(*e.chi_mean, 0.125, kTol);
   EXPECT_NEAR(*e.chi_max, 0.125, kTol);
   EXPECT_NEAR(*e.approach_rate, 0.5, kTol);
-  EXPECT_FALSE(e.H2);
-  EXPECT_FALSE(e.A3_star);
-  EXPECT_FALSE(e.t_s);
   EXPECT_NEAR(*e.dr_mean, 4.0, 1e-9);
   EXPECT_NEAR(*e.dr_step_mean, 8.0, 1e-9);  // every step is |+-4 -+4| = 8
-  EXPECT_FALSE(e.entered_zone);
-  EXPECT_FALSE(e.settled);
+  expect_never_in_the_zone(e);
 }
 
 // Enters the zone at k = 2 but ends outside it: H2 exists, t_s does not.
@@ -303,23 +305,18 @@ TEST(ComputeIndices, RejectsBadEpisodes) {
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  episode = make_episode({0, 1, 2, 3}, {1, 1, 1, 1});
-  episode[1].d = nan;
-  EXPECT_EQ(rejected_field(episode), "episode[1].d");
-  episode[1].d = 1.0;
-  episode[2].r_ref = inf;
-  EXPECT_EQ(rejected_field(episode), "episode[2].r_ref");
-  episode[2].r_ref = 0.0;
-  episode[0].t = -inf;
-  EXPECT_EQ(rejected_field(episode), "episode[0].t");
-  episode[0].t = 0.0;
-  episode[3].s = nan;
-  EXPECT_EQ(rejected_field(episode), "episode[3].s");
-  episode[3].s = 3.0;
-  episode[3].r = nan;
-  EXPECT_EQ(rejected_field(episode), "episode[3].r");
-  episode[3].r = 0.0;
-  EXPECT_EQ(rejected_field(episode), "");
+  // One bad number in an otherwise good episode.
+  const auto with_bad = [](std::size_t k, double Sample::*field, double value) {
+    std::vector<Sample> bad = make_episode({0, 1, 2, 3}, {1, 1, 1, 1});
+    bad[k].*field = value;
+    return rejected_field(bad);
+  };
+  EXPECT_EQ(with_bad(1, &Sample::d, nan), "episode[1].d");
+  EXPECT_EQ(with_bad(2, &Sample::r_ref, inf), "episode[2].r_ref");
+  EXPECT_EQ(with_bad(0, &Sample::t, -inf), "episode[0].t");
+  EXPECT_EQ(with_bad(3, &Sample::s, nan), "episode[3].s");
+  EXPECT_EQ(with_bad(3, &Sample::r, nan), "episode[3].r");
+  EXPECT_EQ(with_bad(3, &Sample::r, 0.0), "");
 }
 
 TEST(ComputeIndices, RejectsBadOptions) {

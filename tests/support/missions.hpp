@@ -1,0 +1,24 @@
+// Test helper: the plain waypoint mission the service and system tests send.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mpcg/dds/messages.hpp"
+
+namespace mpcg::test {
+
+/// A waypoint mission (mission_id 1) for `vehicle` at the default scenarios'
+/// 0.5 m/s.
+inline msg::Mission line_mission(const std::string& vehicle,
+                                 std::vector<msg::Point2> waypoints = {{0, 0}, {50, 0}}) {
+  msg::Mission mission;
+  mission.vehicle_id = vehicle;
+  mission.mission_id = 1;
+  mission.waypoints = std::move(waypoints);
+  mission.surge_speed = 0.5;
+  return mission;
+}
+
+}  // namespace mpcg::test
