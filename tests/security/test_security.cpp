@@ -168,26 +168,13 @@ process::ChildProcess start_probe(const fs::path& dir, const Probe& probe,
   return process::ChildProcess(probe.name, argv, (dir / (probe.name + ".log")).string());
 }
 
-int launch(const fs::path& dir, int domain, const std::vector<std::string>& flags) {
-  std::vector<std::string> argv = {bin("mpcg"),
-                                   "launch",
-                                   "--lockstep",
-                                   "--secure",
-                                   kCa.string(),
-                                   "--domain",
-                                   std::to_string(domain),
-                                   "--out",
-                                   dir.string(),
-                                   "--timeout",
-                                   "200"};
-  argv.insert(argv.end(), flags.begin(), flags.end());
-  return run("launch", argv, dir / "launch.out");
+int launch(const fs::path& dir, int domain, std::vector<std::string> flags) {
+  flags.insert(flags.begin(), {"--secure", kCa.string()});
+  return launch_lockstep(dir, domain, flags, dir / "launch.out");
 }
 
 void expect_lawnmower_complete(const fs::path& dir) {
-  const nlohmann::json summary = read_json(dir / "summary.json");
-  EXPECT_TRUE(summary["mission_complete"].get<bool>());
-  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
+  expect_lawnmower_summary(dir);
   EXPECT_GT(read_log(dir / "log.csv").size(), 1000u);
 }
 

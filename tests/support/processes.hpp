@@ -4,6 +4,7 @@
 // Needs MPCG_BIN_DIR, the directory of the built executables.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -87,6 +88,25 @@ inline std::string file_text(const fs::path& file) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+/// `mpcg launch --lockstep` on `domain`, writing to `out` within 200 s, with
+/// `flags` added; run to its end with its output in `log`. Its exit status.
+inline int launch_lockstep(const fs::path& out, int domain, const std::vector<std::string>& flags,
+                           const fs::path& log) {
+  std::vector<std::string> argv = {
+      bin("mpcg"), "launch",     "--lockstep", "--domain", std::to_string(domain),
+      "--out",     out.string(), "--timeout",  "200"};
+  argv.insert(argv.end(), flags.begin(), flags.end());
+  return run("launch", argv, log);
+}
+
+/// The recorder's summary in `dir` of a run of the default 4-leg lawnmower:
+/// the mission complete and every line visited.
+inline void expect_lawnmower_summary(const fs::path& dir) {
+  const nlohmann::json summary = read_json(dir / "summary.json");
+  EXPECT_TRUE(summary["mission_complete"].get<bool>());
+  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
 }
 
 }  // namespace mpcg::test

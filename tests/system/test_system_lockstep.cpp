@@ -19,20 +19,14 @@ struct LaunchCase {
 };
 
 int launch(const fs::path& dir, int domain, const std::vector<std::string>& vendor_flags) {
-  std::vector<std::string> argv = {
-      bin("mpcg"), "launch",     "--lockstep", "--domain", std::to_string(domain),
-      "--out",     dir.string(), "--timeout",  "200"};
-  argv.insert(argv.end(), vendor_flags.begin(), vendor_flags.end());
-  return run("launch", argv, dir / "launch.out");
+  return test::launch_lockstep(dir, domain, vendor_flags, dir / "launch.out");
 }
 
 /// The recorder's summary of a default 4-leg lawnmower run in `dir`: the
 /// mission complete, every line visited, the bound held. Removes `dir` if so.
 void expect_lawnmower_completed(const fs::path& dir) {
-  const nlohmann::json summary = read_json(dir / "summary.json");
-  EXPECT_TRUE(summary["mission_complete"].get<bool>());
-  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
-  EXPECT_LE(summary["max_abs_r_ref_deg"].get<double>(), 20.0 + 1e-9);
+  test::expect_lawnmower_summary(dir);
+  EXPECT_LE(read_json(dir / "summary.json")["max_abs_r_ref_deg"].get<double>(), 20.0 + 1e-9);
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 

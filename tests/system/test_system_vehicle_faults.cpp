@@ -235,11 +235,8 @@ TEST(ControllerRestart, TheVehicleGoesStraightOnAndTheMissionCompletes) {
 }
 
 int launch(const fs::path& out, int domain, const std::string& config) {
-  return run(
-      "launch",
-      {bin("mpcg"), "launch", "--lockstep", "--dds", "cyclone", "--domain", std::to_string(domain),
-       "--config", config, "--out", out.string(), "--timeout", "200"},
-      out.string() + ".out");
+  return test::launch_lockstep(out, domain, {"--dds", "cyclone", "--config", config},
+                               out.string() + ".out");
 }
 
 // Over the first `rows` rows (default: all both have).
