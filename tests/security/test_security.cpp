@@ -3,6 +3,7 @@
 // same domain get nothing in and nothing out, cross-vendor secure runs, and
 // the cross-vendor handshake direction (the trap of dds-interop.md).
 // Domains 200-205 (CMakeLists.txt).
+#include <gtest/gtest.h>
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 #include <openssl/x509.h>
@@ -17,10 +18,12 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/participant.hpp"
 #include "mpcg/process/process_options.hpp"
-#include "system_test_util.hpp"
+#include "support/processes.hpp"
 
-namespace mpcg::system_test {
+namespace mpcg::security_test {
 namespace {
+
+using namespace mpcg::test;
 
 using namespace std::chrono_literals;
 
@@ -165,26 +168,13 @@ process::ChildProcess start_probe(const fs::path& dir, const Probe& probe,
   return process::ChildProcess(probe.name, argv, (dir / (probe.name + ".log")).string());
 }
 
-int launch(const fs::path& dir, int domain, const std::vector<std::string>& flags) {
-  std::vector<std::string> argv = {bin("mpcg"),
-                                   "launch",
-                                   "--lockstep",
-                                   "--secure",
-                                   kCa.string(),
-                                   "--domain",
-                                   std::to_string(domain),
-                                   "--out",
-                                   dir.string(),
-                                   "--timeout",
-                                   "200"};
-  argv.insert(argv.end(), flags.begin(), flags.end());
-  return run("launch", argv, dir / "launch.out");
+int launch(const fs::path& dir, int domain, std::vector<std::string> flags) {
+  flags.insert(flags.begin(), {"--secure", kCa.string()});
+  return launch_lockstep(dir, domain, flags, dir / "launch.out");
 }
 
 void expect_lawnmower_complete(const fs::path& dir) {
-  const nlohmann::json summary = read_json(dir / "summary.json");
-  EXPECT_TRUE(summary["mission_complete"].get<bool>());
-  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
+  expect_lawnmower_summary(dir);
   EXPECT_GT(read_log(dir / "log.csv").size(), 1000u);
 }
 
@@ -362,4 +352,4 @@ TEST(SecureHandshake, FastDdsStartingFailsWithCyclone0102) {
 }
 
 }  // namespace
-}  // namespace mpcg::system_test
+}  // namespace mpcg::security_test

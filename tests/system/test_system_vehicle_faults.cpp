@@ -235,11 +235,8 @@ TEST(ControllerRestart, TheVehicleGoesStraightOnAndTheMissionCompletes) {
 }
 
 int launch(const fs::path& out, int domain, const std::string& config) {
-  return run(
-      "launch",
-      {bin("mpcg"), "launch", "--lockstep", "--dds", "cyclone", "--domain", std::to_string(domain),
-       "--config", config, "--out", out.string(), "--timeout", "200"},
-      out.string() + ".out");
+  return test::launch_lockstep(out, domain, {"--dds", "cyclone", "--config", config},
+                               out.string() + ".out");
 }
 
 // Over the first `rows` rows (default: all both have).
@@ -310,11 +307,7 @@ TEST(GuidanceConfigSolverLimits, BadToleranceRejectedMaxIterApplied) {
   GuidanceServerClient client(domain, dir);
   auto& [server, participant, missions, configs, navs, refs, statuses] = client;
 
-  msg::Mission mission;
-  mission.vehicle_id = "cfg";
-  mission.mission_id = 1;
-  mission.waypoints = {{0, 0}, {500, 0}};
-  mission.surge_speed = 0.5;
+  const msg::Mission mission = line_mission("cfg", {{0, 0}, {500, 0}});
   missions.write(mission);
   msg::GuidanceConfig config;
   config.vehicle_id = "cfg";
