@@ -4,17 +4,12 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "format.hpp"
 #include "mpcg/simulation/run_output.hpp"
 
 namespace mpcg::tuning {
 
 namespace {
-
-std::string g(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
 
 void add_stage1(const TuningConfig& config, const StageData& stage, std::vector<FigureRun>& runs) {
   const StageScores scores = score_stage(stage.plan, stage.all(), config.weights);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "format.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/run_output.hpp"
 #include "mpcg/tuning/output.hpp"
@@ -14,9 +15,7 @@ namespace mpcg::tuning {
 namespace {
 
 std::string number(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
+  return format("%.10g", value);
 }
 
 std::string optional_number(const std::optional<double>& value) {

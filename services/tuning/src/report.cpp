@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "format.hpp"
 #include "mpcg/common/angles.hpp"
 #include "mpcg/tuning/output.hpp"
 
@@ -43,16 +44,6 @@ constexpr std::size_t kColumns[7] = {3, 4, 5, 6, 7, 8, 9};
 constexpr const char* kFormats[7] = {"%.3f", "%.4f", "%.4f", "%.3f", "%.4f", "%.2f", "%.2f"};
 constexpr const char* kIndexHeader =
     "A2 [m s] | chi_mean [m/s^2] | chi_max [m/s^2] | H2 [m] | A3* [m] | t_s [s] | dr_mean [deg/s]";
-
-std::string format(const char* fmt, double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, fmt, value);
-  return text;
-}
-
-std::string g(double value) {
-  return format("%g", value);
-}
 
 std::string index_cells(const RunOutcome& outcome) {
   std::string cells;
