@@ -85,12 +85,11 @@ bool MpcNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number ob
   return true;
 }
 
-void MpcNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index, const Ipopt::Number* x,
+void MpcNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* x,
                                const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index,
                                const Ipopt::Number*, const Ipopt::Number* lambda,
                                Ipopt::Number obj_value, const Ipopt::IpoptData*,
                                Ipopt::IpoptCalculatedQuantities*) {
-  status_ = status;
   objective_ = obj_value;
   std::copy(x, x + z_.size(), z_.begin());
   std::copy(z_L, z_L + z_lower_.size(), z_lower_.begin());

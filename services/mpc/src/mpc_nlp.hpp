@@ -28,7 +28,6 @@ class MpcNlp final : public Ipopt::TNLP {
   /// Starts the wall-clock budget of the next solve.
   void start_clock(double budget_s);
   double objective_value() const { return objective_; }
-  Ipopt::SolverReturn solver_return() const { return status_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -68,7 +67,6 @@ class MpcNlp final : public Ipopt::TNLP {
   std::vector<double> z_, z_lower_, z_upper_, lambda_;
   std::chrono::steady_clock::time_point deadline_;
   double objective_ = 0.0;
-  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
 };
 
 }  // namespace mpcg::mpc

@@ -56,8 +56,9 @@ FixOutcome NavigationFilter::update(const Fix& fix) {
   const Eigen::Vector2d innovation(fix.x - state_(0), fix.y - state_(1));
   const Eigen::Matrix2d S =
       covariance_.topLeftCorner<2, 2>() + fix_variance_ * Eigen::Matrix2d::Identity();
-  last_distance2_ = innovation.dot(S.ldlt().solve(innovation));
-  if (last_distance2_ > settings_.gate) {
+  // The squared Mahalanobis distance of the innovation.
+  const double distance2 = innovation.dot(S.ldlt().solve(innovation));
+  if (distance2 > settings_.gate) {
     if (++consecutive_rejections_ <= settings_.max_consecutive_rejections) {
       ++rejected_;
       return FixOutcome::kRejected;

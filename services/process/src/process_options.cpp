@@ -85,10 +85,6 @@ bool stop_requested() {
   return g_stop.load();
 }
 
-void request_stop() {
-  g_stop.store(true);
-}
-
 double monotonic_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }

@@ -78,7 +78,6 @@ class MpcSolver {
   double fallback_law(const ModelState& state) const;
 
  private:
-  void configure_ipopt();
   void prepare_guess(const ModelState& state);
   MpcSolution fall_back(const ModelState& state, MpcSolution solution) const;
 

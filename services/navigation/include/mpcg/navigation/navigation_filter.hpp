@@ -53,8 +53,6 @@ class NavigationFilter {
   double y() const { return state_(1); }
   double current_x() const { return state_(2); }
   double current_y() const { return state_(3); }
-  /// Squared Mahalanobis distance of the last fix's innovation.
-  double last_distance2() const { return last_distance2_; }
   int accepted() const { return accepted_; }
   int rejected() const { return rejected_; }
 
@@ -69,7 +67,6 @@ class NavigationFilter {
   int consecutive_rejections_ = 0;
   int accepted_ = 0;
   int rejected_ = 0;
-  double last_distance2_ = 0.0;
 };
 
 }  // namespace mpcg::navigation

@@ -52,7 +52,6 @@ dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType
 /// Installs SIGINT/SIGTERM handlers that set the stop flag.
 void install_stop_handlers();
 bool stop_requested();
-void request_stop();
 
 /// s on the monotonic clock (for timeouts and staleness).
 double monotonic_seconds();
