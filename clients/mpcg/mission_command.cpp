@@ -9,7 +9,6 @@
 #include <thread>
 
 #include "mpcg/checks/message_checks.hpp"
-#include "mpcg/common/input_error.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
@@ -44,21 +43,6 @@ msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::P
   return mission;
 }
 
-// The laws the Mission topic can name; plain LOS is an in-process baseline only.
-msg::GuidanceLaw mission_law(guidance::LawKind kind) {
-  switch (kind) {
-    case guidance::LawKind::kLcf:
-      return msg::GuidanceLaw::kLcf;
-    case guidance::LawKind::kIlos:
-      return msg::GuidanceLaw::kIlos;
-    case guidance::LawKind::kMpc:
-      return msg::GuidanceLaw::kMpc;
-    case guidance::LawKind::kLos:
-      break;
-  }
-  throw InputError("guidance", "'los' is not served over DDS (mpc, lcf or ilos)");
-}
-
 int run_mission(const MissionOptions& o) {
   std::optional<msg::GuidanceConfig> config;
   msg::Mission mission = default_lawnmower_mission(o.vehicle, o.surge);
@@ -68,15 +52,14 @@ int run_mission(const MissionOptions& o) {
     scenarios::apply_yaml_file(scenario, o.config);
     scenarios::validate(scenario);
     mission = waypoint_mission(o, scenario.waypoints, scenario.U, scenario.switch_distance);
-    mission.guidance_law = mission_law(scenario.guidance);
+    mission.guidance_law = scenario.guidance;
     config = checks::to_guidance_config(scenarios::effective_mpc(scenario));
     config->vehicle_id = o.vehicle;
     config->config_id = o.mission_id;
   }
   if (!o.waypoints.empty())
     mission = waypoint_mission(o, scenarios::parse_waypoints(o.waypoints), o.surge, 0.0);
-  if (!o.guidance.empty())
-    mission.guidance_law = mission_law(guidance::parse_law(o.guidance));
+  if (!o.guidance.empty()) mission.guidance_law = guidance::parse_law(o.guidance);
   checks::check(mission);  // refuse to publish what the server would reject
 
   auto participant = process::make_participant(o.process, "mpcg-mission");

@@ -152,7 +152,7 @@ TEST(DdsBounds, ChecksNameTheField) {
   nav.stamp.nanosec = 1000000000u;
   expect_input_error("NavState.stamp.nanosec", [&] { validate_bounds(nav); });
   msg::Mission mission = sample_mission();
-  mission.guidance_law = static_cast<msg::GuidanceLaw>(3);
+  mission.guidance_law = static_cast<msg::GuidanceLaw>(4);
   expect_input_error("Mission.guidance_law", [&] { validate_bounds(mission); });
 
   // At the bounds: accepted.

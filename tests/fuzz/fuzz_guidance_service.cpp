@@ -40,7 +40,7 @@ struct Harness {
 
   void check_reference(const msg::YawRateReference& ref) const {
     ++stats.counts[std::string("reference ") + msg::to_string(ref.solver_status) + " " +
-                   msg::to_string(ref.guidance_law)];
+                   guidance::to_string(ref.guidance_law)];
     const double limit = bound(ref.vehicle_id);
     expect(std::isfinite(ref.r_ref), "reference with r_ref " + std::to_string(ref.r_ref));
     expect(std::abs(ref.r_ref) <= limit,
@@ -112,8 +112,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     m.kind = msg::MissionKind::kLawnmower;
     m.lawnmower = {{0.0, 0.0}, 0.0, 20.0, 5.0, 4};
     m.surge_speed = 0.5;
-    m.guidance_law = fuzz::enum_value(in, msg::GuidanceLaw::kIlos);
-    fuzz::expect(m.guidance_law > msg::GuidanceLaw::kIlos || service.on_mission(m),
+    m.guidance_law = fuzz::enum_value(in, msg::GuidanceLaw::kLos);
+    fuzz::expect(m.guidance_law > msg::GuidanceLaw::kLos || service.on_mission(m),
                  "the default lawnmower mission is rejected");
   }
   double now = 0.0;

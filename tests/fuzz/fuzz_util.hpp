@@ -198,7 +198,7 @@ inline msg::Mission mission(FuzzedDataProvider& in) {
   m.lawnmower.spacing = number(in, 10.0);
   m.lawnmower.legs = integer(in, 8);
   m.surge_speed = positive_number(in, 2.0);
-  m.guidance_law = enum_value(in, msg::GuidanceLaw::kIlos);
+  m.guidance_law = enum_value(in, msg::GuidanceLaw::kLos);
   m.switch_distance = positive_number(in, 5.0);
   return m;
 }
@@ -231,7 +231,7 @@ inline msg::YawRateReference yaw_rate_reference(FuzzedDataProvider& in) {
   r.stamp = time_stamp(in);
   r.seq = in.ConsumeIntegralInRange<std::uint64_t>(0, 64);
   r.mission_id = in.ConsumeIntegralInRange<std::uint32_t>(0, 3);
-  r.guidance_law = enum_value(in, msg::GuidanceLaw::kIlos);
+  r.guidance_law = enum_value(in, msg::GuidanceLaw::kLos);
   r.r_ref = number(in, 0.5);
   r.u_ref = positive_number(in, 2.0);
   r.psi_ref = number(in, 10.0);

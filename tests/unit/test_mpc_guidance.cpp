@@ -78,14 +78,15 @@ TEST(MpcGuidance, PassesTheMeasuredStateAndItsIntegralToTheSolver) {
     EXPECT_EQ(out.iterations, expected.iterations);
     EXPECT_EQ(out.kind, ReferenceKind::kYawRate);
     EXPECT_EQ(out.surge_ref, 0.5);
-    EXPECT_EQ(out.solver_status, "solved");
-    EXPECT_EQ(out.reference_source, "optimal");
+    ASSERT_TRUE(out.solver.has_value());
+    EXPECT_EQ(out.solver->status, mpc::SolverStatus::kSolved);
+    EXPECT_EQ(out.solver->source, mpc::ReferenceSource::kOptimal);
     EXPECT_LE(std::abs(out.r_ref), settings.r_max);
   }
 }
 
 TEST(MpcGuidance, ResetsTheIntegralAndTheWarmStartOnALineSwitch) {
-  mpc::MpcSettings settings;  // warm start on
+  mpc::MpcSettings settings;             // warm start on
   settings.ipopt.max_solve_time = 10.0;  // success must not depend on machine load
   MpcGuidance guidance(settings, two_lines(), 0.5);
   const double psi = kPi / 2.0 + 0.1;

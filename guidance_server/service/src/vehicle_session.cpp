@@ -14,23 +14,34 @@ namespace mpcg::guidance_service {
 
 namespace {
 
-msg::SolverStatus solver_status(const guidance::GuidanceOutput& out) {
-  if (out.solver_status == "none") return msg::SolverStatus::kNotUsed;  // a baseline law
-  if (out.reference_source == "previous_plan") return msg::SolverStatus::kFallbackShifted;
-  if (out.reference_source == "fallback_law") return msg::SolverStatus::kFallbackSaturated;
-  if (out.solver_status == "acceptable") return msg::SolverStatus::kAcceptable;
-  return msg::SolverStatus::kOk;
-}
-
-guidance::LawKind law_kind(msg::GuidanceLaw law) {
-  switch (law) {
-    case msg::GuidanceLaw::kLcf:
-      return guidance::LawKind::kLcf;
-    case msg::GuidanceLaw::kIlos:
-      return guidance::LawKind::kIlos;
-    default:
-      return guidance::LawKind::kMpc;
+// The reference's wire status from the solver's report. msg::SolverStatus
+// is its own concept, the status of a published reference: it also names
+// what the session decides (kStaleNav, kIdle, kFailed), so it is not an alias
+// of mpc::SolverStatus but is derived from mpc::SolverStatus and
+// mpc::ReferenceSource here, by switches without a default: a new solver
+// outcome or source is a -Wswitch warning until it is mapped.
+msg::SolverStatus wire_status(const std::optional<guidance::SolverReport>& report) {
+  if (!report) return msg::SolverStatus::kNotUsed;  // a baseline law
+  switch (report->source) {
+    case mpc::ReferenceSource::kPreviousPlan:
+      return msg::SolverStatus::kFallbackShifted;
+    case mpc::ReferenceSource::kFallbackLaw:
+      return msg::SolverStatus::kFallbackSaturated;
+    case mpc::ReferenceSource::kOptimal:
+      break;
   }
+  switch (report->status) {
+    case mpc::SolverStatus::kSolved:
+      return msg::SolverStatus::kOk;
+    case mpc::SolverStatus::kSolvedAcceptable:
+      return msg::SolverStatus::kAcceptable;
+    case mpc::SolverStatus::kMaxIterations:
+    case mpc::SolverStatus::kCpuTimeExceeded:
+    case mpc::SolverStatus::kInfeasible:
+    case mpc::SolverStatus::kFailed:
+      break;  // not with kOptimal: the solver uses a plan only from a success
+  }
+  return msg::SolverStatus::kFailed;
 }
 
 bool is_fallback(msg::SolverStatus status) {
@@ -132,20 +143,19 @@ void VehicleSession::build_guidance(path::Point position) {
   std::size_t start = 0;
   if (next_start_ == Start::kNearest) start = nearest_line(lines_, position);
   // Not the nearest line from the current one on: a lawnmower's next leg is
-  // one spacing away, so a vehicle blown 2.5 m off its leg during an outage
-  // was nearer a later leg, and the last leg ends beside the first one's
-  // start: the mission was declared complete at once (found by the fault
-  // harness, tests/faults). The path follower moves on from the current
-  // line by itself if the vehicle went past its end.
+  // one spacing away, so a vehicle blown off its leg during an outage can be
+  // nearer a later leg, and the last leg ends beside the first one's start,
+  // which would complete the mission at once (tests/faults). The path
+  // follower moves on from the current line by itself if the vehicle went
+  // past its end.
   if (next_start_ == Start::kCurrent) start = current_line_;
   const std::vector<path::Line> remaining(lines_.begin() + static_cast<std::ptrdiff_t>(start),
                                           lines_.end());
   path::PathFollower follower(remaining, mission_->switch_distance);
   guidance::LawSettings law;
-  law.kind = law_kind(mission_->guidance_law);
+  law.kind = mission_->guidance_law;
   law.mpc = settings;
   guidance_ = guidance::make_guidance(law, std::move(follower), mission_->surge_speed);
-  mpc_ = dynamic_cast<guidance::MpcGuidance*>(guidance_.get());
   line_offset_ = start;
   current_line_ = start;
   if (start > 0) {
@@ -213,7 +223,7 @@ msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
                    mission_->mission_id);
       return safe_reference(nav, msg::SolverStatus::kIdle);
     }
-    msg::YawRateReference ref = safe_reference(nav, solver_status(out));
+    msg::YawRateReference ref = safe_reference(nav, wire_status(out.solver));
     const double bound = r_max();
     // The MPC never leaves its bound; the clamp guards the contract anyway.
     ref.r_ref = std::clamp(out.r_ref, -bound, bound);
@@ -225,13 +235,9 @@ msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
     ref.d_int = out.d_int;
     ref.iterations = out.iterations;
     ref.solve_time = out.solve_ms * 1e-3;
-    if (mpc_ != nullptr) {
-      const mpc::MpcSettings& settings = mpc_->solver().settings();
-      for (const mpc::PredictedPoint& point :
-           mpc_->solver().predicted_horizon(settings.Tp / settings.Nsteps)) {
-        if (ref.horizon.size() == msg::kMaxHorizonPoints) break;
-        ref.horizon.push_back({point.t, point.state.d, point.state.beta, point.r});
-      }
+    for (const mpc::PredictedPoint& point : guidance_->prediction()) {
+      if (ref.horizon.size() == msg::kMaxHorizonPoints) break;
+      ref.horizon.push_back({point.t, point.state.d, point.state.beta, point.r});
     }
     failing_ = is_fallback(ref.solver_status);
     if (failing_) {

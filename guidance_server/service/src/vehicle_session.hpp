@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "mpcg/guidance/guidance_law.hpp"
-#include "mpcg/guidance/mpc_guidance.hpp"
 #include "mpcg/guidance_service/guidance_service.hpp"
+#include "mpcg/mpc/mpc_settings.hpp"
 
 namespace mpcg::guidance_service {
 
@@ -56,8 +56,7 @@ class VehicleSession {
   std::optional<msg::GuidanceConfig> config_;
   std::optional<mpc::MpcSettings> config_settings_;  // validated, U set at build
   std::unique_ptr<guidance::GuidanceLaw> guidance_;
-  guidance::MpcGuidance* mpc_ = nullptr;  // guidance_ when it is the MPC (for its horizon)
-  std::size_t line_offset_ = 0;           // lines_ index of the guidance's line 0
+  std::size_t line_offset_ = 0;  // lines_ index of the guidance's line 0
   std::size_t current_line_ = 0;
   Start next_start_ = Start::kNearest;
   bool complete_ = false;

@@ -62,8 +62,9 @@ std::vector<path::Point> mission_waypoints(const msg::Mission& mission) {
   require_non_negative("Mission.switch_distance", mission.switch_distance);
   if (mission.guidance_law != msg::GuidanceLaw::kMpc &&
       mission.guidance_law != msg::GuidanceLaw::kLcf &&
-      mission.guidance_law != msg::GuidanceLaw::kIlos) {
-    throw InputError("Mission.guidance_law", "must be MPC, LCF or ILOS");
+      mission.guidance_law != msg::GuidanceLaw::kIlos &&
+      mission.guidance_law != msg::GuidanceLaw::kLos) {
+    throw InputError("Mission.guidance_law", "must be MPC, LCF, ILOS or LOS");
   }
   std::vector<path::Point> points;
   if (mission.kind == msg::MissionKind::kWaypoints) {

@@ -25,7 +25,7 @@ static_assert(same_text(mpcg_TOPIC_ACTUATOR_COMMAND, kTopicActuatorCommand));
 static_assert(same_text(mpcg_TOPIC_STATUS, kTopicStatus));
 static_assert(mpcg_NAV_SOURCE_FILTER == static_cast<int>(msg::NavSource::kFilter));
 static_assert(mpcg_MISSION_KIND_LAWNMOWER == static_cast<int>(msg::MissionKind::kLawnmower));
-static_assert(mpcg_GUIDANCE_LAW_ILOS == static_cast<int>(msg::GuidanceLaw::kIlos));
+static_assert(mpcg_GUIDANCE_LAW_LOS == static_cast<int>(msg::GuidanceLaw::kLos));
 static_assert(mpcg_PREDICTION_MODEL_SIN == static_cast<int>(msg::PredictionModel::kSin));
 static_assert(mpcg_HORIZON_MODE_CONTROL_HORIZON ==
               static_cast<int>(msg::HorizonMode::kControlHorizon));

@@ -21,7 +21,7 @@ static_assert(std::decay_t<decltype(::mpcg::Status().text())>::max_size == msg::
 static_assert(::mpcg::NAV_SOURCE_FILTER == static_cast<std::uint32_t>(msg::NavSource::kFilter));
 static_assert(::mpcg::MISSION_KIND_LAWNMOWER ==
               static_cast<std::uint32_t>(msg::MissionKind::kLawnmower));
-static_assert(::mpcg::GUIDANCE_LAW_ILOS == static_cast<std::uint32_t>(msg::GuidanceLaw::kIlos));
+static_assert(::mpcg::GUIDANCE_LAW_LOS == static_cast<std::uint32_t>(msg::GuidanceLaw::kLos));
 static_assert(::mpcg::PREDICTION_MODEL_SIN ==
               static_cast<std::uint32_t>(msg::PredictionModel::kSin));
 static_assert(::mpcg::HORIZON_MODE_CONTROL_HORIZON ==

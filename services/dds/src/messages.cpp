@@ -53,7 +53,8 @@ bool operator==(const GuidanceConfig& a, const GuidanceConfig& b) {
          a.nu_hat == b.nu_hat && a.collocation_degree == b.collocation_degree &&
          a.elements_per_interval == b.elements_per_interval &&
          a.max_solve_time == b.max_solve_time && a.tol == b.tol &&
-         a.acceptable_tol == b.acceptable_tol && a.max_iter == b.max_iter && a.d_int_zone == b.d_int_zone;
+         a.acceptable_tol == b.acceptable_tol && a.max_iter == b.max_iter &&
+         a.d_int_zone == b.d_int_zone;
 }
 
 bool operator==(const YawRateReference& a, const YawRateReference& b) {
@@ -98,18 +99,6 @@ const char* to_string(MissionKind value) {
       return "waypoints";
     case MissionKind::kLawnmower:
       return "lawnmower";
-  }
-  return "unknown";
-}
-
-const char* to_string(GuidanceLaw value) {
-  switch (value) {
-    case GuidanceLaw::kMpc:
-      return "mpc";
-    case GuidanceLaw::kLcf:
-      return "lcf";
-    case GuidanceLaw::kIlos:
-      return "ilos";
   }
   return "unknown";
 }

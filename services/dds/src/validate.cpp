@@ -54,7 +54,7 @@ void validate_bounds(const msg::Mission& s) {
   check_string("Mission.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
   check_enum("Mission.kind", s.kind, msg::MissionKind::kLawnmower);
   check_sequence("Mission.waypoints", s.waypoints, msg::kMaxWaypoints);
-  check_enum("Mission.guidance_law", s.guidance_law, msg::GuidanceLaw::kIlos);
+  check_enum("Mission.guidance_law", s.guidance_law, msg::GuidanceLaw::kLos);
 }
 
 void validate_bounds(const msg::GuidanceConfig& s) {

@@ -26,9 +26,9 @@ const char* to_string(LawKind kind) {
     case LawKind::kLos:
       return "los";
     case LawKind::kMpc:
-      break;
+      return "mpc";
   }
-  return "mpc";
+  return "unknown";
 }
 
 LawKind parse_law(const std::string& text, const std::string& field) {

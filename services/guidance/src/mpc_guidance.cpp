@@ -45,11 +45,15 @@ GuidanceOutput MpcGuidance::step(const Navigation& navigation) {
   out.kind = ReferenceKind::kYawRate;
   out.r_ref = solution.r_ref;
   out.surge_ref = surge_speed_;
-  out.solver_status = mpc::to_string(solution.status);
-  out.reference_source = mpc::to_string(solution.source);
+  out.solver = SolverReport{solution.status, solution.source};
   out.iterations = solution.iterations;
   out.solve_ms = solution.solve_ms;
   return out;
+}
+
+std::vector<mpc::PredictedPoint> MpcGuidance::prediction() const {
+  const mpc::MpcSettings& settings = solver_.settings();
+  return solver_.predicted_horizon(settings.Tp / settings.Nsteps);
 }
 
 }  // namespace mpcg::guidance

@@ -44,8 +44,9 @@ LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::Gu
   row.d_int = out.d_int;
   row.line = static_cast<int>(out.line);
   row.solve_ms = out.solve_ms;
-  row.solver_status = out.solver_status;
-  row.reference_source = out.reference_source;
+  // The text of log.csv: a law without a solver is "none", its reference the law's.
+  row.solver_status = out.solver ? mpc::to_string(out.solver->status) : "none";
+  row.reference_source = out.solver ? mpc::to_string(out.solver->source) : "law";
   row.iterations = out.iterations;
   row.psi_ref = out.kind == guidance::ReferenceKind::kHeading ? out.heading_ref : 0.0;
   row.x_nav = seen.x;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "mpcg/guidance/guidance_settings.hpp"
+
 namespace mpcg::msg {
 
 // Bounds: characters for strings (without the terminator), elements for
@@ -61,7 +63,9 @@ struct NavState {
 // ----------------------------------------------------------------- Mission
 
 enum class MissionKind : std::uint32_t { kWaypoints, kLawnmower };
-enum class GuidanceLaw : std::uint32_t { kMpc, kLcf, kIlos };
+/// The law is one enum from the algorithm to the wire: its enumerators are
+/// the IDL's GUIDANCE_LAW_* in order (checked against both vendors' code).
+using GuidanceLaw = guidance::LawKind;
 
 /// `legs` parallel legs of `leg_length` m, `spacing` m apart; the first
 /// starts at `origin` with `heading`; successive legs alternate direction and
@@ -237,7 +241,6 @@ inline bool operator!=(const Status& a, const Status& b) {
 
 const char* to_string(NavSource value);
 const char* to_string(MissionKind value);
-const char* to_string(GuidanceLaw value);
 const char* to_string(PredictionModel value);
 const char* to_string(HorizonMode value);
 const char* to_string(SolverStatus value);

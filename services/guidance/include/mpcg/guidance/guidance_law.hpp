@@ -4,8 +4,11 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "mpcg/mpc/mpc_solver.hpp"
 #include "mpcg/path/line.hpp"
 
 namespace mpcg::guidance {
@@ -23,6 +26,19 @@ struct Navigation {
 /// What the low-level controller is asked to track.
 enum class ReferenceKind { kYawRate, kHeading };
 
+/// How the solver did on one sample, in the MPC's own enums: one enum per
+/// concept, carried as an enum through every layer above. mpc::SolverStatus
+/// is the solve's outcome, mpc::ReferenceSource where the reference came
+/// from; text is made only where it is written (log.csv, the summary:
+/// mpc::to_string), and the guidance_server derives the reference's wire
+/// status (msg::SolverStatus, which also carries its own session states)
+/// from these two by a total switch. The law itself is guidance::LawKind,
+/// which the wire uses as it is (msg::GuidanceLaw is an alias).
+struct SolverReport {
+  mpc::SolverStatus status = mpc::SolverStatus::kFailed;
+  mpc::ReferenceSource source = mpc::ReferenceSource::kFallbackLaw;
+};
+
 struct GuidanceOutput {
   ReferenceKind kind = ReferenceKind::kYawRate;
   double r_ref = 0.0;        ///< rad/s (kYawRate), within the law's bound
@@ -33,9 +49,8 @@ struct GuidanceOutput {
   double d_int = 0.0;        ///< m s, integral of d since the line became active
   bool line_switched = false;
   bool mission_complete = false;
-  // Solver report (MPC only; others report "none").
-  std::string solver_status = "none";
-  std::string reference_source = "law";
+  /// The MPC's report; empty for a law without a solver (the baselines).
+  std::optional<SolverReport> solver;
   int iterations = 0;
   double solve_ms = 0.0;
 };
@@ -46,6 +61,9 @@ class GuidanceLaw {
   /// One sample. Throws mpcg::InputError for non-finite navigation.
   virtual GuidanceOutput step(const Navigation& navigation) = 0;
   virtual std::string name() const = 0;
+  /// The law's plan over its horizon from the last sample, as far as it has
+  /// one (the MPC's last successful plan); empty for a law that plans nothing.
+  virtual std::vector<mpc::PredictedPoint> prediction() const { return {}; }
 };
 
 /// Throws mpcg::InputError naming the first non-finite field of `navigation`.

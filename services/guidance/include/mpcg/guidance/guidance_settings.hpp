@@ -3,6 +3,7 @@
 // (vehicle_sim, low_level_controller) can read and check them.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "mpcg/common/angles.hpp"
@@ -12,7 +13,7 @@ namespace mpcg::guidance {
 /// The guidance law: the MPC (yaw-rate reference), or a heading baseline
 /// (docs/baselines.md), for which the low-level controller runs in heading
 /// mode. LOS is ILOS with sigma = 0.
-enum class LawKind { kMpc, kLcf, kIlos, kLos };
+enum class LawKind : std::uint32_t { kMpc, kLcf, kIlos, kLos };
 
 struct LcfParameters {
   double approach_angle = deg_to_rad(45.0);  ///< theta_a, rad, in (0, pi/2]

@@ -23,6 +23,8 @@ class MpcGuidance final : public GuidanceLaw {
 
   GuidanceOutput step(const Navigation& navigation) override;
   std::string name() const override { return "mpc"; }
+  /// The last successful plan, one point per control interval.
+  std::vector<mpc::PredictedPoint> prediction() const override;
 
   const mpc::MpcSolver& solver() const { return solver_; }
   const path::PathFollower& path() const { return path_; }
