@@ -35,6 +35,11 @@ mpcg_add_unit_test(test_control SOURCES unit/test_pid.cpp unit/test_low_level_co
 mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cpp LIBS mpcg_indices)
 mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp LIBS mpcg_path)
 mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp LIBS mpcg_mpc)
+# The solver-internals replacements: their headers are private to mpcg_mpc.
+if(MPCG_IPOPT_INTERPOSERS)
+  mpcg_add_unit_test(test_ipopt_interposers SOURCES unit/test_ipopt_interposers.cpp LIBS mpcg_mpc)
+  target_include_directories(test_ipopt_interposers PRIVATE ${PROJECT_SOURCE_DIR}/services/mpc/src)
+endif()
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning mpcg_cli)
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp LIBS mpcg_navigation)

@@ -1,20 +1,17 @@
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "mpcg/common/input_error.hpp"
-#include "mpcg/mpc/detail/mumps_save_estimate.hpp"
-#include "mpcg/mpc/detail/quiet_cpu_timers.hpp"
 #include "mpcg/mpc/mpc_solver.hpp"
 #include "support/field_of.hpp"
+#include "support/mpc_fixtures.hpp"
 
 namespace mpcg::mpc {
 namespace {
@@ -24,23 +21,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using mpcg::test::field_of;
 
-// The paper's stage-1 setting: Tp = 30 s, Nsteps = 10, Kd = 1, Kbeta = 0.001,
-// Kdint = 0.01, U = 0.5 m/s, 20 deg/s.
-// The paper's stage-1 setting with a wall-time budget no loaded test
-// machine reaches: success must not depend on how busy the CPU is.
-MpcSettings stage1(PredictionModel model = PredictionModel::kLinear) {
-  MpcSettings s;
-  s.model = model;
-  s.ipopt.max_solve_time = 10.0;
-  return s;
-}
-
-// The linear model's exact flow over s seconds under a constant yaw rate u.
-ModelState exact_linear(const ModelState& x, double u, double s, double U, double nu) {
-  const double v = U * x.beta + nu;
-  return {x.d + v * s + 0.5 * U * u * s * s, x.beta + u * s,
-          x.d_int + x.d * s + 0.5 * v * s * s + U * u * s * s * s / 6.0};
-}
+using mpcg::test::exact_linear;
+using mpcg::test::stage1;
 
 // ------------------------------------------------------------- solutions
 
@@ -423,91 +405,3 @@ TEST(MpcSolver, ControlHorizonModeSolvesAndStaysBounded) {
 
 }  // namespace
 }  // namespace mpcg::mpc
-
-namespace {
-
-double user_cpu_seconds() {
-  rusage usage{};
-  EXPECT_EQ(getrusage(RUSAGE_SELF, &usage), 0);
-  return static_cast<double>(usage.ru_utime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec);
-}
-
-}  // namespace
-
-// getrusage is interposed (quiet_cpu_timers.hpp): zeros inside a solver
-// scope on its thread, the kernel's figures everywhere else.
-TEST(QuietCpuTimers, ZeroOnlyInsideTheScopeAndOnlyOnItsThread) {
-  volatile double sink = 0.0;
-  for (int i = 0; i < 20'000'000; ++i) sink = sink + std::sqrt(static_cast<double>(i));
-  const double before = user_cpu_seconds();
-  EXPECT_GT(before, 0.0);
-  {
-    const mpcg::mpc::detail::QuietCpuTimers quiet;
-    EXPECT_EQ(user_cpu_seconds(), 0.0);
-    double elsewhere = 0.0;
-    std::thread([&] { elsewhere = user_cpu_seconds(); }).join();
-    EXPECT_GE(elsewhere, before);
-    rusage thread_usage{};
-    EXPECT_EQ(getrusage(RUSAGE_THREAD, &thread_usage), 0);
-    EXPECT_GT(thread_usage.ru_utime.tv_sec * 1'000'000 + thread_usage.ru_utime.tv_usec, 0);
-  }
-  EXPECT_GE(user_cpu_seconds(), before);
-}
-
-// A solve still succeeds, and the CPU figures Ipopt sees are the zeros.
-TEST(QuietCpuTimers, SolvesStillSucceed) {
-  mpcg::mpc::MpcSolver solver(mpcg::mpc::stage1());
-  for (int step = 0; step < 3; ++step) {
-    const mpcg::mpc::MpcSolution solution = solver.solve({2.0, 0.3, 0.0});
-    EXPECT_TRUE(mpcg::mpc::succeeded(solution.status));
-    EXPECT_GT(solution.solve_ms, 0.0);
-  }
-  EXPECT_FALSE(mpcg::mpc::detail::QuietCpuTimers::active());
-}
-
-namespace {
-
-// What the solver returns over a short closed loop of warm solves (r_ref,
-// cost, iterations and the predicted d at every horizon point).
-std::vector<double> closed_loop_figures() {
-  using namespace mpcg::mpc;
-  MpcSolver solver(stage1());
-  ModelState state{3.0, 0.4, 0.0};
-  std::vector<double> figures;
-  for (int step = 0; step < 40; ++step) {
-    const MpcSolution solution = solver.solve(state);
-    figures.insert(figures.end(),
-                   {solution.r_ref, solution.cost, static_cast<double>(solution.iterations)});
-    for (const PredictedPoint& p : solver.predicted_horizon(1.0)) figures.push_back(p.state.d);
-    state = exact_linear(state, solution.r_ref, 0.125, 0.5, 0.0);
-  }
-  return figures;
-}
-
-}  // namespace
-
-// MUMPS's save-size estimate is skipped by default (mumps_save_estimate.hpp):
-// the calls land in mpcg's replacement, and every figure of every solve is
-// bit for bit what MUMPS's own routine gives.
-TEST(MumpsSaveEstimate, SkippingChangesNoSolution) {
-  namespace detail = mpcg::mpc::detail;
-  ASSERT_FALSE(detail::mumps_save_estimate()) << "MPCG_MUMPS_SAVE_ESTIMATE=1 in the environment";
-  const detail::MumpsSaveEstimateCalls before = detail::mumps_save_estimate_calls();
-  const std::vector<double> skipped = closed_loop_figures();
-  const detail::MumpsSaveEstimateCalls middle = detail::mumps_save_estimate_calls();
-  EXPECT_GT(middle.skipped, before.skipped + 40) << "MUMPS did not call the replacement";
-  EXPECT_EQ(middle.forwarded, before.forwarded);
-
-  detail::set_mumps_save_estimate(true);
-  const std::vector<double> computed = closed_loop_figures();
-  detail::set_mumps_save_estimate(false);
-  const detail::MumpsSaveEstimateCalls after = detail::mumps_save_estimate_calls();
-  EXPECT_GT(after.forwarded, middle.forwarded + 40) << "the real routine was not reached";
-  EXPECT_EQ(after.skipped, middle.skipped);
-
-  ASSERT_EQ(skipped.size(), computed.size());
-  for (std::size_t i = 0; i < skipped.size(); ++i) {
-    ASSERT_EQ(skipped[i], computed[i]) << "figure " << i;
-  }
-}

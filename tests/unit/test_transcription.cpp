@@ -10,6 +10,7 @@
 
 #include "mpcg/mpc/mpc_settings.hpp"
 #include "mpcg/mpc/transcription.hpp"
+#include "support/mpc_fixtures.hpp"
 
 namespace mpcg::mpc {
 namespace {
@@ -32,13 +33,7 @@ MpcSettings control_horizon_settings(bool use_dint = true) {
   return s;
 }
 
-// The linear model's exact flow over s seconds under a constant yaw rate u:
-// beta linear, d quadratic, d_int cubic in s.
-ModelState exact_linear(const ModelState& x, double u, double s, double U, double nu) {
-  const double v = U * x.beta + nu;  // d' at the start
-  return {x.d + v * s + 0.5 * U * u * s * s, x.beta + u * s,
-          x.d_int + x.d * s + 0.5 * v * s * s + U * u * s * s * s / 6.0};
-}
+using mpcg::test::exact_linear;
 
 // The exact solution of the linear model under the piecewise-constant
 // controls `u`, written into z at the collocation points.

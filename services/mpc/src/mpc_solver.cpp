@@ -12,7 +12,7 @@
 
 #include "mpc_nlp.hpp"
 #include "mpcg/common/input_error.hpp"
-#include "mpcg/mpc/detail/quiet_cpu_timers.hpp"
+#include "quiet_cpu_timers.hpp"
 
 namespace mpcg::mpc {
 

@@ -1,4 +1,4 @@
-#include "mpcg/mpc/detail/mumps_save_estimate.hpp"
+#include "mumps_save_estimate.hpp"
 
 #include <dlfcn.h>
 

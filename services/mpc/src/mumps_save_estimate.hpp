@@ -3,17 +3,21 @@
 // save file of its whole instance would be (DMUMPS_COMPUTE_MEMORY_SAVE, for
 // its JOB=7 save/restore feature). The estimate walks every member of the
 // instance with Fortran string comparisons and costs more than the
-// factorization of mpcg's small KKT systems: 28 % of a warm MPC solve
-// (bench_mpc, Nsteps 10: 660 -> 475 us). Ipopt never saves a MUMPS instance
-// and nothing reads the estimate (it only fills KEEP8(55:58), RINFO(7:8) and
-// RINFOG(17:18), informational sizes), so the solution is bit for bit the
-// same without it (tested: MumpsSaveEstimate.SkippingChangesNoSolution).
+// factorization of mpcg's small KKT systems (figures: docs/mpc.md). Ipopt
+// never saves a MUMPS instance and nothing reads the estimate (it only fills
+// KEEP8(55:58), RINFO(7:8) and RINFOG(17:18), informational sizes), so the
+// solution is bit for bit the same without it (tested:
+// MumpsSaveEstimate.SkippingChangesNoSolution).
 //
 // So mumps_save_estimate.cpp defines that routine for the executable
 // (exported with --export-dynamic-symbol, so libdmumps' calls through its PLT
 // resolve here) and returns size 0 at no cost. MPCG_MUMPS_SAVE_ESTIMATE=1 in
 // the environment, or set_mumps_save_estimate(true), forwards to the real
 // routine instead. A MUMPS without the routine never calls it: harmless.
+//
+// Written for MUMPS 5.5: built only with MPCG_IPOPT_INTERPOSERS, which is on
+// by default only for that version (services/mpc/CMakeLists.txt). Private to
+// mpcg_mpc (its tests reach it through a private include directory).
 #pragma once
 
 #include <cstdint>
