@@ -258,8 +258,8 @@ TEST(MpcSettings, ValidateRefusesBadValuesNamingTheField) {
       {"collocation_degree", [](MpcSettings& s) { s.collocation_degree = 0; }},
       {"collocation_degree", [](MpcSettings& s) { s.collocation_degree = 6; }},
       {"elements_per_interval", [](MpcSettings& s) { s.elements_per_interval = 0; }},
-      // A bound on the NLP's size (Nsteps = 2^31 - 1 from a GuidanceConfig
-      // was accepted; found writing the fuzz targets' config decoder).
+      // A bound on the NLP's size: a GuidanceConfig may ask for Nsteps =
+      // 2^31 - 1.
       {"Nsteps", [](MpcSettings& s) { s.Nsteps = kMaxIntervalElements + 1; }},
       {"Nsteps", [](MpcSettings& s) { s.Nsteps = 2147483647; }},
       {"elements_per_interval", [](MpcSettings& s) { s.elements_per_interval = 2147483647; }},

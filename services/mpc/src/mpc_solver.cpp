@@ -110,13 +110,13 @@ class IpoptRunner {
     options.SetNumericValue("acceptable_tol", settings.ipopt.acceptable_tol);
     options.SetIntegerValue("max_iter", settings.ipopt.max_iter);
     options.SetStringValue("mu_strategy", "monotone");
-    // MUMPS has a large fixed cost per call at this size (about 1 M
-    // instructions, mostly its save/restore bookkeeping), so every call
-    // saved counts: no mandatory iterative-refinement solve per step.
+    // MUMPS has a large fixed cost per call at this size (mostly its
+    // save/restore bookkeeping; profile in docs/mpc.md), so every call saved
+    // counts: no mandatory iterative-refinement solve per step.
     options.SetIntegerValue("min_refinement_steps", 0);
     // MUMPS's default workspace of 1000 % extra is touched on every call, and
     // its scaling passes cost more than they bring on these well-scaled
-    // KKT systems (measured: median solve 1.7 ms -> 1.2 ms).
+    // KKT systems (measured: docs/mpc.md).
     options.SetIntegerValue("mumps_mem_percent", 5);
     options.SetIntegerValue("mumps_permuting_scaling", 0);
     options.SetIntegerValue("mumps_scaling", 0);
@@ -131,7 +131,7 @@ class IpoptRunner {
       // and only a tiny push away from the bounds.
       options.SetStringValue("warm_start_init_point", "yes");
       // mu_init this small lets a solve that starts at the shifted optimum
-      // finish in one or two iterations (1e-4: 3.1, 1e-6: 2.1, 1e-8: 1.2).
+      // finish in one or two iterations (docs/mpc.md compares the values).
       options.SetNumericValue("mu_init", 1e-8);
       options.SetNumericValue("warm_start_bound_push", 1e-6);
       options.SetNumericValue("warm_start_bound_frac", 1e-6);
