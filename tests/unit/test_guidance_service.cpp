@@ -48,6 +48,32 @@ TEST(GuidanceService, AnswersANavStateWithinTheBound) {
   EXPECT_EQ(service.counters().published, 1u);
 }
 
+// Every law the Mission topic names is the law that flies: the MPC answers
+// with its status and predicted horizon, a baseline (LCF, ILOS, LOS) with a
+// heading, NOT_USED and no horizon.
+TEST(GuidanceService, ServesEveryLawTheMissionNames) {
+  for (const msg::GuidanceLaw law : {msg::GuidanceLaw::kMpc, msg::GuidanceLaw::kLcf,
+                                     msg::GuidanceLaw::kIlos, msg::GuidanceLaw::kLos}) {
+    SCOPED_TRACE(guidance::to_string(law));
+    GuidanceService service;
+    msg::Mission mission = line_mission("a");
+    mission.guidance_law = law;
+    ASSERT_TRUE(service.on_mission(mission));
+    const auto ref = service.on_nav_state(nav_at("a", 1, 1.0, 2.0, 0.0), 0.0);
+    ASSERT_TRUE(ref.has_value());
+    EXPECT_EQ(ref->guidance_law, law);
+    if (law == msg::GuidanceLaw::kMpc) {
+      EXPECT_TRUE(ref->solver_status == msg::SolverStatus::kOk ||
+                  ref->solver_status == msg::SolverStatus::kAcceptable);
+      EXPECT_FALSE(ref->horizon.empty());
+    } else {
+      EXPECT_EQ(ref->solver_status, msg::SolverStatus::kNotUsed);
+      EXPECT_TRUE(ref->horizon.empty());
+      EXPECT_TRUE(std::isfinite(ref->psi_ref));
+    }
+  }
+}
+
 TEST(GuidanceService, RejectsAndCountsBadInputWithoutLosingState) {
   GuidanceService service;
   ASSERT_TRUE(service.on_mission(line_mission("a")));
