@@ -59,18 +59,6 @@ const char* to_string(MissionKind value) {
   return "unknown";
 }
 
-const char* to_string(GuidanceLaw value) {
-  switch (value) {
-    case GuidanceLaw::kMpc:
-      return "mpc";
-    case GuidanceLaw::kLcf:
-      return "lcf";
-    case GuidanceLaw::kIlos:
-      return "ilos";
-  }
-  return "unknown";
-}
-
 const char* to_string(PredictionModel value) {
   switch (value) {
     case PredictionModel::kLinear:

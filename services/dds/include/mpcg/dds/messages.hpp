@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "mpcg/guidance/guidance_settings.hpp"
+
 // Each struct below is followed by MPCG_MSG_<STRUCT>_FIELDS(X), which calls
 // X(member) for every member in declaration (and IDL) order: the one list
 // that operator==, the vendor converters and the configuration checks
@@ -113,7 +115,9 @@ MPCG_MSG_CHECK_FIELDS(NavState, MPCG_MSG_NAV_STATE_FIELDS);
 // ----------------------------------------------------------------- Mission
 
 enum class MissionKind : std::uint32_t { kWaypoints, kLawnmower };
-enum class GuidanceLaw : std::uint32_t { kMpc, kLcf, kIlos };
+/// The law is one enum from the algorithm to the wire: its enumerators are
+/// the IDL's GUIDANCE_LAW_* in order (checked against both vendors' code).
+using GuidanceLaw = guidance::LawKind;
 
 /// `legs` parallel legs of `leg_length` m, `spacing` m apart; the first
 /// starts at `origin` with `heading`; successive legs alternate direction and
@@ -303,7 +307,6 @@ MPCG_MSG_DECLARE_EQUALITY(Status)
 
 const char* to_string(NavSource value);
 const char* to_string(MissionKind value);
-const char* to_string(GuidanceLaw value);
 const char* to_string(PredictionModel value);
 const char* to_string(HorizonMode value);
 const char* to_string(SolverStatus value);

@@ -65,8 +65,6 @@ class NavigationFilter {
   double current_y() const { return state_(3); }
   /// Covariance of (x, y, c_x, c_y); zero before the first fix.
   const Eigen::Matrix4d& covariance() const { return covariance_; }
-  /// Squared Mahalanobis distance of the last fix's innovation.
-  double last_distance2() const { return last_distance2_; }
   int accepted() const { return accepted_; }
   int rejected() const { return rejected_; }
 
@@ -81,7 +79,6 @@ class NavigationFilter {
   int consecutive_rejections_ = 0;
   int accepted_ = 0;
   int rejected_ = 0;
-  double last_distance2_ = 0.0;
 };
 
 }  // namespace mpcg::navigation
