@@ -22,27 +22,24 @@ namespace mpcg::guidance {
 ///   V' = -k_target s1^2 + u y1 sin(delta(y1)) <= 0.
 /// On a straight line y1 = d wherever P is. P starts at the vehicle's
 /// projection on each new line (clamped to the line), so s1(0) = 0.
-class LcfGuidance final : public GuidanceLaw {
+class LcfGuidance final : public LineFollowingLaw {
  public:
   LcfGuidance(LcfParameters parameters, path::PathFollower path, double surge_speed);
 
-  GuidanceOutput step(const Navigation& navigation) override;
   std::string name() const override { return "lcf"; }
 
   /// Along-track position of the virtual target on the active line, m.
   double target_s() const { return target_s_; }
   /// The Lyapunov function (s1^2 + y1^2) / 2 at the last sample, m^2.
   double lyapunov() const { return lyapunov_; }
-  const path::PathFollower& path() const { return path_; }
 
  private:
+  void step_on_line(const Navigation& navigation, std::optional<double> dt,
+                    GuidanceOutput& out) override;
+
   LcfParameters parameters_;
-  path::PathFollower path_;
-  double surge_speed_;
   double target_s_ = 0.0;
-  double previous_t_ = 0.0;
   double lyapunov_ = 0.0;
-  bool has_previous_ = false;
 };
 
 /// psi_ref = psi_L - atan((d + sigma y_int) / Delta),
@@ -51,23 +48,20 @@ class LcfGuidance final : public GuidanceLaw {
 /// where the lookahead angle cancels the current across the line, so d -> 0;
 /// with sigma = 0 the vehicle crabs at the offset d = -Delta tan(asin(nu_n/U)).
 /// y_int is reported in GuidanceOutput::d_int (unit s).
-class IlosGuidance final : public GuidanceLaw {
+class IlosGuidance final : public LineFollowingLaw {
  public:
   IlosGuidance(IlosParameters parameters, path::PathFollower path, double surge_speed);
 
-  GuidanceOutput step(const Navigation& navigation) override;
   std::string name() const override { return parameters_.sigma > 0.0 ? "ilos" : "los"; }
 
   double y_int() const { return y_int_; }
-  const path::PathFollower& path() const { return path_; }
 
  private:
+  void step_on_line(const Navigation& navigation, std::optional<double> dt,
+                    GuidanceOutput& out) override;
+
   IlosParameters parameters_;
-  path::PathFollower path_;
-  double surge_speed_;
   double y_int_ = 0.0;
-  double previous_t_ = 0.0;
-  bool has_previous_ = false;
 };
 
 }  // namespace mpcg::guidance

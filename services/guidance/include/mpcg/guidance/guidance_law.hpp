@@ -10,6 +10,7 @@
 
 #include "mpcg/mpc/mpc_solver.hpp"
 #include "mpcg/path/line.hpp"
+#include "mpcg/path/path_follower.hpp"
 
 namespace mpcg::guidance {
 
@@ -64,6 +65,30 @@ class GuidanceLaw {
   /// The law's plan over its horizon from the last sample, as far as it has
   /// one (the MPC's last successful plan); empty for a law that plans nothing.
   virtual std::vector<mpc::PredictedPoint> prediction() const { return {}; }
+};
+
+/// A law that follows a mission's lines. The base owns the leg switching and
+/// the line frame of every sample; a law turns that into one reference.
+class LineFollowingLaw : public GuidanceLaw {
+ public:
+  GuidanceOutput step(const Navigation& navigation) final;
+  const path::PathFollower& path() const { return path_; }
+
+ protected:
+  /// `surge_speed` (m/s, > 0) is the reference passed to the low-level controller.
+  LineFollowingLaw(path::PathFollower path, double surge_speed);
+
+  /// One sample's reference. `out` has the active line, its frame, the switch
+  /// and completion flags and the surge reference; `dt` is the time since the
+  /// previous sample on the same line (empty on a line's first sample).
+  virtual void step_on_line(const Navigation& navigation, std::optional<double> dt,
+                            GuidanceOutput& out) = 0;
+
+ private:
+  path::PathFollower path_;
+  double surge_speed_;
+  double previous_t_ = 0.0;
+  bool has_previous_ = false;
 };
 
 /// Throws mpcg::InputError naming the first non-finite field of `navigation`.

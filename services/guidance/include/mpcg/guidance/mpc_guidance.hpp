@@ -15,30 +15,26 @@ namespace mpcg::guidance {
 /// > 0 it holds its value while |d| is outside the zone (conditional
 /// integration, the classic anti-windup). The MPC's warm start is
 /// dropped on a switch, since the old plan belongs to another line.
-class MpcGuidance final : public GuidanceLaw {
+class MpcGuidance final : public LineFollowingLaw {
  public:
   /// `surge_speed` is the reference passed on to the low-level controller
   /// (and should equal settings.U, the MPC's model speed).
   MpcGuidance(const mpc::MpcSettings& settings, path::PathFollower path, double surge_speed);
 
-  GuidanceOutput step(const Navigation& navigation) override;
   std::string name() const override { return "mpc"; }
   /// The last successful plan, one point per control interval.
   std::vector<mpc::PredictedPoint> prediction() const override;
 
   const mpc::MpcSolver& solver() const { return solver_; }
-  const path::PathFollower& path() const { return path_; }
 
  private:
+  void step_on_line(const Navigation& navigation, std::optional<double> dt,
+                    GuidanceOutput& out) override;
   bool inside_integration_zone(double d) const;
 
   mpc::MpcSolver solver_;
-  path::PathFollower path_;
-  double surge_speed_;
   double d_int_ = 0.0;
   double previous_d_ = 0.0;
-  double previous_t_ = 0.0;
-  bool has_previous_ = false;
 };
 
 }  // namespace mpcg::guidance
