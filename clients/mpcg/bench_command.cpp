@@ -10,8 +10,8 @@
 
 #include "commands.hpp"
 #include "mpcg/common/input_error.hpp"
-#include "mpcg/simulation/closed_loop.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
+#include "mpcg/simulation/closed_loop.hpp"
 
 namespace mpcg::cli {
 

@@ -14,8 +14,8 @@
 #include "commands.hpp"
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
-#include "mpcg/simulation/run_output.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
+#include "mpcg/simulation/run_output.hpp"
 
 #ifndef MPCG_PLOT_SCRIPT
 #define MPCG_PLOT_SCRIPT "clients/plot/compare_plots.py"
@@ -26,8 +26,8 @@ namespace mpcg::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using simulation::RunResult;
 using scenarios::Scenario;
+using simulation::RunResult;
 
 /// How far above the bound the actual yaw rate of MPC-PID may go: the
 /// reference is clamped to the bound and the P loop with damping

@@ -18,8 +18,8 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
-#include "mpcg/simulation/run_output.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
+#include "mpcg/simulation/run_output.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {

@@ -5,8 +5,8 @@
 
 #include "commands.hpp"
 #include "mpcg/common/angles.hpp"
-#include "mpcg/simulation/run_output.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
+#include "mpcg/simulation/run_output.hpp"
 
 namespace mpcg::cli {
 

@@ -14,10 +14,10 @@
 
 #include "commands.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/tuning/figures.hpp"
 #include "mpcg/tuning/output.hpp"
 #include "mpcg/tuning/tuner.hpp"
-#include "mpcg/scenario/scenario_config.hpp"
 
 namespace mpcg::cli {
 

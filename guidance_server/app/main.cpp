@@ -12,9 +12,9 @@
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/guidance_service/guidance_service.hpp"
+#include "mpcg/mpc/mpc_settings.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
-#include "mpcg/mpc/mpc_settings.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "fuzz_util.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/tuning/config.hpp"
 #include "mpcg/tuning/plan.hpp"
-#include "mpcg/scenario/scenario_config.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "mpcg/common/angles.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/closed_loop.hpp"
 #include "mpcg/simulation/run_output.hpp"
-#include "mpcg/scenario/scenario_config.hpp"
 
 namespace mpcg::simulation {
 namespace {
@@ -51,8 +51,7 @@ TEST_P(ConvergesToALine, OnTheDynamicVehicle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Baselines, ConvergesToALine,
-                         ::testing::Values(LawKind::kLcf, LawKind::kIlos,
-                                           LawKind::kLos),
+                         ::testing::Values(LawKind::kLcf, LawKind::kIlos, LawKind::kLos),
                          [](const auto& param_info) {
                            return std::string(to_string(param_info.param));
                          });
@@ -131,8 +130,8 @@ TEST(Experiment, UnderwaterOutliersAreAllRejected) {
 TEST(Experiment, ConfigFilesAreTheBuiltInScenarios) {
   for (const char* name : {"surface", "underwater"}) {
     Scenario loaded;
-    scenarios::apply_yaml_file(loaded,
-                         std::string(MPCG_SOURCE_DIR) + "/config/experiment-" + name + ".yaml");
+    scenarios::apply_yaml_file(
+        loaded, std::string(MPCG_SOURCE_DIR) + "/config/experiment-" + name + ".yaml");
     EXPECT_EQ(scenario_json(loaded), scenario_json(scenarios::experiment_scenario(name))) << name;
   }
 }

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "mpcg/faults/fault_channel.hpp"
-#include "mpcg/service/counters.hpp"
 #include "mpcg/scenario/scenario.hpp"
+#include "mpcg/service/counters.hpp"
 
 namespace mpcg::faults {
 

@@ -19,11 +19,11 @@
 
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
 #include "mpcg/tuning/figures.hpp"
 #include "mpcg/tuning/output.hpp"
 #include "mpcg/tuning/tuner.hpp"
-#include "mpcg/scenario/scenario_config.hpp"
 #include "support/field_of.hpp"
 
 namespace mpcg::tuning {

@@ -19,8 +19,8 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
-#include "mpcg/vehicle_service/vehicle_simulator.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
+#include "mpcg/vehicle_service/vehicle_simulator.hpp"
 
 namespace {
 

@@ -59,7 +59,8 @@ Point Segment::point_at(double s, double d) const {
   // 1/kappa - d from it, against the normal at s.
   const double radius = 1.0 / curvature_;
   const double psi = heading_at(s);
-  const Point centre{start_.x - radius * std::sin(heading_), start_.y + radius * std::cos(heading_)};
+  const Point centre{start_.x - radius * std::sin(heading_),
+                     start_.y + radius * std::cos(heading_)};
   const double along_normal = radius - d;
   return {centre.x + along_normal * std::sin(psi), centre.y - along_normal * std::cos(psi)};
 }
@@ -97,8 +98,8 @@ Path Path::from_waypoints(const std::vector<Point>& waypoints, double turn_radiu
     const double before = i > 0 ? tangent[i - 1] : 0.0;
     const double piece = line.length() - before - tangent[i];
     if (piece < -kMinPieceLength) {
-      throw InputError("turn-radius", "a radius of " + std::to_string(turn_radius) +
-                                          " m needs " + std::to_string(before + tangent[i]) +
+      throw InputError("turn-radius", "a radius of " + std::to_string(turn_radius) + " m needs " +
+                                          std::to_string(before + tangent[i]) +
                                           " m of waypoint leg " + std::to_string(i) +
                                           " for its turns; the leg is " +
                                           std::to_string(line.length()) + " m");
@@ -112,10 +113,9 @@ Path Path::from_waypoints(const std::vector<Point>& waypoints, double turn_radiu
     if (tangent[i] > 0.0) {
       const double curvature = (angle[i] > 0.0 ? 1.0 : -1.0) / turn_radius;
       const double length = turn_radius * std::abs(angle[i]);
-      path.segments_.push_back(
-          {Segment::arc(line.point_at(line.length() - tangent[i], 0.0), line.heading(), curvature,
-                        length),
-           s, i, true});
+      path.segments_.push_back({Segment::arc(line.point_at(line.length() - tangent[i], 0.0),
+                                             line.heading(), curvature, length),
+                                s, i, true});
       s += length;
     }
   }

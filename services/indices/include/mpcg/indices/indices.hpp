@@ -30,8 +30,8 @@ struct IndexOptions {
 enum class Index { kHPar, kHPerp, kA1, kA2, kChiMean, kChiMax, kH2, kA3Star, kTs, kDrMean };
 inline constexpr int kIndexCount = 10;
 inline constexpr std::array<Index, kIndexCount> kAllIndices = {
-    Index::kHPar, Index::kHPerp, Index::kA1, Index::kA2,  Index::kChiMean,
-    Index::kChiMax, Index::kH2, Index::kA3Star, Index::kTs, Index::kDrMean};
+    Index::kHPar,   Index::kHPerp, Index::kA1,     Index::kA2, Index::kChiMean,
+    Index::kChiMax, Index::kH2,    Index::kA3Star, Index::kTs, Index::kDrMean};
 
 /// The key used in JSON and CSV output: "H_par", "H_perp", "A1", "A2",
 /// "chi_mean", "chi_max", "H2", "A3_star", "t_s", "dr_mean".
@@ -53,15 +53,15 @@ struct EpisodeIndices {
   std::optional<double> dr_mean;   ///< deg/s
 
   // Reported, not scored.
-  std::optional<double> t1;                  ///< s, end of the turn phase; none if it never ends
-  std::optional<double> t2;                  ///< s, first entry into the zone at or after t1
-  std::optional<double> approach_rate;       ///< m/s, (|d(t1)| - |d(t2)|) / (t2 - t1)
-  std::optional<double> dr_step_mean;        ///< deg/s, mean |r_ref[k] - r_ref[k-1]| on [t1, end]
-  double max_abs_r_ref_deg = 0.0;            ///< deg/s, whole episode
-  double max_abs_r_deg = 0.0;                ///< deg/s, actual yaw rate, whole episode
-  double frac_over_bound = 0.0;              ///< fraction of samples with |r| > bound
-  bool entered_zone = false;                 ///< reached |d| <= epsilon at or after t1 (t2 defined)
-  bool settled = false;                      ///< entered the zone and ends inside it (t_s defined)
+  std::optional<double> t1;             ///< s, end of the turn phase; none if it never ends
+  std::optional<double> t2;             ///< s, first entry into the zone at or after t1
+  std::optional<double> approach_rate;  ///< m/s, (|d(t1)| - |d(t2)|) / (t2 - t1)
+  std::optional<double> dr_step_mean;   ///< deg/s, mean |r_ref[k] - r_ref[k-1]| on [t1, end]
+  double max_abs_r_ref_deg = 0.0;       ///< deg/s, whole episode
+  double max_abs_r_deg = 0.0;           ///< deg/s, actual yaw rate, whole episode
+  double frac_over_bound = 0.0;         ///< fraction of samples with |r| > bound
+  bool entered_zone = false;            ///< reached |d| <= epsilon at or after t1 (t2 defined)
+  bool settled = false;                 ///< entered the zone and ends inside it (t_s defined)
 
   /// The value of one scored index.
   std::optional<double> get(Index index) const;
@@ -71,6 +71,7 @@ struct EpisodeIndices {
 /// Throws mpcg::InputError, naming the field ("episode", "episode[3].d",
 /// "options.epsilon"), for fewer than two samples, non-increasing times,
 /// non-finite values, epsilon <= 0 or a negative yaw_rate_bound.
-EpisodeIndices compute_indices(const std::vector<Sample>& episode, const IndexOptions& options = {});
+EpisodeIndices compute_indices(const std::vector<Sample>& episode,
+                               const IndexOptions& options = {});
 
 }  // namespace mpcg::indices

@@ -62,8 +62,8 @@ struct MpcSettings {
   /// below this (0: always, the paper's eq. 3). Far from the line the linear
   /// model's d' = U beta is wrong and d_int would wind up (docs/mpc.md).
   double d_int_zone = 0.0;
-  int collocation_degree = 3;       ///< Radau IIA points per element, 1..5
-  int elements_per_interval = 1;    ///< collocation elements per control interval
+  int collocation_degree = 3;     ///< Radau IIA points per element, 1..5
+  int elements_per_interval = 1;  ///< collocation elements per control interval
   IpoptSettings ipopt;
 };
 

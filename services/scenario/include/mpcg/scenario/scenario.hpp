@@ -4,10 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <memory>
 
 #include "mpcg/control/low_level_controller.hpp"
 #include "mpcg/guidance/guidance_settings.hpp"

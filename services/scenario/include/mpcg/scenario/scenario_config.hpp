@@ -50,8 +50,7 @@ void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file);
 
 /// The same for an already parsed mapping (e.g. the `scenario:` part of a
 /// tuning config); `source` names it in messages. A null node changes nothing.
-void apply_yaml_node(Scenario& scenario, const YAML::Node& settings,
-                     const std::string& source);
+void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::string& source);
 
 /// Parses "x1,y1;x2,y2;..." into waypoints (InputError "waypoints").
 std::vector<path::Point> parse_waypoints(const std::string& text);

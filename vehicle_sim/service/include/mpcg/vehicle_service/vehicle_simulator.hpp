@@ -26,9 +26,9 @@
 #include <string>
 
 #include "mpcg/dds/messages.hpp"
-#include "mpcg/service/counters.hpp"
 #include "mpcg/navigation/navigation_source.hpp"
 #include "mpcg/scenario/scenario.hpp"
+#include "mpcg/service/counters.hpp"
 #include "mpcg/vehicle/vehicle.hpp"
 
 namespace mpcg::vehicle_service {
