@@ -236,14 +236,14 @@ TEST(Lawnmower, BadParametersAreRefused) {
 
 TEST(PathFollower, SwitchesAtTheEndOfALeg) {
   PathFollower follower(lines_from_waypoints(lawnmower_waypoints({0.0, 0.0}, 0.0, 20.0, 5.0, 4)));
-  EXPECT_EQ(follower.line_count(), 7u);
+  EXPECT_EQ(follower.segment_count(), 7u);
   EXPECT_EQ(follower.active_index(), 0u);
   EXPECT_FALSE(follower.update({0.0, 0.0}));
   EXPECT_FALSE(follower.update({19.99, 0.3}));
   EXPECT_EQ(follower.active_index(), 0u);
   EXPECT_TRUE(follower.update({20.0, 0.3}));  // s = 20 = length
   EXPECT_EQ(follower.active_index(), 1u);
-  EXPECT_NEAR(follower.active_line().heading(), kPi / 2.0, 1e-12);
+  EXPECT_NEAR(follower.active_segment().start_heading(), kPi / 2.0, 1e-12);
   EXPECT_FALSE(follower.update({20.0, 0.4}));  // no further switch
   EXPECT_EQ(follower.active_index(), 1u);
   EXPECT_FALSE(follower.complete());
@@ -269,11 +269,11 @@ TEST(PathFollower, SwitchDistanceSwitchesEarlier) {
 TEST(PathFollower, PassesSeveralShortLegsInOneUpdate) {
   PathFollower follower(
       lines_from_waypoints({{0.0, 0.0}, {10.0, 0.0}, {11.0, 0.0}, {12.0, 0.0}, {30.0, 0.0}}));
-  ASSERT_EQ(follower.line_count(), 4u);
+  ASSERT_EQ(follower.segment_count(), 4u);
   EXPECT_TRUE(follower.update({12.5, 0.2}));
   EXPECT_EQ(follower.active_index(), 3u);
   EXPECT_FALSE(follower.complete());
-  EXPECT_NEAR(follower.active_line().start().x, 12.0, 1e-12);
+  EXPECT_NEAR(follower.active_segment().start().x, 12.0, 1e-12);
 }
 
 TEST(PathFollower, MarksCompleteOnTheLastLineAndStaysOnIt) {
@@ -300,7 +300,7 @@ TEST(PathFollower, JumpingPastEveryLineCompletesTheMission) {
 }
 
 TEST(PathFollower, RefusesNoLinesAndANegativeSwitchDistance) {
-  EXPECT_EQ(field_of([] { PathFollower follower({}); }), "waypoints");
+  EXPECT_EQ(field_of([] { PathFollower follower(std::vector<Line>{}); }), "waypoints");
   EXPECT_EQ(field_of([] {
               PathFollower follower(lines_from_waypoints({{0.0, 0.0}, {1.0, 0.0}}), -1.0);
             }),

@@ -28,9 +28,9 @@ LcfGuidance::LcfGuidance(LcfParameters parameters, path::PathFollower path, doub
 
 void LcfGuidance::step_on_line(const Navigation& navigation, std::optional<double> dt,
                                GuidanceOutput& out) {
-  const path::Line& line = path().active_line();
+  const path::Segment& segment = path().active_segment();
   if (!dt) {
-    target_s_ = std::clamp(out.frame.s, 0.0, line.length());
+    target_s_ = std::clamp(out.frame.s, 0.0, segment.length());
   } else {
     // Explicit Euler over the last interval with the current measurement.
     const double s1 = out.frame.s - target_s_;
@@ -38,11 +38,13 @@ void LcfGuidance::step_on_line(const Navigation& navigation, std::optional<doubl
     target_s_ += *dt * speed;
   }
 
-  const double y1 = out.frame.d;  // the target's normal is the line's normal
+  // On a line the target's normal is the line's; on an arc y1 is taken as the
+  // vehicle's own d, the target's frame approximated by the vehicle's.
+  const double y1 = out.frame.d;
   const double s1 = out.frame.s - target_s_;
   lyapunov_ = 0.5 * (s1 * s1 + y1 * y1);
   const double delta = -parameters_.approach_angle * std::tanh(parameters_.k_delta * y1);
-  set_heading_reference(out, navigation, line.heading() + delta);
+  set_heading_reference(out, navigation, segment.heading_at(out.frame.s) + delta);
 }
 
 IlosGuidance::IlosGuidance(IlosParameters parameters, path::PathFollower path, double surge_speed)
@@ -64,7 +66,8 @@ void IlosGuidance::step_on_line(const Navigation& navigation, std::optional<doub
     y_int_ += *dt * delta * d / (e * e + delta * delta);
   }
   out.d_int = y_int_;
-  const double heading = path().active_line().heading() - std::atan((d + sigma * y_int_) / delta);
+  const double heading =
+      path().active_segment().heading_at(out.frame.s) - std::atan((d + sigma * y_int_) / delta);
   set_heading_reference(out, navigation, heading);
 }
 

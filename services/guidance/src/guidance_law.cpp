@@ -15,7 +15,7 @@ GuidanceOutput LineFollowingLaw::step(const Navigation& navigation) {
   out.line_switched = path_.update({navigation.x, navigation.y});
   out.mission_complete = path_.complete();
   out.line = path_.active_index();
-  out.frame = path_.active_line().frame({navigation.x, navigation.y}, navigation.psi);
+  out.frame = path_.active_segment().frame({navigation.x, navigation.y}, navigation.psi);
   out.surge_ref = surge_speed_;
   std::optional<double> dt;
   if (has_previous_ && !out.line_switched) dt = navigation.t - previous_t_;

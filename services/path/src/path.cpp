@@ -33,11 +33,12 @@ Segment::Segment(Point start, double heading, double curvature, double length)
     : start_(start), heading_(heading), curvature_(curvature), length_(length) {}
 
 Segment Segment::line(Point start, Point end) {
-  const Line geometry(start, end);
-  Segment segment(start, geometry.heading(), 0.0, geometry.length());
-  segment.line_ = geometry;
-  return segment;
+  return Segment(Line(start, end));
 }
+
+Segment::Segment(const Line& line)
+    : line_(line), start_(line.start()), heading_(line.heading()), curvature_(0.0),
+      length_(line.length()) {}
 
 Segment Segment::arc(Point start, double heading, double curvature, double length) {
   require_finite("arc.start.x", start.x);
@@ -105,9 +106,12 @@ Path Path::from_waypoints(const std::vector<Point>& waypoints, double turn_radiu
                                           std::to_string(line.length()) + " m");
     }
     if (piece > kMinPieceLength) {
-      path.segments_.push_back(
-          {Segment::line(line.point_at(before, 0.0), line.point_at(before + piece, 0.0)), s, i,
-           false});
+      // An untrimmed line keeps its own geometry, bit for bit.
+      const Segment geometry =
+          before == 0.0 && tangent[i] == 0.0
+              ? Segment(line)
+              : Segment::line(line.point_at(before, 0.0), line.point_at(before + piece, 0.0));
+      path.segments_.push_back({geometry, s, i, false});
       s += piece;
     }
     if (tangent[i] > 0.0) {
@@ -118,6 +122,17 @@ Path Path::from_waypoints(const std::vector<Point>& waypoints, double turn_radiu
                                 s, i, true});
       s += length;
     }
+  }
+  return path;
+}
+
+Path Path::from_lines(const std::vector<Line>& lines) {
+  if (lines.empty()) throw InputError("waypoints", "need at least two distinct waypoints");
+  Path path;
+  double s = 0.0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    path.segments_.push_back({Segment(lines[i]), s, i, false});
+    s += lines[i].length();
   }
   return path;
 }

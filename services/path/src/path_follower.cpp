@@ -1,30 +1,48 @@
 #include "mpcg/path/path_follower.hpp"
 
+#include <algorithm>
+
 #include "mpcg/common/input_error.hpp"
 
 namespace mpcg::path {
 
-PathFollower::PathFollower(std::vector<Line> lines, double switch_distance)
-    : lines_(std::move(lines)), switch_distance_(switch_distance) {
-  if (lines_.empty()) throw InputError("waypoints", "need at least two distinct waypoints");
+PathFollower::PathFollower(Path path, double switch_distance)
+    : path_(std::move(path)), switch_distance_(switch_distance) {
   require_non_negative("switch_distance", switch_distance);
 }
 
+PathFollower::PathFollower(const std::vector<Line>& lines, double switch_distance)
+    : PathFollower(Path::from_lines(lines), switch_distance) {}
+
 bool PathFollower::update(Point position) {
   bool switched = false;
-  // A loop, not an if: a short leg may be passed within one sample.
+  // A loop, not an if: a short segment may be passed within one sample.
   while (true) {
-    const Line& line = lines_[active_];
-    const double s = line.frame(position, 0.0).s;
-    if (s < line.length() - switch_distance_) break;
-    if (active_ + 1 == lines_.size()) {
-      complete_ = complete_ || s >= line.length();
+    const Segment& segment = active_segment();
+    const double s = segment.frame(position, 0.0).s;
+    if (s < segment.length() - switch_distance_) break;
+    if (active_ + 1 == segment_count()) {
+      complete_ = complete_ || s >= segment.length();
       break;
     }
     ++active_;
     switched = true;
   }
   return switched;
+}
+
+std::vector<std::pair<double, double>> PathFollower::curvature_ahead(double s,
+                                                                      double distance) const {
+  std::vector<std::pair<double, double>> pieces{{0.0, active_segment().curvature()}};
+  const std::vector<PathSegment>& segments = path_.segments();
+  double ahead = active_segment().length() - s;
+  for (std::size_t i = active_ + 1; i < segments.size() && ahead < distance; ++i) {
+    pieces.emplace_back(std::max(ahead, 0.0), segments[i].geometry.curvature());
+    ahead += segments[i].geometry.length();
+  }
+  // Beyond the last segment the path goes on straight (it is followed past its end).
+  if (ahead < distance && pieces.back().second != 0.0) pieces.emplace_back(std::max(ahead, 0.0), 0.0);
+  return pieces;
 }
 
 }  // namespace mpcg::path

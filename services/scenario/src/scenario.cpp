@@ -1,5 +1,6 @@
 #include "mpcg/scenario/scenario.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "mpcg/common/angles.hpp"
@@ -18,7 +19,7 @@ mpc::MpcSettings effective_mpc(const Scenario& scenario) {
 }
 
 void validate(const Scenario& s) {
-  path::lines_from_waypoints(s.waypoints);  // throws for fewer than two distinct waypoints
+  mission_path(s);  // throws for fewer than two distinct waypoints or a radius too large
   require_non_negative("switch-distance", s.switch_distance);
   require_finite("d0", s.d0);
   require_finite("beta0", s.beta0);
@@ -36,6 +37,21 @@ void validate(const Scenario& s) {
   guidance::validate(s.ilos);
   navigation::validate(s.navigation);
   mpc::validate(effective_mpc(s));
+  // The arcs must be flyable at the yaw-rate bound with the current helping
+  // at worst: a tighter one would have the guidance saturate on every turn.
+  const double fastest = s.U + std::hypot(s.current.x, s.current.y);
+  if (s.turn_radius > 0.0 && s.turn_radius * s.r_max < fastest) {
+    throw InputError("turn-radius", "a radius of " + std::to_string(s.turn_radius) +
+                                        " m needs a yaw rate of " +
+                                        std::to_string(rad_to_deg(fastest / s.turn_radius)) +
+                                        " deg/s at " + std::to_string(fastest) +
+                                        " m/s over ground; the bound is " +
+                                        std::to_string(rad_to_deg(s.r_max)) + " deg/s");
+  }
+}
+
+path::Path mission_path(const Scenario& scenario) {
+  return path::Path::from_waypoints(scenario.waypoints, scenario.turn_radius);
 }
 
 const char* to_string(VehicleKind kind) {

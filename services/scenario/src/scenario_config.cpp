@@ -129,6 +129,7 @@ const std::vector<SettingSpec>& scenario_settings() {
       number("Ts", "guidance sample time [s]", [](Scenario& s) -> double& { return s.Ts; }),
       number("epsilon", "steady-state zone of the indices [m]", [](Scenario& s) -> double& { return s.epsilon; }),
       number("switch-distance", "switch legs this far before a line's end [m]", [](Scenario& s) -> double& { return s.switch_distance; }),
+      number("turn-radius", "join the lines by arcs of this radius [m]; 0 = corners", [](Scenario& s) -> double& { return s.turn_radius; }),
       integer("rk4-substeps", "RK4 steps per sample for the vehicle", [](Scenario& s) -> int& { return s.rk4_substeps; }),
       custom("vehicle", "vehicle model: kinematic | dynamic",
              [](Scenario& s, const std::string& k, const std::string& v) { s.vehicle = parse_vehicle(v, k); }),

@@ -20,7 +20,7 @@ std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& 
   law.mpc = scenarios::effective_mpc(scenario);
   law.lcf = scenario.lcf;
   law.ilos = scenario.ilos;
-  path::PathFollower path(path::lines_from_waypoints(scenario.waypoints), scenario.switch_distance);
+  path::PathFollower path(scenarios::mission_path(scenario), scenario.switch_distance);
   return guidance::make_guidance(law, std::move(path), scenario.U);
 }
 
@@ -28,7 +28,7 @@ std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& 
 /// is following, so the indices grade where the vehicle was, not where its
 /// navigation thought it was.
 LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::GuidanceOutput& out,
-                const path::Line& line, path::Point seen, const navigation::FixRecord& fix) {
+                const path::Segment& segment, path::Point seen, const navigation::FixRecord& fix) {
   LogRow row;
   row.t = t;
   row.x = state.x;
@@ -37,7 +37,7 @@ LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::Gu
   row.u = state.u;
   row.r = state.r;
   row.r_ref = out.r_ref;
-  const path::LineFrame truth = line.frame({state.x, state.y}, state.psi);
+  const path::LineFrame truth = segment.frame({state.x, state.y}, state.psi);
   row.s = truth.s;
   row.d = truth.d;
   row.beta = truth.beta;
@@ -79,7 +79,7 @@ RunResult run_closed_loop(const scenarios::Scenario& scenario) {
   control::LowLevelController low_level(vehicle->actuation(), scenario.low_level,
                                         scenario.dynamics);
   vehicle::VehicleState state = scenarios::initial_state(scenario);
-  const std::vector<path::Line> lines = path::lines_from_waypoints(scenario.waypoints);
+  const path::Path path = scenarios::mission_path(scenario);
   navigation::NavigationSource navigation(scenario.navigation);
 
   RunResult result;
@@ -92,7 +92,7 @@ RunResult run_closed_loop(const scenarios::Scenario& scenario) {
     const navigation::Measurement seen = navigation.observe(t, state);
     const vehicle::VehicleState& m = seen.state;
     const guidance::GuidanceOutput out = guidance->step({t, m.x, m.y, m.psi, m.u, m.r});
-    result.log.push_back(make_row(t, state, out, lines.at(out.line), {m.x, m.y}, seen.fix));
+    result.log.push_back(make_row(t, state, out, path.segments().at(out.line).geometry, {m.x, m.y}, seen.fix));
     result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(out.r_ref));
     result.mission_complete = out.mission_complete;
     if (scenario.stop_when_complete && out.mission_complete) break;

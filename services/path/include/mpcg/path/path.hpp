@@ -23,6 +23,8 @@ namespace mpcg::path {
 /// One line or circular arc of a path.
 class Segment {
  public:
+  /// The segment along `line`, with its geometry bit for bit.
+  explicit Segment(const Line& line);
   /// The line from `start` to `end`. Throws mpcg::InputError if they coincide.
   static Segment line(Point start, Point end);
   /// The arc leaving `start` with heading `heading`, of curvature `curvature`
@@ -74,6 +76,9 @@ class Path {
   /// lines_from_waypoints does. A reversal (a 180 degree corner) keeps its
   /// corner.
   static Path from_waypoints(const std::vector<Point>& waypoints, double turn_radius);
+  /// The lines as they are, segment i = line i. Throws mpcg::InputError
+  /// ("waypoints") for an empty list.
+  static Path from_lines(const std::vector<Line>& lines);
 
   const std::vector<PathSegment>& segments() const { return segments_; }
   double length() const;
@@ -91,6 +96,8 @@ class Path {
   LineFrame frame_on(std::size_t index, Point position, double heading) const;
 
  private:
+  Path() = default;
+
   std::vector<PathSegment> segments_;
   double turn_radius_ = 0.0;
 };

@@ -13,6 +13,7 @@
 #include "mpcg/mpc/mpc_settings.hpp"
 #include "mpcg/navigation/navigation_source.hpp"
 #include "mpcg/path/line.hpp"
+#include "mpcg/path/path.hpp"
 #include "mpcg/vehicle/dynamic_model.hpp"
 #include "mpcg/vehicle/vehicle.hpp"
 
@@ -28,6 +29,8 @@ struct Scenario {
   /// The mission: a line through the origin along the earth y axis.
   std::vector<path::Point> waypoints{{0.0, 0.0}, {0.0, 100.0}};
   double switch_distance = 0.0;  ///< m, switch legs this far before a line's end
+  /// m, the radius of the arcs that join the lines (path::Path); 0: corners.
+  double turn_radius = 0.0;
 
   // Initial state relative to the first line (the controller model's d0,
   // beta0 of the paper; d_int0 = 0).
@@ -64,6 +67,9 @@ void validate(const Scenario& scenario);
 
 const char* to_string(VehicleKind kind);
 VehicleKind parse_vehicle(const std::string& text, const std::string& field = "vehicle");
+
+/// The mission's path: the waypoints' lines joined by arcs of turn_radius.
+path::Path mission_path(const Scenario& scenario);
 
 /// The vehicle model a scenario asks for, with its current.
 std::unique_ptr<vehicle::VehicleModel> make_vehicle(const Scenario& scenario);
