@@ -1,6 +1,7 @@
 #include "mpc_nlp.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mpcg::mpc {
 
@@ -59,8 +60,12 @@ bool MpcNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Numb
   return true;
 }
 
-bool MpcNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
+bool MpcNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) {
   transcription_.constraints(x, initial_, g);
+  // Along an arc 1 - kappa d can reach 0: report an evaluation error, which
+  // makes Ipopt shorten the step, instead of handing it inf or NaN.
+  if (transcription_.path_sin())
+    return std::all_of(g, g + m, [](double v) { return std::isfinite(v); });
   return true;
 }
 

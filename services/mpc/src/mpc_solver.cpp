@@ -216,10 +216,12 @@ void MpcSolver::prepare_guess(const ModelState& state) {
   ipopt_->nlp->set_initial_state(state);
 }
 
-MpcSolution MpcSolver::solve(const ModelState& state) {
+MpcSolution MpcSolver::solve(const ModelState& state, const PathPreview& preview) {
   require_finite("state.d", state.d);
   require_finite("state.beta", state.beta);
   require_finite("state.d_int", state.d_int);
+  validate(preview);
+  if (settings().path_model) transcription_.set_preview(preview);
   const auto start = std::chrono::steady_clock::now();
   plan_age_ += settings().Ts;
 

@@ -62,6 +62,10 @@ struct MpcSettings {
   /// below this (0: always, the paper's eq. 3). Far from the line the linear
   /// model's d' = U beta is wrong and d_int would wind up (docs/mpc.md).
   double d_int_zone = 0.0;
+  /// Predict along a path of lines and arcs (Serret-Frenet errors, the
+  /// curvature ahead from MpcSolver::solve's PathPreview; docs/mpc.md). Off:
+  /// the paper's straight-line model, bit-identical to before the option.
+  bool path_model = false;
   int collocation_degree = 3;     ///< Radau IIA points per element, 1..5
   int elements_per_interval = 1;  ///< collocation elements per control interval
   IpoptSettings ipopt;

@@ -59,9 +59,11 @@ class MpcSolver {
   MpcSolver(const MpcSolver&) = delete;
   MpcSolver& operator=(const MpcSolver&) = delete;
 
-  /// Solves from the measured state. Throws mpcg::InputError for a
-  /// non-finite state ("state.d", "state.beta", "state.d_int").
-  MpcSolution solve(const ModelState& state);
+  /// Solves from the measured state. With settings.path_model the prediction
+  /// runs through `preview`, the curvature ahead (ignored without it).
+  /// Throws mpcg::InputError for a non-finite state ("state.d", "state.beta",
+  /// "state.d_int") or a bad preview ("preview.curvature[3]", ...).
+  MpcSolution solve(const ModelState& state, const PathPreview& preview = {});
 
   /// Forgets the previous solution (e.g. after a switch to a new line); the
   /// next solve starts from a roll-out of the fallback law.

@@ -15,10 +15,19 @@
 //   J = sum_e h_e sum_j b_j (Kd d^2 + Kbeta beta^2 + Kdint d_int^2).
 // For the linear model the constraints are linear and J quadratic: constant
 // derivatives, which the solver is told.
+//
+// With settings.path_model the prediction follows a path of lines and arcs:
+// every collocation point at time t gets the curvature kappa(along_speed t)
+// of a PathPreview, and
+//   linear: beta' = r - kappa along_speed   (affine: derivatives stay constant)
+//   sin:    beta' = r - kappa (U cos(beta) + nu_along) / (1 - kappa d),
+// the Serret-Frenet heading error; the sin model's beta rows then depend on
+// d, and its Hessian has a (beta, d) entry per point (docs/mpc.md).
 #pragma once
 
 #include <Eigen/Dense>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "mpcg/mpc/mpc_settings.hpp"
@@ -32,6 +41,23 @@ struct ModelState {
   double beta = 0.0;
   double d_int = 0.0;
 };
+
+/// The curvature of the path ahead, for settings.path_model.
+struct PathPreview {
+  /// (m ahead along the path, kappa 1/m) from which each piece starts,
+  /// ascending, the first at 0 m; empty: straight.
+  std::vector<std::pair<double, double>> curvature;
+  double along_speed = 0.0;  ///< m/s, U + the current along the path: places the pieces in time
+  double nu_along = 0.0;     ///< m/s, the current along the path (the sin model's s')
+};
+
+/// Largest |kappa| a preview may hold, 1/m.
+inline constexpr double kMaxPreviewCurvature = 10.0;
+
+/// Throws mpcg::InputError naming the first bad field ("preview.curvature[3]",
+/// "preview.along_speed", ...): a non-finite value, a first piece not at 0 m,
+/// distances not ascending, |kappa| > kMaxPreviewCurvature, along_speed < 0.
+void validate(const PathPreview& preview);
 
 class Transcription {
  public:
@@ -49,6 +75,15 @@ class Transcription {
   int variable_count() const { return element_count() * degree() * state_dim_ + control_count_; }
   int constraint_count() const { return element_count() * degree() * state_dim_; }
   bool has_constant_derivatives() const { return settings_.model == PredictionModel::kLinear; }
+  /// The sin model along a path: beta rows depend on d and beta.
+  bool path_sin() const { return settings_.path_model && settings_.model == PredictionModel::kSin; }
+
+  /// The curvature ahead for every later call (used with settings.path_model
+  /// only); `preview` must have passed validate().
+  void set_preview(const PathPreview& preview);
+  const PathPreview& preview() const { return preview_; }
+  /// kappa of the preview at time t (0 without path_model).
+  double curvature_at(double t) const;
 
   int state_index(int element, int point, int component) const {
     return (element * degree() + point - 1) * state_dim_ + component;  // point in 1..K
@@ -70,8 +105,12 @@ class Transcription {
   void jacobian_structure(int* rows, int* cols) const;
   void jacobian_values(const double* z, double* values) const;
 
-  /// The Lagrangian Hessian is diagonal on the state variables.
-  int hessian_nonzeros() const { return element_count() * degree() * state_dim_; }
+  /// The Lagrangian Hessian is diagonal on the state variables, followed
+  /// (path_sin() only) by one (beta, d) entry per collocation point.
+  int hessian_nonzeros() const {
+    const int points = element_count() * degree();
+    return points * state_dim_ + (path_sin() ? points : 0);
+  }
   void hessian_structure(int* rows, int* cols) const;
   void hessian_values(const double* z, double objective_factor, const double* multipliers,
                       double* values) const;
@@ -91,7 +130,12 @@ class Transcription {
                      double* z) const;
 
  private:
-  Eigen::Vector3d dynamics(const Eigen::Vector3d& x, double u) const;
+  Eigen::Vector3d dynamics(const Eigen::Vector3d& x, double u, double kappa) const;
+  /// The RK4 roll-out of x from t to `target` under the constant control u.
+  void integrate(Eigen::Vector3d& x, double u, double& t, double target) const;
+  double point_curvature(int element, int point) const {
+    return point_kappa_[static_cast<size_t>(element * degree() + point - 1)];
+  }
   Eigen::Vector3d element_state(const double* z, const ModelState& initial, int element,
                                 int point) const;
   void build_grid();
@@ -106,6 +150,10 @@ class Transcription {
   std::vector<int> jacobian_rows_, jacobian_cols_;
   std::vector<double> jacobian_constant_;  // values that do not depend on z
   std::vector<int> jacobian_coupling_;     // where the d-row entry wrt beta sits, per (e, j)
+  // path_sin() only, per (e, j): the beta-row entries wrt beta and wrt d.
+  std::vector<int> jacobian_turn_beta_, jacobian_turn_d_;
+  PathPreview preview_;
+  std::vector<double> point_kappa_;  // kappa per (e, j); all 0 without a preview
 };
 
 }  // namespace mpcg::mpc
