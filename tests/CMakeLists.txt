@@ -34,7 +34,8 @@ mpcg_add_unit_test(test_vehicle SOURCES unit/test_kinematic_model.cpp unit/test_
 mpcg_add_unit_test(test_control SOURCES unit/test_pid.cpp unit/test_low_level_controller.cpp LIBS mpcg_control)
 mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cpp LIBS mpcg_indices)
 mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp unit/test_path_arcs.cpp LIBS mpcg_path)
-mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp LIBS mpcg_mpc)
+mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp
+                   unit/test_mpc_path_model.cpp LIBS mpcg_mpc)
 # The solver-internals replacements: their headers are private to mpcg_mpc.
 if(MPCG_IPOPT_INTERPOSERS)
   mpcg_add_unit_test(test_ipopt_interposers SOURCES unit/test_ipopt_interposers.cpp LIBS mpcg_mpc)

@@ -35,6 +35,50 @@ MpcSettings control_horizon_settings(bool use_dint = true) {
 
 using mpcg::test::exact_linear;
 
+// Line, arc to port, line, arc to starboard: at U = 0.5 m/s the pieces start
+// at 0, 6, 16 and 24 s, inside different collocation elements.
+PathPreview winding_preview() {
+  PathPreview preview;
+  preview.curvature = {{0.0, 0.0}, {3.0, 0.15}, {8.0, 0.0}, {12.0, -0.1}};
+  preview.along_speed = 0.5;
+  preview.nu_along = 0.03;
+  validate(preview);
+  return preview;
+}
+
+// The cases the derivative tests run: both models, with and without d_int,
+// the sin model also along a path.
+struct DerivativeCase {
+  PredictionModel model;
+  bool dint;
+  bool path;
+};
+std::vector<DerivativeCase> derivative_cases() {
+  std::vector<DerivativeCase> cases;
+  for (PredictionModel model : {PredictionModel::kSin, PredictionModel::kLinear}) {
+    for (bool dint : {true, false}) {
+      for (bool path : {false, true}) cases.push_back({model, dint, path});
+    }
+  }
+  return cases;
+}
+
+std::string case_name(const DerivativeCase& c) {
+  return std::string(to_string(c.model)) + (c.dint ? " d_int" : "") + (c.path ? " path" : "");
+}
+
+// The case's transcription (settings adjusted by `tune`), with the winding
+// preview along a path.
+template <typename Tune>
+Transcription case_transcription(const DerivativeCase& c, const Tune& tune) {
+  MpcSettings s = paper_settings(c.model, c.dint);
+  s.path_model = c.path;
+  tune(s);
+  Transcription tr(s);
+  if (c.path) tr.set_preview(winding_preview());
+  return tr;
+}
+
 // The exact solution of the linear model under the piecewise-constant
 // controls `u`, written into z at the collocation points.
 void fill_exact(const Transcription& tr, const ModelState& initial, const std::vector<double>& u,
@@ -167,8 +211,9 @@ TEST(Transcription, SizesForThePaperSettingWithoutIntegralState) {
 }
 
 TEST(Transcription, JacobianStructureHasNoDuplicatesAndStaysInRange) {
-  for (bool dint : {true, false}) {
-    const Transcription tr(paper_settings(PredictionModel::kSin, dint));
+  for (const DerivativeCase& c : derivative_cases()) {
+    SCOPED_TRACE(case_name(c));
+    const Transcription tr = case_transcription(c, [](MpcSettings&) {});
     std::vector<int> rows(tr.jacobian_nonzeros()), cols(tr.jacobian_nonzeros());
     tr.jacobian_structure(rows.data(), cols.data());
     std::set<std::pair<int, int>> seen;
@@ -335,31 +380,40 @@ TEST(Transcription, InitialStateEntersTheFirstElement) {
 
 TEST(Transcription, JacobianMatchesCentralDifferencesForBothModels) {
   std::mt19937 rng(42);
-  for (PredictionModel model : {PredictionModel::kLinear, PredictionModel::kSin}) {
-    for (bool dint : {true, false}) {
-      SCOPED_TRACE(std::string(to_string(model)) + (dint ? " d_int" : ""));
-      MpcSettings s = paper_settings(model, dint);
-      s.nu_hat = -0.05;
-      const Transcription tr(s);
-      const std::vector<double> z = random_point(tr, rng);
-      const ModelState initial{0.8, 2.9, -1.2};
-      const Eigen::MatrixXd J = dense_jacobian(tr, z);
-      const double step = 1e-6;
-      std::vector<double> plus(tr.constraint_count()), minus(tr.constraint_count());
-      double worst = 0.0;
-      for (int i = 0; i < tr.variable_count(); ++i) {
-        std::vector<double> zp = z, zm = z;
-        zp[i] += step;
-        zm[i] -= step;
-        tr.constraints(zp.data(), initial, plus.data());
-        tr.constraints(zm.data(), initial, minus.data());
-        for (int r = 0; r < tr.constraint_count(); ++r) {
-          const double fd = (plus[r] - minus[r]) / (2.0 * step);
-          worst = std::max(worst, std::abs(fd - J(r, i)));
-        }
+  for (const DerivativeCase& c : derivative_cases()) {
+    SCOPED_TRACE(case_name(c));
+    const Transcription tr = case_transcription(c, [](MpcSettings& s) { s.nu_hat = -0.05; });
+    const std::vector<double> z = random_point(tr, rng);
+    const ModelState initial{0.8, 2.9, -1.2};
+    const Eigen::MatrixXd J = dense_jacobian(tr, z);
+    const double step = 1e-6;
+    std::vector<double> plus(tr.constraint_count()), minus(tr.constraint_count());
+    double worst = 0.0;
+    for (int i = 0; i < tr.variable_count(); ++i) {
+      std::vector<double> zp = z, zm = z;
+      zp[i] += step;
+      zm[i] -= step;
+      tr.constraints(zp.data(), initial, plus.data());
+      tr.constraints(zm.data(), initial, minus.data());
+      for (int r = 0; r < tr.constraint_count(); ++r) {
+        const double fd = (plus[r] - minus[r]) / (2.0 * step);
+        worst = std::max(worst, std::abs(fd - J(r, i)));
       }
-      EXPECT_LT(worst, 1e-6);
-      EXPECT_GT(J.cwiseAbs().maxCoeff(), 0.5);  // not vacuous
+    }
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_GT(J.cwiseAbs().maxCoeff(), 0.5);  // not vacuous
+    // Along a path the sin model's beta rows depend on d where kappa != 0.
+    double turn = 0.0;
+    for (int e = 0; e < tr.element_count(); ++e) {
+      for (int j = 1; j <= tr.degree(); ++j) {
+        turn += std::abs(
+            J(tr.state_index(e, j, Transcription::kBeta), tr.state_index(e, j, Transcription::kD)));
+      }
+    }
+    if (tr.path_sin()) {
+      EXPECT_GT(turn, 0.05);
+    } else {
+      EXPECT_EQ(turn, 0.0);
     }
   }
 }
@@ -384,51 +438,60 @@ TEST(Transcription, ObjectiveGradientMatchesCentralDifferences) {
 TEST(Transcription, HessianMatchesDifferencesOfTheLagrangianGradient) {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> uniform(-2.0, 2.0);
-  for (PredictionModel model : {PredictionModel::kSin, PredictionModel::kLinear}) {
-    for (bool dint : {true, false}) {
-      SCOPED_TRACE(std::string(to_string(model)) + (dint ? " d_int" : ""));
-      MpcSettings s = paper_settings(model, dint);
+  for (const DerivativeCase& c : derivative_cases()) {
+    SCOPED_TRACE(case_name(c));
+    const Transcription tr = case_transcription(c, [](MpcSettings& s) {
       s.Kbeta = 0.2;
       s.Kdint = 0.05;
-      const Transcription tr(s);
-      const std::vector<double> z = random_point(tr, rng);
-      std::vector<double> lambda(tr.constraint_count());
-      for (double& l : lambda) l = uniform(rng);
-      const double sigma = 0.7;
+    });
+    const std::vector<double> z = random_point(tr, rng);
+    std::vector<double> lambda(tr.constraint_count());
+    for (double& l : lambda) l = uniform(rng);
+    const double sigma = 0.7;
 
-      const int nnz = tr.hessian_nonzeros();
-      std::vector<int> rows(nnz), cols(nnz);
-      std::vector<double> values(nnz);
-      tr.hessian_structure(rows.data(), cols.data());
-      tr.hessian_values(z.data(), sigma, lambda.data(), values.data());
-      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(tr.variable_count(), tr.variable_count());
-      for (int k = 0; k < nnz; ++k) {
-        ASSERT_EQ(rows[k], cols[k]);  // diagonal
-        H(rows[k], cols[k]) += values[k];
+    const int nnz = tr.hessian_nonzeros();
+    std::vector<int> rows(nnz), cols(nnz);
+    std::vector<double> values(nnz);
+    tr.hessian_structure(rows.data(), cols.data());
+    tr.hessian_values(z.data(), sigma, lambda.data(), values.data());
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(tr.variable_count(), tr.variable_count());
+    int off_diagonal = 0;
+    for (int k = 0; k < nnz; ++k) {
+      ASSERT_GE(rows[k], cols[k]);  // the lower triangle; off it only along a path
+      H(rows[k], cols[k]) += values[k];
+      if (rows[k] != cols[k]) {
+        H(cols[k], rows[k]) += values[k];
+        ++off_diagonal;
       }
+    }
+    EXPECT_EQ(off_diagonal, tr.path_sin() ? tr.element_count() * tr.degree() : 0);
+    double cross = 0.0;
+    for (int k = 0; k < nnz; ++k) cross += rows[k] != cols[k] ? std::abs(values[k]) : 0.0;
+    if (tr.path_sin()) {
+      EXPECT_GT(cross, 1e-3);  // the (beta, d) entries are really there
+    }
 
-      const double step = 1e-6;
-      double worst = 0.0;
-      for (int i = 0; i < tr.variable_count(); ++i) {
-        std::vector<double> zp = z, zm = z;
-        zp[i] += step;
-        zm[i] -= step;
-        const std::vector<double> gp = lagrangian_gradient(tr, zp, sigma, lambda);
-        const std::vector<double> gm = lagrangian_gradient(tr, zm, sigma, lambda);
-        for (int k = 0; k < tr.variable_count(); ++k) {
-          worst = std::max(worst, std::abs((gp[k] - gm[k]) / (2.0 * step) - H(k, i)));
-        }
+    const double step = 1e-6;
+    double worst = 0.0;
+    for (int i = 0; i < tr.variable_count(); ++i) {
+      std::vector<double> zp = z, zm = z;
+      zp[i] += step;
+      zm[i] -= step;
+      const std::vector<double> gp = lagrangian_gradient(tr, zp, sigma, lambda);
+      const std::vector<double> gm = lagrangian_gradient(tr, zm, sigma, lambda);
+      for (int k = 0; k < tr.variable_count(); ++k) {
+        worst = std::max(worst, std::abs((gp[k] - gm[k]) / (2.0 * step) - H(k, i)));
       }
-      EXPECT_LT(worst, 1e-6);
-      if (model == PredictionModel::kSin) {
-        // The constraint curvature is really there: the beta entries differ
-        // from the objective's alone.
-        std::vector<double> objective_only(nnz);
-        tr.hessian_values(z.data(), sigma, nullptr, objective_only.data());
-        double difference = 0.0;
-        for (int k = 0; k < nnz; ++k) difference += std::abs(values[k] - objective_only[k]);
-        EXPECT_GT(difference, 1.0);
-      }
+    }
+    EXPECT_LT(worst, 1e-6);
+    if (c.model == PredictionModel::kSin) {
+      // The constraint curvature is really there: the beta entries differ
+      // from the objective's alone.
+      std::vector<double> objective_only(nnz);
+      tr.hessian_values(z.data(), sigma, nullptr, objective_only.data());
+      double difference = 0.0;
+      for (int k = 0; k < nnz; ++k) difference += std::abs(values[k] - objective_only[k]);
+      EXPECT_GT(difference, 1.0);
     }
   }
 }
