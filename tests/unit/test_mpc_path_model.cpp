@@ -17,14 +17,9 @@
 namespace mpcg::mpc {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-using mpcg::test::field_of;
-using mpcg::test::stage1;
-
+// The paper's stage-1 setting, along a path or not.
 MpcSettings path_settings(PredictionModel model, bool path_model = true) {
-  MpcSettings s = stage1(model);
+  MpcSettings s = mpcg::test::stage1(model);
   s.path_model = path_model;
   return s;
 }
@@ -213,6 +208,9 @@ TEST(PathModel, AnArcAheadStartsTheTurnBeforeTheTangentPoint) {
 // ------------------------------------------------------------------ input
 
 TEST(PathModel, BadPreviewsAreRefusedNamingTheField) {
+  using mpcg::test::field_of;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   auto with = [](auto change) {
     PathPreview p = arc_ahead(3.0, 0.2);
     p.curvature.push_back({10.0, -0.1});
