@@ -107,7 +107,54 @@ TEST(PathModel, SinModelAddsOneJacobianAndOneHessianEntryPerPointWhateverThePrev
   EXPECT_EQ(path.hessian_nonzeros(), line.hessian_nonzeros() + points);
 }
 
+TEST(PathModel, RolloutFollowsTheArcAndSolvesTheLinearCollocationEquations) {
+  for (PredictionModel model : {PredictionModel::kLinear, PredictionModel::kSin}) {
+    SCOPED_TRACE(to_string(model));
+    Transcription tr(path_settings(model));
+    tr.set_preview(arc_ahead(0.0, 0.2));
+    std::vector<double> z(tr.variable_count());
+    const ModelState initial{0.0, 0.0, 0.0};
+    tr.rollout_guess(
+        initial, [](const ModelState&) { return 0.0; }, z.data());
+    for (int c = 0; c < tr.control_count(); ++c) EXPECT_DOUBLE_EQ(z[tr.control_index(c)], 0.1);
+    // Turning at kappa U the errors stay 0: the roll-out uses the path model.
+    std::vector<double> g(tr.constraint_count());
+    tr.constraints(z.data(), initial, g.data());
+    for (int i = 0; i < tr.constraint_count(); ++i) {
+      EXPECT_NEAR(z[i], 0.0, 1e-12) << i;
+      EXPECT_NEAR(g[i], 0.0, 1e-12) << i;
+    }
+  }
+  // Off the arc's yaw rate the linear roll-out is still a feasible point.
+  Transcription tr(path_settings(PredictionModel::kLinear));
+  tr.set_preview(arc_ahead(0.0, 0.2));
+  std::vector<double> z(tr.variable_count()), g(tr.constraint_count());
+  const ModelState initial{0.5, 0.1, 0.0};
+  tr.rollout_guess(
+      initial, [](const ModelState& x) { return -0.05 * x.d; }, z.data());
+  tr.constraints(z.data(), initial, g.data());
+  double worst = 0.0, beta_moved = 0.0;
+  for (double v : g) worst = std::max(worst, std::abs(v));
+  for (int e = 0; e < tr.element_count(); ++e) {
+    beta_moved =
+        std::max(beta_moved, std::abs(z[tr.state_index(e, 3, Transcription::kBeta)] - 0.1));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(beta_moved, 0.05);
+}
+
 // ------------------------------------------------------------------ solves
+
+TEST(PathModel, FailedSolveWithoutPlanFallsBackWithThePathsYawRate) {
+  MpcSettings s = path_settings(PredictionModel::kSin);
+  s.ipopt.max_iter = 1;
+  MpcSolver solver(s);
+  const ModelState x{0.1, -0.02, 0.0};  // the line-of-sight law alone: -0.03 rad/s
+  const MpcSolution solution = solver.solve(x, arc_ahead(0.0, 0.2));
+  ASSERT_EQ(solution.source, ReferenceSource::kFallbackLaw);
+  EXPECT_DOUBLE_EQ(solution.r_ref, solver.fallback_law(x) + 0.1);
+  EXPECT_GT(solution.r_ref, 0.05);
+}
 
 TEST(PathModel, EmptyPreviewGivesTheLineModelsReference) {
   const ModelState states[] = {

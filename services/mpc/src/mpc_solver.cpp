@@ -261,6 +261,7 @@ MpcSolution MpcSolver::fall_back(const ModelState& state, MpcSolution solution) 
     solution.source = ReferenceSource::kPreviousPlan;
   } else {
     solution.r_ref = fallback_law(state);
+    if (settings().path_model) solution.r_ref += transcription_.path_yaw_rate(0.0);
     solution.source = ReferenceSource::kFallbackLaw;
   }
   solution.r_ref = std::clamp(solution.r_ref, -settings().r_max, settings().r_max);

@@ -329,7 +329,9 @@ void Transcription::rollout_guess(const ModelState& initial, const Policy& polic
   for (int e = 0; e < element_count(); ++e) {
     if (element_control_[e] != control) {
       control = element_control_[e];
-      u = std::clamp(policy({x(kD), x(kBeta), x(kDint)}), -settings_.r_max, settings_.r_max);
+      u = policy({x(kD), x(kBeta), x(kDint)});
+      if (settings_.path_model) u += path_yaw_rate(element_start_[e]);
+      u = std::clamp(u, -settings_.r_max, settings_.r_max);
       z[control_index(control)] = u;
     }
     for (int j = 1; j <= degree(); ++j) {

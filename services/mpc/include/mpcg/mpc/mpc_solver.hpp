@@ -76,7 +76,8 @@ class MpcSolver {
   const MpcSettings& settings() const { return transcription_.settings(); }
   const Transcription& transcription() const { return transcription_; }
 
-  /// The saturated line-of-sight law used for guesses and as last resort.
+  /// The saturated line-of-sight law used for guesses and as last resort
+  /// (along a path with the path's yaw rate added: Transcription::path_yaw_rate).
   double fallback_law(const ModelState& state) const;
 
  private:

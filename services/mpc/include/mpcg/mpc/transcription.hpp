@@ -84,6 +84,9 @@ class Transcription {
   const PathPreview& preview() const { return preview_; }
   /// kappa of the preview at time t (0 without path_model).
   double curvature_at(double t) const;
+  /// The yaw rate that follows the path at time t, kappa along_speed (0
+  /// without path_model): the feed-forward of roll-outs and the fallback.
+  double path_yaw_rate(double t) const { return curvature_at(t) * preview_.along_speed; }
 
   int state_index(int element, int point, int component) const {
     return (element * degree() + point - 1) * state_dim_ + component;  // point in 1..K
@@ -121,7 +124,8 @@ class Transcription {
   double control_at(const double* z, double t) const;
 
   /// A primal guess: the model rolled out under `policy` (a yaw rate from the
-  /// state, held over each control interval and clamped to the bound).
+  /// state, held over each control interval and clamped to the bound; along
+  /// a path plus path_yaw_rate() at the interval's start).
   using Policy = std::function<double(const ModelState&)>;
   void rollout_guess(const ModelState& initial, const Policy& policy, double* z) const;
   /// A primal guess: the previous solution `previous_z` (for `previous_initial`)
