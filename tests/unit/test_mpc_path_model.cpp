@@ -143,6 +143,41 @@ TEST(PathModel, RolloutFollowsTheArcAndSolvesTheLinearCollocationEquations) {
   EXPECT_GT(beta_moved, 0.05);
 }
 
+TEST(PathModel, ShiftedGuessRollsTheTailOutThroughTheNewPreview) {
+  // The plan holds the arc's 0.1 rad/s with all errors 0 over Tp = 30 s; the
+  // arc ends 15.5 m (31 s) ahead. Shifted by 1.5 s the arc ends at 29.5 s,
+  // in the tail beyond the old horizon: there the held turn leaves the path
+  // (extrapolating the old plan would keep beta = 0).
+  for (PredictionModel model : {PredictionModel::kLinear, PredictionModel::kSin}) {
+    SCOPED_TRACE(to_string(model));
+    Transcription tr(path_settings(model));
+    PathPreview preview = arc_ahead(0.0, 0.2);
+    preview.curvature.push_back({15.5, 0.0});
+    tr.set_preview(preview);
+    std::vector<double> previous(tr.variable_count()), z(tr.variable_count());
+    const ModelState initial{0.0, 0.0, 0.0};
+    tr.rollout_guess(
+        initial, [](const ModelState&) { return 0.0; }, previous.data());
+    const double shift = 1.5;
+    preview.curvature.back().first -= preview.along_speed * shift;
+    tr.set_preview(preview);
+    tr.shifted_guess(previous.data(), initial, shift, z.data());
+    const int last = tr.element_count() - 1, K = tr.degree();
+    for (int e = 0; e < tr.element_count(); ++e) {
+      for (int j = 1; j <= K; ++j) {
+        const double beta = z[tr.state_index(e, j, Transcription::kBeta)];
+        // RK4 steps over the arc's end: 1e-3 on the last point.
+        if (e == last && j == K) {
+          EXPECT_NEAR(beta, 0.1 * 0.5, 1e-3);
+        } else {
+          EXPECT_NEAR(beta, 0.0, 1e-9) << e << " " << j;
+        }
+      }
+    }
+    EXPECT_GT(z[tr.state_index(last, K, Transcription::kD)], 0.0);
+  }
+}
+
 // ------------------------------------------------------------------ solves
 
 TEST(PathModel, FailedSolveWithoutPlanFallsBackWithThePathsYawRate) {
