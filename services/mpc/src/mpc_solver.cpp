@@ -216,10 +216,12 @@ void MpcSolver::prepare_guess(const ModelState& state) {
   ipopt_->nlp->set_initial_state(state);
 }
 
-MpcSolution MpcSolver::solve(const ModelState& state) {
+MpcSolution MpcSolver::solve(const ModelState& state, const PathPreview& preview) {
   require_finite("state.d", state.d);
   require_finite("state.beta", state.beta);
   require_finite("state.d_int", state.d_int);
+  validate(preview);
+  if (settings().path_model) transcription_.set_preview(preview);
   const auto start = std::chrono::steady_clock::now();
   plan_age_ += settings().Ts;
 
@@ -259,6 +261,7 @@ MpcSolution MpcSolver::fall_back(const ModelState& state, MpcSolution solution) 
     solution.source = ReferenceSource::kPreviousPlan;
   } else {
     solution.r_ref = fallback_law(state);
+    if (settings().path_model) solution.r_ref += transcription_.path_yaw_rate(0.0);
     solution.source = ReferenceSource::kFallbackLaw;
   }
   solution.r_ref = std::clamp(solution.r_ref, -settings().r_max, settings().r_max);
