@@ -183,6 +183,57 @@ TEST(Scenario, BadInputIsRefusedNamingTheField) {
   EXPECT_EQ(field_of(s), "waypoints");
 }
 
+TEST(Scenario, ATurnRadiusTheLegsOrTheBoundCannotHoldIsRefused) {
+  Scenario s;
+  s.waypoints = path::lawnmower_waypoints({0, 0}, 0.0, 50.0, 10.0, 4);
+  s.turn_radius = -1.0;
+  EXPECT_EQ(field_of(s), "turn-radius");
+  s.turn_radius = 6.0;  // the 10 m cross legs hold two arcs of at most 5 m
+  EXPECT_EQ(field_of(s), "turn-radius");
+  // (U + |current|) / r_max = (0.5 + 0.2) / 0.349 = 2.0 m: 1.9 m is too tight.
+  s.turn_radius = 1.9;
+  EXPECT_EQ(field_of(s), "turn-radius");
+  s.turn_radius = 2.1;
+  s.duration = 1.0;
+  EXPECT_EQ(field_of(s), "<no InputError>");
+}
+
+/// The survey of docs/scenarios.md: 4 legs of 50 m, 10 m apart, semicircle
+/// turns of 5 m, a 0.2 m/s current at 45 degrees, starting on the first leg.
+Scenario survey(guidance::LawKind law) {
+  Scenario s;
+  s.waypoints = path::lawnmower_waypoints({0, 0}, 0.0, 50.0, 10.0, 4);
+  s.turn_radius = 5.0;
+  s.current = {0.1414, 0.1414};
+  s.d0 = 0.0;
+  s.beta0 = 0.0;
+  s.duration = 600.0;
+  s.guidance = law;
+  return s;
+}
+
+double mean_abs_d(const RunResult& run) {
+  double sum = 0.0;
+  for (const LogRow& row : run.log) sum += std::abs(row.d);
+  return sum / static_cast<double>(run.log.size());
+}
+
+// On a path of lines and arcs every law flies the whole survey; the MPC that
+// predicts along the path holds it tighter than ILOS, within its bound.
+TEST(Survey, ThePathModelHoldsTheLinesAndArcsTighterThanIlos) {
+  Scenario mpc = survey(LawKind::kMpc);
+  mpc.mpc.path_model = true;
+  const RunResult with_preview = run_closed_loop(mpc);
+  const RunResult ilos = run_closed_loop(survey(LawKind::kIlos));
+  ASSERT_TRUE(with_preview.mission_complete);
+  ASSERT_TRUE(ilos.mission_complete);
+  // 4 legs and 6 quarter-circle turns, each its own segment.
+  EXPECT_EQ(with_preview.log.back().line, 9);
+  EXPECT_LE(with_preview.max_abs_r_ref, deg_to_rad(20.0) + 1e-12);
+  EXPECT_EQ(with_preview.solver.failures, 0);
+  EXPECT_LT(mean_abs_d(with_preview), 0.8 * mean_abs_d(ilos));
+}
+
 // A lawnmower of 4 legs: each leg is its own episode, and the mission ends.
 TEST(Lawnmower, VisitsEveryLegInOrder) {
   Scenario s;

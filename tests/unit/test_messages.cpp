@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "mpcg/checks/message_checks.hpp"
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/messages.hpp"
+#include "mpcg/dds/validate.hpp"
 
 namespace mpcg::msg {
 namespace {
@@ -87,8 +89,26 @@ TEST(Messages, EqualityComparesEveryMember) {
     EXPECT_EQ(back, config) << #name;                                                         \
   }
 
-TEST(MessageChecks, GuidanceConfigKeepsEveryMemberThroughMpcSettings) {
-  MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_EXPECT_SETTING_KEPT)
+TEST(MessageChecks, GuidanceConfigKeepsEveryMemberThroughMpcSettings){
+    MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_EXPECT_SETTING_KEPT)}
+
+// Every law a Mission may name must be writable in the references it gives.
+TEST(MessageBounds, EveryLawOfAMissionFitsItsReferences) {
+  for (GuidanceLaw law :
+       {GuidanceLaw::kMpc, GuidanceLaw::kLcf, GuidanceLaw::kIlos, GuidanceLaw::kLos}) {
+    Mission mission;
+    mission.vehicle_id = "v1";
+    mission.guidance_law = law;
+    YawRateReference reference;
+    reference.vehicle_id = "v1";
+    reference.guidance_law = law;
+    EXPECT_NO_THROW(dds::validate_bounds(mission)) << guidance::to_string(law);
+    EXPECT_NO_THROW(dds::validate_bounds(reference)) << guidance::to_string(law);
+  }
+  YawRateReference unknown;
+  unknown.vehicle_id = "v1";
+  unknown.guidance_law = static_cast<GuidanceLaw>(4);
+  EXPECT_THROW(dds::validate_bounds(unknown), mpcg::InputError);
 }
 
 }  // namespace

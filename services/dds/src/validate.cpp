@@ -66,7 +66,7 @@ void validate_bounds(const msg::GuidanceConfig& s) {
 void validate_bounds(const msg::YawRateReference& s) {
   check_string("YawRateReference.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
   check_time("YawRateReference.stamp", s.stamp);
-  check_enum("YawRateReference.guidance_law", s.guidance_law, msg::GuidanceLaw::kIlos);
+  check_enum("YawRateReference.guidance_law", s.guidance_law, msg::GuidanceLaw::kLos);
   check_enum("YawRateReference.solver_status", s.solver_status, msg::SolverStatus::kFailed);
   check_sequence("YawRateReference.horizon", s.horizon, msg::kMaxHorizonPoints);
 }

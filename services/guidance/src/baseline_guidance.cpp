@@ -29,7 +29,8 @@ LcfGuidance::LcfGuidance(LcfParameters parameters, path::PathFollower path, doub
 void LcfGuidance::step_on_line(const Navigation& navigation, std::optional<double> dt,
                                GuidanceOutput& out) {
   const path::Segment& segment = path().active_segment();
-  if (!dt) {
+  // The target restarts on every new segment: its s is the segment's own.
+  if (!dt || out.line_switched) {
     target_s_ = std::clamp(out.frame.s, 0.0, segment.length());
   } else {
     // Explicit Euler over the last interval with the current measurement.

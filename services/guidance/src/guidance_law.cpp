@@ -18,7 +18,9 @@ GuidanceOutput LineFollowingLaw::step(const Navigation& navigation) {
   out.frame = path_.active_segment().frame({navigation.x, navigation.y}, navigation.psi);
   out.surge_ref = surge_speed_;
   std::optional<double> dt;
-  if (has_previous_ && !out.line_switched) dt = navigation.t - previous_t_;
+  if (has_previous_ && (!out.line_switched || path_.last_switch_smooth())) {
+    dt = navigation.t - previous_t_;
+  }
   previous_t_ = navigation.t;
   has_previous_ = true;
   step_on_line(navigation, dt, out);

@@ -37,7 +37,10 @@ Segment Segment::line(Point start, Point end) {
 }
 
 Segment::Segment(const Line& line)
-    : line_(line), start_(line.start()), heading_(line.heading()), curvature_(0.0),
+    : line_(line),
+      start_(line.start()),
+      heading_(line.heading()),
+      curvature_(0.0),
       length_(line.length()) {}
 
 Segment Segment::arc(Point start, double heading, double curvature, double length) {

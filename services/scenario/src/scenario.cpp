@@ -41,12 +41,11 @@ void validate(const Scenario& s) {
   // at worst: a tighter one would have the guidance saturate on every turn.
   const double fastest = s.U + std::hypot(s.current.x, s.current.y);
   if (s.turn_radius > 0.0 && s.turn_radius * s.r_max < fastest) {
-    throw InputError("turn-radius", "a radius of " + std::to_string(s.turn_radius) +
-                                        " m needs a yaw rate of " +
-                                        std::to_string(rad_to_deg(fastest / s.turn_radius)) +
-                                        " deg/s at " + std::to_string(fastest) +
-                                        " m/s over ground; the bound is " +
-                                        std::to_string(rad_to_deg(s.r_max)) + " deg/s");
+    throw InputError("turn-radius",
+                     "a radius of " + std::to_string(s.turn_radius) + " m needs a yaw rate of " +
+                         std::to_string(rad_to_deg(fastest / s.turn_radius)) + " deg/s at " +
+                         std::to_string(fastest) + " m/s over ground; the bound is " +
+                         std::to_string(rad_to_deg(s.r_max)) + " deg/s");
   }
 }
 

@@ -107,6 +107,8 @@ const std::vector<SettingSpec>& scenario_settings() {
       number("Kdint", "weight of d_int^2", [](Scenario& s) -> double& { return s.mpc.Kdint; }),
       custom("model", "prediction model: linear | sin",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.model = mpc::parse_model(v, k); }),
+      custom("path-model", "predict along the path: its curvature ahead in the model (docs/mpc.md)",
+             [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.path_model = parse_bool(k, v); }, true),
       custom("no-dint", "leave the integral state d_int out of the model",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); }, true),
       number("nu-hat", "current estimate across the line fed to the model [m/s]", [](Scenario& s) -> double& { return s.mpc.nu_hat; }),

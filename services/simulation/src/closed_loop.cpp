@@ -13,17 +13,6 @@ namespace mpcg::simulation {
 
 namespace {
 
-/// The guidance law the scenario asks for, on its waypoints.
-std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& scenario) {
-  guidance::LawSettings law;
-  law.kind = scenario.guidance;
-  law.mpc = scenarios::effective_mpc(scenario);
-  law.lcf = scenario.lcf;
-  law.ilos = scenario.ilos;
-  path::PathFollower path(scenarios::mission_path(scenario), scenario.switch_distance);
-  return guidance::make_guidance(law, std::move(path), scenario.U);
-}
-
 /// One log row. s, d and beta are the true position's on the line guidance
 /// is following, so the indices grade where the vehicle was, not where its
 /// navigation thought it was.
@@ -59,6 +48,16 @@ LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::Gu
 
 }  // namespace
 
+std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& scenario) {
+  guidance::LawSettings law;
+  law.kind = scenario.guidance;
+  law.mpc = scenarios::effective_mpc(scenario);
+  law.lcf = scenario.lcf;
+  law.ilos = scenario.ilos;
+  path::PathFollower path(scenarios::mission_path(scenario), scenario.switch_distance);
+  return guidance::make_guidance(law, std::move(path), scenario.U);
+}
+
 double percentile(const std::vector<double>& sorted, double fraction) {
   if (sorted.empty()) return 0.0;
   const auto rank =
@@ -92,7 +91,8 @@ RunResult run_closed_loop(const scenarios::Scenario& scenario) {
     const navigation::Measurement seen = navigation.observe(t, state);
     const vehicle::VehicleState& m = seen.state;
     const guidance::GuidanceOutput out = guidance->step({t, m.x, m.y, m.psi, m.u, m.r});
-    result.log.push_back(make_row(t, state, out, path.segments().at(out.line).geometry, {m.x, m.y}, seen.fix));
+    result.log.push_back(
+        make_row(t, state, out, path.segments().at(out.line).geometry, {m.x, m.y}, seen.fix));
     result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(out.r_ref));
     result.mission_complete = out.mission_complete;
     if (scenario.stop_when_complete && out.mission_complete) break;

@@ -80,7 +80,8 @@ class LineFollowingLaw : public GuidanceLaw {
 
   /// One sample's reference. `out` has the active line, its frame, the switch
   /// and completion flags and the surge reference; `dt` is the time since the
-  /// previous sample on the same line (empty on a line's first sample).
+  /// previous sample on the same line or, across a smooth switch onto or off
+  /// an arc, on the same path (empty on the first sample after a corner).
   virtual void step_on_line(const Navigation& navigation, std::optional<double> dt,
                             GuidanceOutput& out) = 0;
 

@@ -31,6 +31,8 @@ class MpcGuidance final : public LineFollowingLaw {
   void step_on_line(const Navigation& navigation, std::optional<double> dt,
                     GuidanceOutput& out) override;
   bool inside_integration_zone(double d) const;
+  /// The path ahead of local arc length s, for the path model (else empty).
+  mpc::PathPreview preview(double s) const;
 
   mpc::MpcSolver solver_;
   double d_int_ = 0.0;

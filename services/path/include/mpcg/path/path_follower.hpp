@@ -26,6 +26,9 @@ class PathFollower {
   /// Updates the active segment for the vehicle at `position`; returns true
   /// if it switched to a new segment during this call.
   bool update(Point position);
+  /// Whether the last switch went on smoothly: onto or off an arc tangent to
+  /// the segment before (a line-to-line corner is not smooth).
+  bool last_switch_smooth() const { return last_switch_smooth_; }
 
   const Segment& active_segment() const { return path_.segments()[active_].geometry; }
   std::size_t active_index() const { return active_; }
@@ -43,6 +46,7 @@ class PathFollower {
   double switch_distance_;
   std::size_t active_ = 0;
   bool complete_ = false;
+  bool last_switch_smooth_ = false;
 };
 
 }  // namespace mpcg::path

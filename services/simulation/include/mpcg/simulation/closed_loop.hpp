@@ -60,6 +60,9 @@ struct RunResult {
   navigation::NavigationStatistics navigation;
 };
 
+/// The guidance law the scenario asks for, on its mission path.
+std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& scenario);
+
 /// Runs the scenario to its duration (or mission end). Throws
 /// mpcg::InputError for an invalid scenario.
 RunResult run_closed_loop(const scenarios::Scenario& scenario);
