@@ -88,19 +88,20 @@ TEST_P(CliBadInput, ExitsWithStatusTwoNamingIt) {
   EXPECT_NE(outcome.output.find(GetParam().named), std::string::npos) << outcome.output;
 }
 
-INSTANTIATE_TEST_SUITE_P(Flags, CliBadInput,
-                         ::testing::Values(BadInput{"simulate --Tp 0", "Tp"},
-                                           BadInput{"simulate --Tp -3", "Tp"},
-                                           BadInput{"simulate --Nsteps 0", "Nsteps"},
-                                           BadInput{"simulate --Nsteps 2.5", "Nsteps"},
-                                           BadInput{"simulate --Kd -1", "Kd"},
-                                           BadInput{"simulate --Kdint abc", "Kdint"},
-                                           BadInput{"simulate --rmax-deg 0", "rmax-deg"},
-                                           BadInput{"simulate --d0 nan", "d0"},
-                                           BadInput{"simulate --model cubic", "model"},
-                                           BadInput{"simulate --waypoints '1,1;1,1'", "waypoints"},
-                                           BadInput{"simulate --no-such-flag 3", "no-such-flag"},
-                                           BadInput{"simulate --duration", "duration"}));
+INSTANTIATE_TEST_SUITE_P(
+    Flags, CliBadInput,
+    ::testing::Values(
+        BadInput{"simulate --Tp 0", "Tp"}, BadInput{"simulate --Tp -3", "Tp"},
+        BadInput{"simulate --Nsteps 0", "Nsteps"}, BadInput{"simulate --Nsteps 2.5", "Nsteps"},
+        BadInput{"simulate --Kd -1", "Kd"}, BadInput{"simulate --Kdint abc", "Kdint"},
+        BadInput{"simulate --rmax-deg 0", "rmax-deg"}, BadInput{"simulate --d0 nan", "d0"},
+        BadInput{"simulate --model cubic", "model"},
+        BadInput{"simulate --waypoints '1,1;1,1'", "waypoints"},
+        BadInput{"simulate --no-such-flag 3", "no-such-flag"},
+        BadInput{"simulate --duration", "duration"},
+        BadInput{"simulate --turn-radius -1", "turn-radius"},
+        BadInput{"simulate --turn-radius 1", "turn-radius"},
+        BadInput{"simulate --waypoints '0,0;10,0;10,10' --turn-radius 11", "turn-radius"}));
 
 TEST(Cli, BadConfigValueExitsWithStatusTwoNamingTheKey) {
   const fs::path dir = fresh_directory("bad_config");
