@@ -8,5 +8,6 @@ mpcg_set_warnings(mpcg_guidance_settings)
 add_library(mpcg_guidance src/guidance_law.cpp src/mpc_guidance.cpp src/baseline_guidance.cpp
                           src/make_guidance.cpp)
 target_include_directories(mpcg_guidance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mpcg_guidance PUBLIC mpcg_guidance_settings mpcg_common mpcg_path mpcg_mpc)
+target_link_libraries(mpcg_guidance PUBLIC mpcg_guidance_settings mpcg_common mpcg_path mpcg_mpc
+                                           mpcg_navigation)
 mpcg_set_warnings(mpcg_guidance)

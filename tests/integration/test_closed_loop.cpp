@@ -234,6 +234,25 @@ TEST(Survey, ThePathModelHoldsTheLinesAndArcsTighterThanIlos) {
   EXPECT_LT(mean_abs_d(with_preview), 0.8 * mean_abs_d(ilos));
 }
 
+// With the current estimated and given to the model across and along the
+// path, the MPC holds the survey's lines and turns within 0.15 m once the
+// estimate has converged (the first 20 s: the drift before it has).
+TEST(Survey, TheEstimatedCurrentKeepsTheWholeSurveyWithinFifteenCentimetres) {
+  Scenario mpc = survey(LawKind::kMpc);
+  mpc.current_estimation = true;
+  const RunResult run = run_closed_loop(mpc);
+  ASSERT_TRUE(run.mission_complete);
+  double worst = 0.0;
+  for (const LogRow& row : run.log) {
+    if (row.t >= 20.0) worst = std::max(worst, std::abs(row.d));
+  }
+  EXPECT_LT(worst, 0.15);
+  EXPECT_LE(run.max_abs_r_ref, deg_to_rad(20.0) + 1e-12);
+  EXPECT_EQ(run.solver.failures, 0);
+  const RunResult ilos = run_closed_loop(survey(LawKind::kIlos));
+  EXPECT_LT(mean_abs_d(run), 0.25 * mean_abs_d(ilos));
+}
+
 // A lawnmower of 4 legs: each leg is its own episode, and the mission ends.
 TEST(Lawnmower, VisitsEveryLegInOrder) {
   Scenario s;

@@ -20,7 +20,8 @@ std::unique_ptr<GuidanceLaw> make_guidance(const LawSettings& settings, path::Pa
     case LawKind::kMpc:
       break;
   }
-  return std::make_unique<MpcGuidance>(settings.mpc, std::move(path), surge_speed);
+  return std::make_unique<MpcGuidance>(settings.mpc, std::move(path), surge_speed,
+                                       settings.current_estimator);
 }
 
 }  // namespace mpcg::guidance

@@ -19,6 +19,7 @@ void validate(const PathPreview& preview) {
   require_finite("preview.along_speed", preview.along_speed);
   require_non_negative("preview.along_speed", preview.along_speed);
   require_finite("preview.nu_along", preview.nu_along);
+  if (preview.nu_across) require_finite("preview.nu_across", *preview.nu_across);
   for (size_t i = 0; i < preview.curvature.size(); ++i) {
     const std::string field = "preview.curvature[" + std::to_string(i) + "]";
     const auto [distance, kappa] = preview.curvature[i];
@@ -186,7 +187,8 @@ Eigen::Vector3d Transcription::dynamics(const Eigen::Vector3d& x, double u, doub
                         : kappa * (settings_.U * std::cos(x(kBeta)) + preview_.nu_along) /
                               (1.0 - kappa * x(kD));
   }
-  return {settings_.U * beta_term + settings_.nu_hat, beta_rate, x(kD)};
+  return {settings_.U * beta_term + preview_.nu_across.value_or(settings_.nu_hat), beta_rate,
+          x(kD)};
 }
 
 void Transcription::integrate(Eigen::Vector3d& x, double u, double& t, double target) const {

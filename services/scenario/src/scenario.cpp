@@ -36,6 +36,7 @@ void validate(const Scenario& s) {
   guidance::validate(s.lcf);
   guidance::validate(s.ilos);
   navigation::validate(s.navigation);
+  if (s.current_estimation) navigation::validate(s.current_estimator);
   mpc::validate(effective_mpc(s));
   // The arcs must be flyable at the yaw-rate bound with the current helping
   // at worst: a tighter one would have the guidance saturate on every turn.

@@ -109,6 +109,11 @@ const std::vector<SettingSpec>& scenario_settings() {
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.model = mpc::parse_model(v, k); }),
       custom("path-model", "predict along the path: its curvature ahead in the model (docs/mpc.md)",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.path_model = parse_bool(k, v); }, true),
+      custom("current-estimation", "on | off: estimate the current and give the model its components across and along the path",
+             [](Scenario& s, const std::string& k, const std::string& v) {
+               if (v != "on" && v != "off") throw InputError(k, "must be 'on' or 'off', got '" + v + "'");
+               s.current_estimation = v == "on";
+             }),
       custom("no-dint", "leave the integral state d_int out of the model",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); }, true),
       number("nu-hat", "current estimate across the line fed to the model [m/s]", [](Scenario& s) -> double& { return s.mpc.nu_hat; }),

@@ -54,6 +54,7 @@ std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& 
   law.mpc = scenarios::effective_mpc(scenario);
   law.lcf = scenario.lcf;
   law.ilos = scenario.ilos;
+  if (scenario.current_estimation) law.current_estimator = scenario.current_estimator;
   path::PathFollower path(scenarios::mission_path(scenario), scenario.switch_distance);
   return guidance::make_guidance(law, std::move(path), scenario.U);
 }

@@ -92,6 +92,7 @@ nlohmann::json scenario_json(const scenarios::Scenario& s) {
           {"waypoints", waypoints},
           {"turn-radius", s.turn_radius},
           {"path-model", s.mpc.path_model},
+          {"current-estimation", s.current_estimation ? "on" : "off"},
           {"guidance", guidance::to_string(s.guidance)},
           {"lcf-approach-angle-deg", rad_to_deg(s.lcf.approach_angle)},
           {"lcf-k-delta", s.lcf.k_delta},

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "mpcg/guidance/guidance_law.hpp"
 #include "mpcg/guidance/guidance_settings.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/navigation/current_estimator.hpp"
 #include "mpcg/path/path_follower.hpp"
 
 namespace mpcg::guidance {
@@ -18,6 +20,9 @@ struct LawSettings {
   mpc::MpcSettings mpc;  ///< its U should equal the surge speed
   LcfParameters lcf;
   IlosParameters ilos;  ///< LOS uses its lookahead with sigma = 0
+  /// The MPC estimates the current from its navigation and predicts with it
+  /// (empty: it uses mpc.nu_hat).
+  std::optional<navigation::CurrentEstimatorSettings> current_estimator;
 };
 
 /// The law `settings.kind` on `path`, asking the low-level controller for

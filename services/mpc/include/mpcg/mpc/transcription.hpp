@@ -27,6 +27,7 @@
 
 #include <Eigen/Dense>
 #include <functional>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -49,6 +50,8 @@ struct PathPreview {
   std::vector<std::pair<double, double>> curvature;
   double along_speed = 0.0;  ///< m/s, U + the current along the path: places the pieces in time
   double nu_along = 0.0;     ///< m/s, the current along the path (the sin model's s')
+  /// m/s, the current across the path (an estimate); empty: MpcSettings::nu_hat.
+  std::optional<double> nu_across;
 };
 
 /// Largest |kappa| a preview may hold, 1/m.

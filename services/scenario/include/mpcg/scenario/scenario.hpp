@@ -11,6 +11,7 @@
 #include "mpcg/control/low_level_controller.hpp"
 #include "mpcg/guidance/guidance_settings.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/navigation/current_estimator.hpp"
 #include "mpcg/navigation/navigation_source.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/path/path.hpp"
@@ -53,6 +54,10 @@ struct Scenario {
   guidance::IlosParameters ilos;  ///< LOS uses its lookahead with sigma = 0
 
   navigation::NavigationSettings navigation;
+  /// The MPC estimates the current from its navigation and predicts with it
+  /// (docs/navigation.md, "Current estimation"); off: it uses mpc.nu_hat.
+  bool current_estimation = false;
+  navigation::CurrentEstimatorSettings current_estimator;
 
   VehicleKind vehicle = VehicleKind::kKinematic;
   vehicle::DynamicParameters dynamics;
