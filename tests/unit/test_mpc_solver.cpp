@@ -238,6 +238,8 @@ TEST(MpcSettings, ValidateRefusesBadValuesNamingTheField) {
       {"Tp", [](MpcSettings& s) { s.Tp = -30.0; }},
       {"Tp", [](MpcSettings& s) { s.Tp = kNaN; }},
       {"Tp", [](MpcSettings& s) { s.Tp = kInf; }},
+      {"Tp", [](MpcSettings& s) { s.Tp = 7.19e307; }},  // would spin the roll-out for ever
+      {"Tp", [](MpcSettings& s) { s.Tp = 3600.5; }},
       {"Nsteps", [](MpcSettings& s) { s.Nsteps = 0; }},
       {"Nsteps", [](MpcSettings& s) { s.Nsteps = -3; }},
       {"Ts", [](MpcSettings& s) { s.Ts = 0.0; }},

@@ -1,5 +1,6 @@
 #include "mpcg/mpc/mpc_settings.hpp"
 
+#include <cstdio>
 #include <string>
 
 #include "mpcg/common/input_error.hpp"
@@ -14,6 +15,11 @@ MpcSettings simulated_time_settings() {
 
 void validate(const MpcSettings& s) {
   require_positive("Tp", s.Tp);
+  if (s.Tp > kMaxHorizon) {
+    char text[64];
+    std::snprintf(text, sizeof text, "must be <= %g s, got %g", kMaxHorizon, s.Tp);
+    throw InputError("Tp", text);
+  }
   if (s.Nsteps < 1) throw InputError("Nsteps", "must be >= 1, got " + std::to_string(s.Nsteps));
   if (s.Nsteps > kMaxIntervalElements) {
     throw InputError("Nsteps", "must be <= " + std::to_string(kMaxIntervalElements) + ", got " +

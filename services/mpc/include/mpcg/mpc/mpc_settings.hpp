@@ -85,6 +85,12 @@ MpcSettings simulated_time_settings();
 /// the int indices, instead of being rejected. The paper uses Nsteps <= 20.
 inline constexpr int kMaxIntervalElements = 1000;
 
+/// Longest horizon validate() accepts, s. The guesses are rolled out over the
+/// horizon in fixed steps, so an unbounded Tp (1e300 from a configuration
+/// message) would spin a solve for ever; an hour is far beyond any useful
+/// horizon (the paper's longest is 60 s).
+inline constexpr double kMaxHorizon = 3600.0;
+
 /// Throws mpcg::InputError naming the first bad field: Tp <= 0, Nsteps < 1,
 /// Ts <= 0, negative weights, r_max <= 0, U <= 0, a non-finite value, a
 /// degree outside 1..5, elements_per_interval < 1, Nsteps *
