@@ -273,6 +273,7 @@ TEST(MpcSettings, ValidateRefusesBadValuesNamingTheField) {
       {"ipopt.tol", [](MpcSettings& s) { s.ipopt.tol = 0.0; }},
       {"ipopt.max_iter", [](MpcSettings& s) { s.ipopt.max_iter = 0; }},
       {"ipopt.max_solve_time", [](MpcSettings& s) { s.ipopt.max_solve_time = kNaN; }},
+      {"ipopt.max_solve_time", [](MpcSettings& s) { s.ipopt.max_solve_time = 1e300; }},
   };
   for (const Case& c : cases) {
     MpcSettings s;

@@ -57,6 +57,14 @@ void validate(const MpcSettings& s) {
   require_positive("ipopt.acceptable_tol", s.ipopt.acceptable_tol);
   if (s.ipopt.max_iter < 1) throw InputError("ipopt.max_iter", "must be >= 1");
   require_positive("ipopt.max_solve_time", s.ipopt.max_solve_time);
+  // The budget becomes a steady_clock duration (integer nanoseconds), which
+  // overflows beyond about 292 years; no solve may take an hour anyway.
+  if (s.ipopt.max_solve_time > kMaxHorizon) {
+    char text[64];
+    std::snprintf(text, sizeof text, "must be <= %g s, got %g", kMaxHorizon,
+                  s.ipopt.max_solve_time);
+    throw InputError("ipopt.max_solve_time", text);
+  }
 }
 
 const char* to_string(PredictionModel model) {
