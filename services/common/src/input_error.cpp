@@ -31,4 +31,11 @@ void require_non_negative(const std::string& field, double value) {
   if (value < 0.0) throw InputError(field, "must be >= 0, got " + describe(value));
 }
 
+void require_at_most(const std::string& field, double value, double limit,
+                     const std::string& unit) {
+  if (!(value <= limit)) {
+    throw InputError(field, "must be <= " + describe(limit) + unit + ", got " + describe(value));
+  }
+}
+
 }  // namespace mpcg

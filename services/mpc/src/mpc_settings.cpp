@@ -1,6 +1,5 @@
 #include "mpcg/mpc/mpc_settings.hpp"
 
-#include <cstdio>
 #include <string>
 
 #include "mpcg/common/input_error.hpp"
@@ -15,11 +14,7 @@ MpcSettings simulated_time_settings() {
 
 void validate(const MpcSettings& s) {
   require_positive("Tp", s.Tp);
-  if (s.Tp > kMaxHorizon) {
-    char text[64];
-    std::snprintf(text, sizeof text, "must be <= %g s, got %g", kMaxHorizon, s.Tp);
-    throw InputError("Tp", text);
-  }
+  require_at_most("Tp", s.Tp, kMaxHorizon, " s");
   if (s.Nsteps < 1) throw InputError("Nsteps", "must be >= 1, got " + std::to_string(s.Nsteps));
   if (s.Nsteps > kMaxIntervalElements) {
     throw InputError("Nsteps", "must be <= " + std::to_string(kMaxIntervalElements) + ", got " +
@@ -59,12 +54,7 @@ void validate(const MpcSettings& s) {
   require_positive("ipopt.max_solve_time", s.ipopt.max_solve_time);
   // The budget becomes a steady_clock duration (integer nanoseconds), which
   // overflows beyond about 292 years; no solve may take an hour anyway.
-  if (s.ipopt.max_solve_time > kMaxHorizon) {
-    char text[64];
-    std::snprintf(text, sizeof text, "must be <= %g s, got %g", kMaxHorizon,
-                  s.ipopt.max_solve_time);
-    throw InputError("ipopt.max_solve_time", text);
-  }
+  require_at_most("ipopt.max_solve_time", s.ipopt.max_solve_time, kMaxHorizon, " s");
 }
 
 const char* to_string(PredictionModel model) {

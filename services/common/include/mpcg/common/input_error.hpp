@@ -24,5 +24,9 @@ void require_finite(const std::string& field, double value);
 void require_positive(const std::string& field, double value);
 /// Throws InputError unless `value` is finite and >= 0.
 void require_non_negative(const std::string& field, double value);
+/// Throws InputError unless `value` <= `limit` ("must be <= 3600 s, got 1e+300";
+/// `unit` follows the limit, e.g. " s").
+void require_at_most(const std::string& field, double value, double limit,
+                     const std::string& unit = "");
 
 }  // namespace mpcg
