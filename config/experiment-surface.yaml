@@ -4,6 +4,7 @@
 #   build/bin/mpcg compare config/experiment-surface.yaml --out runs/compare-surface
 # 'guidance' is overridden per scheme by mpcg compare (mpc, lcf, ilos).
 
+preset: paper     # the paper's OCP; the keys below are section V's changes to it
 # MPC: no d_int, Kbeta = 0.1 (Kd = 1), section IV's Tp = 30 s, Nsteps = 10.
 Tp: 30
 Nsteps: 10

@@ -6,6 +6,7 @@
 # The base scenario, in the keys of `mpcg simulate --config` (these are the
 # defaults, written out so the file says what was tuned).
 scenario:
+  preset: paper     # the paper's OCP: straight-line model, no estimation, no anti-windup
   U: 0.5            # m/s through the water
   current-x: 0.2    # m/s, across the line (the line runs along the earth y axis)
   current-y: 0.0

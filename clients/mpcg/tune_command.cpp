@@ -170,7 +170,7 @@ int run_tune(const TuneOptions& o) {
   }
   const auto start = std::chrono::steady_clock::now();
   const tuning::TuningResults results =
-      tuning::tune(config, options, tuning::closed_loop_runner(config.limits));
+      tuning::tune(config, options, tuning::closed_loop_runner(config.limits, config.objective));
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto files = tuning::write_outputs(o.out, config, text, results);

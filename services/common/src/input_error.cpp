@@ -6,7 +6,7 @@
 namespace mpcg {
 
 InputError::InputError(std::string field, const std::string& reason)
-    : std::invalid_argument(field + ": " + reason), field_(std::move(field)) {}
+    : std::invalid_argument(field + ": " + reason), field_(std::move(field)), reason_(reason) {}
 
 namespace {
 std::string describe(double value) {

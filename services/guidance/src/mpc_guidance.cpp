@@ -60,7 +60,11 @@ mpc::PathPreview MpcGuidance::preview(double s, double path_heading) const {
   if (!settings.path_model) return {};
   mpc::PathPreview preview;
   preview.along_speed = settings.U;
-  if (estimator_ && estimator_->estimate().valid) {
+  // The filter's mean is the minimum-variance estimate from its prior (no
+  // current) and the fixes so far, so the model takes it from the second
+  // fix on instead of waiting for `valid`: waiting let the current set the
+  // vehicle off the path for the first half minute.
+  if (estimator_ && estimator_->estimate().samples >= 2) {
     const navigation::CurrentEstimate& nu = estimator_->estimate();
     const double c = std::cos(path_heading), sn = std::sin(path_heading);
     preview.nu_along = nu.nu_x * c + nu.nu_y * sn;

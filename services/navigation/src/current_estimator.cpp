@@ -9,11 +9,17 @@ namespace mpcg::navigation {
 
 namespace {
 
-constexpr const char* kPrefix = "current-estimator";
+/// The fields are named as the scenario keys that set them
+/// ("current-estimator-fix-sigma"), so an error names what the user typed.
+constexpr const char* kPrefix = "current-estimator-";
 
-void require_at_most(const std::string& field, double value, double limit,
-                     const std::string& what) {
-  if (value > limit) throw InputError(field, "must be <= " + what);
+/// "filter.initial_current_sigma" style names of the shared filter check,
+/// in the keys' style: "current-estimator-initial-current-sigma".
+std::string key_style(const std::string& field) {
+  std::string key = field;
+  std::replace(key.begin(), key.end(), '_', '-');
+  std::replace(key.begin(), key.end(), '.', '-');
+  return key;
 }
 
 const CurrentEstimatorSettings& validated(const CurrentEstimatorSettings& s) {
@@ -32,18 +38,28 @@ FilterSettings current_filter_defaults() {
 
 void validate(const CurrentEstimatorSettings& s) {
   const std::string p = kPrefix;
-  validate(s.filter, p);
-  require_at_most(p + ".position_noise", s.filter.position_noise, 10.0, "10 m/sqrt(s)");
-  require_at_most(p + ".current_noise", s.filter.current_noise, 1.0, "1 m/s/sqrt(s)");
-  require_at_most(p + ".initial_current_sigma", s.filter.initial_current_sigma, 5.0, "5 m/s");
-  require_positive(p + ".fix_sigma", s.fix_sigma);
-  require_at_most(p + ".fix_sigma", s.fix_sigma, 100.0, "100 m");
-  require_positive(p + ".max_gap", s.max_gap);
-  require_at_most(p + ".max_gap", s.max_gap, 3600.0, "3600 s");
-  if (s.min_samples < 2) throw InputError(p + ".min_samples", "must be >= 2");
-  require_positive(p + ".valid_sigma", s.valid_sigma);
-  require_at_most(p + ".valid_sigma", s.valid_sigma, s.filter.initial_current_sigma,
-                  "current-estimator.initial_current_sigma");
+  try {
+    validate(s.filter, "filter");
+  } catch (const InputError& error) {
+    throw InputError(key_style(p + error.field().substr(std::string("filter.").size())),
+                     error.reason());
+  }
+  require_at_most(p + "position-noise", s.filter.position_noise, 10.0, " m/sqrt(s)");
+  require_at_most(p + "current-noise", s.filter.current_noise, 1.0, " m/s/sqrt(s)");
+  require_at_most(p + "initial-current-sigma", s.filter.initial_current_sigma, 5.0, " m/s");
+  require_at_most(p + "gate", s.filter.gate, 1e3);
+  if (s.filter.max_consecutive_rejections > 100000)
+    throw InputError(p + "max-consecutive-rejections", "must be <= 100000");
+  require_positive(p + "fix-sigma", s.fix_sigma);
+  require_at_most(p + "fix-sigma", s.fix_sigma, 100.0, " m");
+  require_positive(p + "max-gap", s.max_gap);
+  require_at_most(p + "max-gap", s.max_gap, 3600.0, " s");
+  if (s.min_samples < 2) throw InputError(p + "min-samples", "must be >= 2");
+  if (s.min_samples > 100000) throw InputError(p + "min-samples", "must be <= 100000");
+  require_positive(p + "valid-sigma", s.valid_sigma);
+  // Converging below the prior is what `valid` means.
+  require_at_most(p + "valid-sigma", s.valid_sigma, s.filter.initial_current_sigma,
+                  " m/s (current-estimator-initial-current-sigma)");
 }
 
 CurrentEstimator::CurrentEstimator(const CurrentEstimatorSettings& settings)

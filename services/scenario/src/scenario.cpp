@@ -10,6 +10,15 @@
 
 namespace mpcg::scenarios {
 
+namespace {
+
+/// m: the mission preset integrates d into d_int only this close to the
+/// path. Outside it the error is a turn's or the start's transient, which the
+/// model predicts; integrating it would wind d_int up (docs/mpc.md).
+constexpr double kMissionDintZone = 0.5;
+
+}  // namespace
+
 mpc::MpcSettings effective_mpc(const Scenario& scenario) {
   mpc::MpcSettings settings = scenario.mpc;
   settings.U = scenario.U;
@@ -36,7 +45,7 @@ void validate(const Scenario& s) {
   guidance::validate(s.lcf);
   guidance::validate(s.ilos);
   navigation::validate(s.navigation);
-  if (s.current_estimation) navigation::validate(s.current_estimator);
+  navigation::validate(s.current_estimator);  // also when off: a bad key is refused, not kept
   mpc::validate(effective_mpc(s));
   // The arcs must be flyable at the yaw-rate bound with the current helping
   // at worst: a tighter one would have the guidance saturate on every turn.
@@ -48,6 +57,35 @@ void validate(const Scenario& s) {
                          std::to_string(fastest) + " m/s over ground; the bound is " +
                          std::to_string(rad_to_deg(s.r_max)) + " deg/s");
   }
+}
+
+void apply_preset(Scenario& s, Preset preset) {
+  s.preset = preset;
+  s.mpc = mpc::simulated_time_settings();  // the paper's OCP: Tp 30, Nsteps 10, stage-1 weights
+  s.current_estimation = false;
+  s.current_estimator = {};
+  s.turn_radius = 0.0;
+  if (preset == Preset::kPaper) return;
+  // The mission preset: predict along the path with the estimated current,
+  // hold d_int outside a zone around the path, and the weights the mission
+  // tuning picked (config/mission-tuning.yaml, docs/survey.md).
+  s.mpc.path_model = true;
+  s.current_estimation = true;
+  s.mpc.d_int_zone = kMissionDintZone;
+}
+
+Scenario preset_scenario(Preset preset) {
+  Scenario s;
+  apply_preset(s, preset);
+  return s;
+}
+
+const char* to_string(Preset preset) { return preset == Preset::kMission ? "mission" : "paper"; }
+
+Preset parse_preset(const std::string& text, const std::string& field) {
+  if (text == "mission") return Preset::kMission;
+  if (text == "paper") return Preset::kPaper;
+  throw InputError(field, "must be 'mission' or 'paper', got '" + text + "'");
 }
 
 path::Path mission_path(const Scenario& scenario) {
@@ -87,7 +125,7 @@ Scenario experiment_scenario(const std::string& name) {
     throw InputError("scenario",
                      "expected 'surface', 'underwater' or a YAML file, got '" + name + "'");
   }
-  Scenario s;
+  Scenario s = preset_scenario(Preset::kPaper);
   // Section V: no d_int, Kbeta = 0.1 (Kd = 1), U = 0.2 m/s, |r| <= 12 deg/s,
   // negligible current; Tp, Nsteps and the model as chosen in section IV.
   s.mpc.use_dint = false;

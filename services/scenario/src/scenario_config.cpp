@@ -14,6 +14,8 @@ namespace mpcg::scenarios {
 
 namespace {
 
+constexpr const char* kPresetKey = "preset";
+
 // Builders for the table below: `field` gives the setting's place in a
 // Scenario, so each row names a key, its help and where it goes.
 template <typename Field>
@@ -98,6 +100,8 @@ std::vector<path::Point> parse_waypoints(const std::string& text) {
 const std::vector<SettingSpec>& scenario_settings() {
   // clang-format off
   static const std::vector<SettingSpec> settings = {
+      custom(kPresetKey, "guidance settings to start from: mission (the defaults) | paper (the paper's OCP exactly); other settings override it",
+             [](Scenario& s, const std::string& k, const std::string& v) { apply_preset(s, parse_preset(v, k)); }),
       number("Tp", "prediction horizon [s]", [](Scenario& s) -> double& { return s.mpc.Tp; }),
       integer("Nsteps", "control intervals over the horizon", [](Scenario& s) -> int& { return s.mpc.Nsteps; }),
       custom("horizon-mode", "acado (Nsteps intervals of Tp/Nsteps) | control-horizon (Tc = Nsteps*Ts)",
@@ -114,6 +118,20 @@ const std::vector<SettingSpec>& scenario_settings() {
                if (v != "on" && v != "off") throw InputError(k, "must be 'on' or 'off', got '" + v + "'");
                s.current_estimation = v == "on";
              }),
+      number("current-estimator-fix-sigma", "current estimator: sigma of a position fix per axis [m]",
+             [](Scenario& s) -> double& { return s.current_estimator.fix_sigma; }),
+      number("current-estimator-current-noise", "current estimator: random walk of the current [m/s/sqrt(s)]",
+             [](Scenario& s) -> double& { return s.current_estimator.filter.current_noise; }),
+      number("current-estimator-initial-current-sigma", "current estimator: prior sigma of the current [m/s]",
+             [](Scenario& s) -> double& { return s.current_estimator.filter.initial_current_sigma; }),
+      number("current-estimator-gate", "current estimator: innovation gate [sigma]",
+             [](Scenario& s) -> double& { return s.current_estimator.filter.gate; }),
+      number("current-estimator-max-gap", "current estimator: a longer gap between samples restarts it [s]",
+             [](Scenario& s) -> double& { return s.current_estimator.max_gap; }),
+      integer("current-estimator-min-samples", "current estimator: fixes before the estimate is reported valid",
+              [](Scenario& s) -> int& { return s.current_estimator.min_samples; }),
+      number("current-estimator-valid-sigma", "current estimator: reported valid below this sigma [m/s]",
+             [](Scenario& s) -> double& { return s.current_estimator.valid_sigma; }),
       custom("no-dint", "leave the integral state d_int out of the model",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); }, true),
       number("nu-hat", "current estimate across the line fed to the model [m/s]", [](Scenario& s) -> double& { return s.mpc.nu_hat; }),
@@ -172,9 +190,16 @@ const std::vector<SettingSpec>& scenario_settings() {
   return settings;
 }
 
-void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::string& source) {
+namespace {
+
+/// The preset first, whatever the key order, so that the other keys
+/// override it; `with_preset` false leaves the file's preset out (a
+/// --preset flag overrides it).
+void apply_settings(Scenario& scenario, const YAML::Node& settings, const std::string& source,
+                    bool with_preset) {
   if (settings.IsNull()) return;  // an empty file changes nothing
   if (!settings.IsMap()) throw InputError("config", source + ": expected a mapping of settings");
+  std::vector<std::pair<const SettingSpec*, std::string>> entries;
   for (const auto& entry : settings) {
     const std::string key =
         normalise_key(scalar_text(entry.first, "config", "a setting's name must be plain text"));
@@ -183,18 +208,32 @@ void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::
       // `"": 1` has no key to name: report it under the file's field.
       throw InputError(key.empty() ? "config" : key, "unknown setting '" + key + "' in " + source);
     }
-    spec->apply(scenario, yaml_scalar_text(key, entry.second));
+    const std::string value = yaml_scalar_text(key, entry.second);
+    if (key != kPresetKey) {
+      entries.emplace_back(spec, value);
+    } else if (with_preset) {
+      entries.emplace(entries.begin(), spec, value);
+    }
   }
+  for (const auto& [spec, value] : entries) spec->apply(scenario, value);
 }
 
-void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
-  YAML::Node root;
+YAML::Node load_yaml_file(const std::filesystem::path& file) {
   try {
-    root = YAML::LoadFile(file.string());
+    return YAML::LoadFile(file.string());
   } catch (const YAML::Exception& error) {
     throw InputError("config", file.string() + ": " + error.what());
   }
-  apply_yaml_node(scenario, root, file.string());
+}
+
+}  // namespace
+
+void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::string& source) {
+  apply_settings(scenario, settings, source, true);
+}
+
+void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
+  apply_yaml_node(scenario, load_yaml_file(file), file.string());
 }
 
 void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& only) {
@@ -212,11 +251,21 @@ void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& 
   }
 }
 
+bool ScenarioOptions::given(const std::string& key) const {
+  return std::find(registered_.begin(), registered_.end(), key) != registered_.end() &&
+         command_->count("--" + key) > 0;
+}
+
 Scenario ScenarioOptions::build(Scenario scenario) const {
-  if (!config_file_.empty()) apply_yaml_file(scenario, config_file_);
+  // A --preset flag comes first and overrides the config file's preset; the
+  // file's other keys and then the other flags override the preset.
+  const bool preset_flag = given(kPresetKey);
+  if (preset_flag) apply_preset(scenario, parse_preset(values_.at(kPresetKey), kPresetKey));
+  if (!config_file_.empty()) {
+    apply_settings(scenario, load_yaml_file(config_file_), config_file_, !preset_flag);
+  }
   for (const SettingSpec& spec : scenario_settings()) {
-    if (std::find(registered_.begin(), registered_.end(), spec.key) == registered_.end()) continue;
-    if (command_->count("--" + spec.key) == 0) continue;  // not given: keep default/config
+    if (spec.key == kPresetKey || !given(spec.key)) continue;  // not given: keep default/config
     spec.apply(scenario,
                spec.is_switch ? (switches_.at(spec.key) ? "true" : "false") : values_.at(spec.key));
   }

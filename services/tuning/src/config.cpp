@@ -14,13 +14,6 @@ std::string indexed(const std::string& field, std::size_t i) {
   return field + "[" + std::to_string(i) + "]";
 }
 
-// The reason part of an InputError's message ("field: reason").
-std::string reason_of(const InputError& error) {
-  const std::string what = error.what();
-  const std::size_t prefix = error.field().size() + 2;
-  return what.size() >= prefix ? what.substr(prefix) : what;
-}
-
 // A mapping's key as text. yaml-cpp's as<std::string>() throws its own
 // BadConversion for a complex key (`? [a]: 1`); this names the mapping.
 std::string key_text(const YAML::Node& key, const std::string& field) {
@@ -102,16 +95,38 @@ std::vector<int> nsteps_list(const YAML::Node& node, const std::string& field) {
   });
 }
 
+// `scenarios:` entries: the base scenario with each entry's keys, validated
+// and reported under "stage2.scenarios[1].<key>".
+std::vector<InitialCondition> mission_cases(const YAML::Node& node, const std::string& field,
+                                            const scenarios::Scenario& base,
+                                            const ScenarioLoader& load_scenario) {
+  if (!node.IsSequence() || node.size() == 0) throw InputError(field, "expected a non-empty list");
+  std::vector<InitialCondition> list;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string item = indexed(field, i);
+    require_map(node[i], item);
+    scenarios::Scenario mission = base;
+    try {
+      load_scenario(mission, node[i]);
+      scenarios::validate(mission);
+    } catch (const InputError& error) {
+      throw InputError(item + "." + error.field(), error.reason());
+    }
+    list.push_back({mission.d0, mission.beta0, mission});
+  }
+  return list;
+}
+
 std::vector<InitialCondition> initial_conditions(const YAML::Node& node, const std::string& field,
                                                  const scenarios::Scenario& base) {
-  if (!node) return {{base.d0, base.beta0}};
+  if (!node) return {{base.d0, base.beta0, std::nullopt}};
   if (!node.IsSequence() || node.size() == 0) throw InputError(field, "expected a non-empty list");
   std::vector<InitialCondition> list;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string item = indexed(field, i);
     require_map(node[i], item);
     require_known_keys(node[i], item, {"d0", "beta0"});
-    InitialCondition ic{base.d0, base.beta0};
+    InitialCondition ic{base.d0, base.beta0, std::nullopt};
     if (node[i]["d0"]) ic.d0 = number_at(node[i]["d0"], item + ".d0");
     if (node[i]["beta0"]) ic.beta0 = number_at(node[i]["beta0"], item + ".beta0");
     list.push_back(ic);
@@ -119,23 +134,37 @@ std::vector<InitialCondition> initial_conditions(const YAML::Node& node, const s
   return list;
 }
 
-Stage1Grid parse_stage1(const YAML::Node& node, const scenarios::Scenario& base) {
-  require_map(node, "stage1");
-  require_known_keys(node, "stage1", {"Tp", "Nsteps", "initial_conditions"});
-  return {positive_list(node["Tp"], "stage1.Tp"), nsteps_list(node["Nsteps"], "stage1.Nsteps"),
-          initial_conditions(node["initial_conditions"], "stage1.initial_conditions", base)};
+// A stage's runs per candidate: its initial conditions or its missions.
+std::vector<InitialCondition> stage_cases(const YAML::Node& stage, const std::string& name,
+                                          const scenarios::Scenario& base,
+                                          const ScenarioLoader& load_scenario) {
+  if (stage["scenarios"] && stage["initial_conditions"]) {
+    throw InputError(name + ".scenarios", "give either scenarios or initial_conditions");
+  }
+  if (stage["scenarios"]) {
+    return mission_cases(stage["scenarios"], name + ".scenarios", base, load_scenario);
+  }
+  return initial_conditions(stage["initial_conditions"], name + ".initial_conditions", base);
 }
 
-Stage2Grid parse_stage2(const YAML::Node& node, const scenarios::Scenario& base) {
+Stage1Grid parse_stage1(const YAML::Node& node, const scenarios::Scenario& base,
+                        const ScenarioLoader& load_scenario) {
+  require_map(node, "stage1");
+  require_known_keys(node, "stage1", {"Tp", "Nsteps", "initial_conditions", "scenarios"});
+  return {positive_list(node["Tp"], "stage1.Tp"), nsteps_list(node["Nsteps"], "stage1.Nsteps"),
+          stage_cases(node, "stage1", base, load_scenario)};
+}
+
+Stage2Grid parse_stage2(const YAML::Node& node, const scenarios::Scenario& base,
+                        const ScenarioLoader& load_scenario) {
   require_map(node, "stage2");
   require_known_keys(node, "stage2",
-                     {"Kd", "Kbeta", "Kdint", "initial_conditions", "Tp", "Nsteps"});
+                     {"Kd", "Kbeta", "Kdint", "initial_conditions", "scenarios", "Tp", "Nsteps"});
   Stage2Grid grid;
   grid.Kd = weight_list(node["Kd"], "stage2.Kd");
   grid.Kbeta = weight_list(node["Kbeta"], "stage2.Kbeta");
   grid.Kdint = weight_list(node["Kdint"], "stage2.Kdint");
-  grid.initial_conditions =
-      initial_conditions(node["initial_conditions"], "stage2.initial_conditions", base);
+  grid.initial_conditions = stage_cases(node, "stage2", base, load_scenario);
   if (node["Tp"]) {
     grid.Tp = number_at(node["Tp"], "stage2.Tp");
     require_positive("stage2.Tp", *grid.Tp);
@@ -178,17 +207,25 @@ Limits parse_limits(const YAML::Node& node) {
   return limits;
 }
 
+Objective parse_objective(const YAML::Node& node) {
+  const std::string text = node.IsScalar() ? node.Scalar() : std::string();
+  if (text == "first-leg") return Objective::kFirstLeg;
+  if (text == "mission") return Objective::kMission;
+  throw InputError("objective", "must be 'first-leg' or 'mission', got '" + text + "'");
+}
+
 // The `scenario:` mapping through the command line's key table; its errors
 // are re-reported under "scenario.<key>".
 scenarios::Scenario parse_scenario(const YAML::Node& node, const ScenarioLoader& load_scenario) {
-  scenarios::Scenario scenario;
+  // What `mpcg simulate` starts from; the paper's configs say `preset: paper`.
+  scenarios::Scenario scenario = scenarios::preset_scenario();
   const bool given = node && !node.IsNull();
   if (given) require_map(node, "scenario");
   try {
     if (given) load_scenario(scenario, node);
     scenarios::validate(scenario);
   } catch (const InputError& error) {
-    throw InputError("scenario." + error.field(), reason_of(error));
+    throw InputError("scenario." + error.field(), error.reason());
   }
   return scenario;
 }
@@ -197,11 +234,13 @@ scenarios::Scenario parse_scenario(const YAML::Node& node, const ScenarioLoader&
 
 TuningConfig parse_tuning_config(const YAML::Node& root, const ScenarioLoader& load_scenario) {
   if (!root.IsMap()) throw InputError("config", "expected a mapping with stage1 and/or stage2");
-  require_known_keys(root, "", {"scenario", "stage1", "stage2", "weights", "limits"});
+  require_known_keys(root, "",
+                     {"scenario", "stage1", "stage2", "weights", "limits", "objective"});
   TuningConfig config;
   config.base = parse_scenario(root["scenario"], load_scenario);
-  if (root["stage1"]) config.stage1 = parse_stage1(root["stage1"], config.base);
-  if (root["stage2"]) config.stage2 = parse_stage2(root["stage2"], config.base);
+  if (root["stage1"]) config.stage1 = parse_stage1(root["stage1"], config.base, load_scenario);
+  if (root["stage2"]) config.stage2 = parse_stage2(root["stage2"], config.base, load_scenario);
+  if (root["objective"]) config.objective = parse_objective(root["objective"]);
   if (!config.stage1 && !config.stage2) throw InputError("stage1", "missing (and no stage2)");
   if (root["weights"]) parse_weights(root["weights"], config.weights);
   if (root["limits"]) config.limits = parse_limits(root["limits"]);

@@ -69,10 +69,11 @@ void write_figure_runs(const std::filesystem::path& directory, const TuningConfi
   }
   // Each worker writes its own run's directory; the outcome is not needed.
   const Limits limits = config.limits;
+  const Objective objective = config.objective;
   const IndexedRunFunction run_and_log = [&](std::size_t i, const scenarios::Scenario& s) {
     const simulation::RunResult result = simulation::run_closed_loop(s);
     simulation::write_run(root / "runs" / runs[i].name, s, result);
-    return classify(s, result, limits);
+    return classify(s, result, limits, objective);
   };
   RunnerOptions options = runner;
   options.label = "figure runs";

@@ -6,6 +6,16 @@ namespace mpcg::tuning {
 
 namespace {
 
+// The settings the stages tune, from the candidate: a mission's own keys
+// set its environment, never these.
+void with_tuned_settings(scenarios::Scenario& mission, const scenarios::Scenario& candidate) {
+  mission.mpc.Tp = candidate.mpc.Tp;
+  mission.mpc.Nsteps = candidate.mpc.Nsteps;
+  mission.mpc.Kd = candidate.mpc.Kd;
+  mission.mpc.Kbeta = candidate.mpc.Kbeta;
+  mission.mpc.Kdint = candidate.mpc.Kdint;
+}
+
 // Appends one candidate's runs, one per initial condition.
 void add_candidate(StagePlan& plan, const scenarios::Scenario& candidate,
                    const std::vector<InitialCondition>& ics) {
@@ -15,9 +25,14 @@ void add_candidate(StagePlan& plan, const scenarios::Scenario& candidate,
     run.index = plan.runs.size();
     run.candidate = plan.candidates;
     run.ic = ic;
-    run.scenario = candidate;
-    run.scenario.d0 = ics[ic].d0;
-    run.scenario.beta0 = ics[ic].beta0;
+    if (ics[ic].mission) {
+      run.scenario = *ics[ic].mission;
+      with_tuned_settings(run.scenario, candidate);
+    } else {
+      run.scenario = candidate;
+      run.scenario.d0 = ics[ic].d0;
+      run.scenario.beta0 = ics[ic].beta0;
+    }
     plan.runs.push_back(run);
   }
   ++plan.candidates;

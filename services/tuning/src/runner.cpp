@@ -47,6 +47,28 @@ double max_abs_d(const std::vector<simulation::LogRow>& log) {
   return worst;
 }
 
+// Every index averaged over the legs where it is defined (none: undefined);
+// converged only if every leg converged.
+indices::RunIndices mission_indices(const std::vector<simulation::LegResult>& legs) {
+  indices::RunIndices mission;
+  mission.converged = !legs.empty();
+  std::array<double, indices::kIndexCount> sum{};
+  std::array<int, indices::kIndexCount> count{};
+  for (const simulation::LegResult& leg : legs) {
+    const indices::RunIndices run = indices::to_run(leg.indices);
+    mission.converged = mission.converged && run.converged;
+    for (std::size_t i = 0; i < indices::kIndexCount; ++i) {
+      if (!run.values[i]) continue;
+      sum[i] += *run.values[i];
+      ++count[i];
+    }
+  }
+  for (std::size_t i = 0; i < indices::kIndexCount; ++i) {
+    if (count[i] > 0) mission.values[i] = sum[i] / count[i];
+  }
+  return mission;
+}
+
 // The first reason, in this order, that the run does not count.
 std::string status_of(const RunOutcome& outcome, bool settled, const Limits& limits) {
   if (outcome.max_abs_d > limits.max_abs_d) return "diverged";
@@ -59,10 +81,14 @@ std::string status_of(const RunOutcome& outcome, bool settled, const Limits& lim
 }  // namespace
 
 RunOutcome classify(const scenarios::Scenario& scenario, const simulation::RunResult& result,
-                    const Limits& limits) {
+                    const Limits& limits, Objective objective) {
   RunOutcome outcome;
   bool settled = false;
-  if (!result.legs.empty()) {
+  if (objective == Objective::kMission) {
+    const indices::RunIndices mission = mission_indices(result.legs);
+    outcome.values = mission.values;
+    settled = mission.converged && result.mission_complete;
+  } else if (!result.legs.empty()) {
     const indices::RunIndices first = indices::to_run(result.legs.front().indices);
     outcome.values = first.values;
     settled = first.converged;
@@ -90,9 +116,9 @@ RunOutcome failed_run(const std::string& message) {
   return outcome;
 }
 
-RunFunction closed_loop_runner(const Limits& limits) {
-  return [limits](const scenarios::Scenario& scenario) {
-    return classify(scenario, simulation::run_closed_loop(scenario), limits);
+RunFunction closed_loop_runner(const Limits& limits, Objective objective) {
+  return [limits, objective](const scenarios::Scenario& scenario) {
+    return classify(scenario, simulation::run_closed_loop(scenario), limits, objective);
   };
 }
 

@@ -13,9 +13,13 @@ class InputError : public std::invalid_argument {
 
   /// The name of the rejected field, e.g. "Tp" or "waypoints[2].x".
   const std::string& field() const noexcept { return field_; }
+  /// Why it was rejected: what() without the "field: " in front, for
+  /// re-reporting under another name.
+  const std::string& reason() const noexcept { return reason_; }
 
  private:
   std::string field_;
+  std::string reason_;
 };
 
 /// Throws InputError unless `value` is finite.

@@ -1,6 +1,8 @@
 // One closed-loop scenario: the mission, the vehicle, the environment and
-// the guidance parameters. The defaults are the paper's simulation
-// (section IV, docs/scenarios.md).
+// the guidance parameters. A default-constructed Scenario is the paper's
+// simulation (section IV, docs/scenarios.md) with the paper's OCP; what a
+// user gets without flags is that scenario with the mission preset's
+// guidance settings (apply_preset, docs/survey.md).
 #pragma once
 
 #include <cstdint>
@@ -22,7 +24,21 @@ namespace mpcg::scenarios {
 
 enum class VehicleKind { kKinematic, kDynamic };
 
+/// Where a scenario's guidance settings start from, before its config file
+/// and flags (docs/scenarios.md, "Presets").
+enum class Preset {
+  /// The defaults for survey missions: the path model, current estimation,
+  /// anti-windup of d_int and the weights the mission tuning picked.
+  kMission,
+  /// The paper's OCP exactly: the straight-line model with the stage-1
+  /// weights, no estimation, no anti-windup, corner switching.
+  kPaper,
+};
+
 struct Scenario {
+  /// The preset the guidance settings below started from (apply_preset).
+  Preset preset = Preset::kPaper;
+
   /// The MPC's parameters (Tp, Nsteps, weights, model, ...). Its U and r_max
   /// are overwritten from `U` and `r_max` below, which the whole loop shares.
   mpc::MpcSettings mpc = mpc::simulated_time_settings();
@@ -63,6 +79,18 @@ struct Scenario {
   vehicle::DynamicParameters dynamics;
   control::LowLevelGains low_level;
 };
+
+/// Sets the guidance settings of `preset` (the MPC's horizon, weights and
+/// model, d_int's anti-windup, current estimation, the turn radius); the
+/// mission, the vehicle and the environment stay as they are.
+void apply_preset(Scenario& scenario, Preset preset);
+
+/// Scenario{} with apply_preset(preset): what a command starts from.
+Scenario preset_scenario(Preset preset = Preset::kMission);
+
+const char* to_string(Preset preset);
+/// "mission" | "paper"; throws mpcg::InputError naming `field`.
+Preset parse_preset(const std::string& text, const std::string& field = "preset");
 
 /// The MPC settings as the loop uses them (U, r_max, Ts from the scenario).
 mpc::MpcSettings effective_mpc(const Scenario& scenario);

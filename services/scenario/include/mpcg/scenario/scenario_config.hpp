@@ -32,11 +32,16 @@ class ScenarioOptions {
   /// Registers --config and every setting's flag on `command` (or only the
   /// settings named in `only`, for a process that takes a few of them).
   void add_to(CLI::App& command, const std::vector<std::string>& only = {});
-  /// The scenario: defaults, then the config file, then the flags given.
-  /// Throws mpcg::InputError naming the key for any bad value.
-  Scenario build(Scenario defaults = {}) const;
+  /// The scenario: `defaults` (the mission preset unless the command says
+  /// otherwise), then the preset named by --preset or the config file, then
+  /// the config file's other keys, then the other flags given. Throws
+  /// mpcg::InputError naming the key for any bad value.
+  Scenario build(Scenario defaults = preset_scenario()) const;
 
  private:
+  /// The setting is registered and its flag was given.
+  bool given(const std::string& key) const;
+
   std::string config_file_;
   std::map<std::string, std::string> values_;
   std::map<std::string, bool> switches_;
@@ -45,7 +50,8 @@ class ScenarioOptions {
 };
 
 /// Applies a YAML mapping of settings (keys as on the command line; '_'
-/// may stand for '-'). Throws mpcg::InputError naming the key.
+/// may stand for '-'); a `preset` key first, whatever its place. Throws
+/// mpcg::InputError naming the key.
 void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file);
 
 /// The same for an already parsed mapping (e.g. the `scenario:` part of a

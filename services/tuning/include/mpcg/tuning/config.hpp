@@ -13,8 +13,11 @@
 //     Kbeta: [...]
 //     Kdint: [...]
 //     initial_conditions: [...]  # optional: the scenario's d0, beta0
+//     scenarios: [{current-x: 0.1, navigation: gps}, ...]  # or: missions,
+//                                # each the base scenario with these keys
 //     Tp: 30                     # optional: the horizon of stage 2 run alone
 //     Nsteps: 10                 #   (default: the scenario's Tp, Nsteps)
+//   objective: mission   # optional: first-leg (the paper's, default) | mission
 //   weights: {H2: 2}     # optional, per index key; the others stay 1
 //   limits: {max_abs_d: 100, max_solver_failures: 0}  # optional
 #pragma once
@@ -32,10 +35,23 @@
 
 namespace mpcg::tuning {
 
-/// The controller model's initial state of one run (d_int0 = 0).
+/// The controller model's initial state of one run (d_int0 = 0), or a whole
+/// mission scenario to run every candidate on.
 struct InitialCondition {
   double d0 = 0.0;     ///< m
   double beta0 = kPi;  ///< rad
+  /// A `scenarios:` entry: the base scenario with the entry's keys (the
+  /// candidate's tuned settings still override it); d0 and beta0 are its own.
+  std::optional<scenarios::Scenario> mission;
+};
+
+/// What a run is graded on.
+enum class Objective {
+  /// The paper's: the indices of the run's first line (section IV).
+  kFirstLeg,
+  /// A survey's: every index averaged over all of the mission's legs and
+  /// arcs, and converged only if the mission completes with every leg settled.
+  kMission,
 };
 
 struct Stage1Grid {
@@ -70,6 +86,7 @@ struct TuningConfig {
   std::optional<Stage2Grid> stage2;
   std::array<double, indices::kIndexCount> weights = indices::all_ones();
   Limits limits;
+  Objective objective = Objective::kFirstLeg;
 };
 
 /// Applies a YAML mapping of scenario settings. The key table lives with the

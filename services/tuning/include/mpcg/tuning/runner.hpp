@@ -28,7 +28,7 @@ struct RunOutcome {
   /// "diverged", "solver_failures", "not_settled", "constraint_violated".
   std::string status = "ok";
   std::array<std::optional<double>, indices::kIndexCount>
-      values{};                      ///< first leg, kAllIndices order
+      values{};                      ///< kAllIndices order, as the objective grades them
   bool converged = false;            ///< settled, not diverged, solver trusted, no error
   bool constraint_violated = false;  ///< |r_ref| above the bound
   int solver_failures = 0;
@@ -51,10 +51,10 @@ inline bool operator!=(const RunOutcome& a, const RunOutcome& b) {
   return !(a == b);
 }
 
-/// Grades a finished run: the first leg's indices, its solve times, and
-/// whether it converged under `limits`.
+/// Grades a finished run: the indices `objective` names, its solve times,
+/// and whether it converged under `limits`.
 RunOutcome classify(const scenarios::Scenario& scenario, const simulation::RunResult& result,
-                    const Limits& limits);
+                    const Limits& limits, Objective objective = Objective::kFirstLeg);
 
 /// The outcome of a run that threw.
 RunOutcome failed_run(const std::string& message);
@@ -66,8 +66,8 @@ using RunFunction = std::function<RunOutcome(const scenarios::Scenario&)>;
 /// The same with the run's position in the list (e.g. to name its files).
 using IndexedRunFunction = std::function<RunOutcome(std::size_t, const scenarios::Scenario&)>;
 
-/// The real run function for `limits`.
-RunFunction closed_loop_runner(const Limits& limits);
+/// The real run function for `limits` and `objective`.
+RunFunction closed_loop_runner(const Limits& limits, Objective objective = Objective::kFirstLeg);
 
 struct RunnerOptions {
   int jobs = 0;          ///< worker processes; 0 = std::thread::hardware_concurrency()

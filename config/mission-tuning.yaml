@@ -1,0 +1,46 @@
+# The mission tuning that picked the mission preset's horizon and weights
+# (docs/survey.md): every candidate flies the survey lawnmower in four
+# conditions, and each index is averaged over the mission's legs and arcs.
+#   build/bin/mpcg tune config/mission-tuning.yaml --out runs/mission-tuning
+# Stage 1: 4 horizons x 3 interval counts x 4 missions = 48 runs; stage 2:
+# 27 weight sets x 4 missions = 108 runs at the stage-1 pick.
+
+objective: mission
+
+# The survey of config/survey.yaml: 4 legs of 50 m, 10 m apart, joined by
+# semicircles of 5 m, started on the first leg; the mission preset
+# otherwise (path model, current estimation, anti-windup).
+scenario:
+  preset: mission
+  waypoints: [[0, 0], [50, 0], [50, 10], [0, 10], [0, 20], [50, 20], [50, 30], [0, 30]]
+  turn-radius: 5
+  U: 0.5
+  rmax-deg: 20
+  d0: 0
+  beta0: 0
+  duration: 900     # s: the mission ends when the last leg's end is passed
+  Kd: 1
+  Kbeta: 0.001
+  Kdint: 0.01
+
+stage1:
+  Tp: [5, 10, 15, 30]
+  Nsteps: [5, 10, 20]
+  scenarios: &missions
+    - {current-x: 0.1414, current-y: 0.1414}                         # 0.2 m/s at 45 deg
+    - {current-x: 0.1414, current-y: 0.1414, navigation: gps, seed: 7}
+    - {current-x: 0.1414, current-y: 0.1414, vehicle: dynamic}
+    - {current-x: 0, current-y: 0.3}                                 # 0.3 m/s across the legs
+
+stage2:
+  Kd: [0.5, 1, 5]
+  Kbeta: [0.01, 0.1, 1]
+  Kdint: [0.001, 0.01, 0.1]
+  scenarios: *missions
+
+# All ten indices weigh 1, as in the paper's tuning.
+weights: {}
+
+limits:
+  max_abs_d: 20           # m: further from the path than this = diverged
+  max_solver_failures: 0  # any failed solve disqualifies a run
