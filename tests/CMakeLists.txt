@@ -33,6 +33,7 @@ mpcg_add_unit_test(test_common SOURCES unit/test_angles.cpp unit/test_input_erro
 mpcg_add_unit_test(test_vehicle SOURCES unit/test_kinematic_model.cpp unit/test_dynamic_model.cpp LIBS mpcg_vehicle)
 mpcg_add_unit_test(test_control SOURCES unit/test_pid.cpp unit/test_low_level_controller.cpp LIBS mpcg_control)
 mpcg_add_unit_test(test_indices SOURCES unit/test_indices.cpp unit/test_score.cpp LIBS mpcg_indices)
+mpcg_add_unit_test(test_survey_metrics SOURCES unit/test_survey_metrics.cpp LIBS mpcg_indices)
 mpcg_add_unit_test(test_path SOURCES unit/test_path.cpp unit/test_path_arcs.cpp LIBS mpcg_path)
 mpcg_add_unit_test(test_mpc SOURCES unit/test_radau.cpp unit/test_transcription.cpp unit/test_mpc_solver.cpp
                    unit/test_mpc_path_model.cpp LIBS mpcg_mpc)
@@ -82,6 +83,9 @@ mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simula
                           DEFINITIONS MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mpcg_add_integration_test(test_cli_experiments test_cli_experiments.cpp
                           LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
+mpcg_add_integration_test(test_cli_survey test_cli_survey.cpp
+                          LIBS nlohmann_json::nlohmann_json RUNS_MPCG
+                          DEFINITIONS MPCG_MINI_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/integration/data/mini-suite.yaml")
 
 add_subdirectory(system)  # the DDS processes together (label system)
 add_subdirectory(security)  # DDS Security on both vendors (label security)

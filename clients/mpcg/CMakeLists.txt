@@ -1,12 +1,13 @@
 # The command implementations live in a library so the tests can drive them.
 add_library(mpcg_cli simulate_command.cpp bench_command.cpp tune_command.cpp
-                     compare_command.cpp evaluate_command.cpp)
+                     compare_command.cpp compare_common.cpp survey_suite.cpp
+                     survey_command.cpp evaluate_command.cpp)
 target_include_directories(mpcg_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpcg_cli PUBLIC mpcg_simulation mpcg_tuning CLI11::CLI11 yaml-cpp spdlog::spdlog)
 mpcg_set_warnings(mpcg_cli)
 # mpcg compare draws its figures with this script (skipped without matplotlib).
 set_source_files_properties(compare_command.cpp PROPERTIES COMPILE_DEFINITIONS
-  MPCG_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/clients/plot/compare_plots.py")
+  "MPCG_PLOT_SCRIPT=\"${PROJECT_SOURCE_DIR}/clients/plot/compare_plots.py\";MPCG_SURVEY_PLOT_SCRIPT=\"${PROJECT_SOURCE_DIR}/clients/plot/survey_plots.py\"")
 # mpcg tune plot draws its figures with this one.
 set_source_files_properties(tune_command.cpp PROPERTIES COMPILE_DEFINITIONS
   MPCG_TUNE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/clients/plot/tune_plots.py")

@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "compare_common.hpp"
+#include "survey_command.hpp"
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
@@ -19,6 +21,9 @@
 
 #ifndef MPCG_PLOT_SCRIPT
 #define MPCG_PLOT_SCRIPT "clients/plot/compare_plots.py"
+#endif
+#ifndef MPCG_SURVEY_PLOT_SCRIPT
+#define MPCG_SURVEY_PLOT_SCRIPT "clients/plot/survey_plots.py"
 #endif
 
 namespace mpcg::cli {
@@ -29,18 +34,15 @@ namespace fs = std::filesystem;
 using scenarios::Scenario;
 using simulation::RunResult;
 
-/// How far above the bound the actual yaw rate of MPC-PID may go: the
-/// reference is clamped to the bound and the P loop with damping
-/// feed-forward tracks a first-order plant without overshoot, so only
-/// integration and sampling effects remain (docs/baselines.md).
-constexpr double kTrackingMarginDeg = 0.5;
-
 struct CompareOptions {
   std::string scenario;
   std::string out = "runs/compare";
   std::vector<std::string> schemes = {"mpc", "lcf", "ilos"};
   std::string plot_script = MPCG_PLOT_SCRIPT;
   bool no_plots = false;
+  std::string suite;  ///< a suite file instead of one scenario (docs/survey.md)
+  int jobs = 0;
+  bool logs = false;
 };
 
 struct SchemeRun {
@@ -59,59 +61,12 @@ Scenario base_scenario(const std::string& spec) {
   return scenarios::experiment_scenario(spec);
 }
 
-struct BoundStatistics {
-  double max_abs_r_deg = 0.0;
-  double max_abs_r_ref_deg = 0.0;
-  double frac_over_bound = 0.0;
-  double mean_abs_d = 0.0;
-};
-
-BoundStatistics bound_statistics(const RunResult& result, double bound) {
-  BoundStatistics stats;
-  int over = 0;
-  for (const simulation::LogRow& row : result.log) {
-    stats.max_abs_r_deg = std::max(stats.max_abs_r_deg, rad_to_deg(std::abs(row.r)));
-    stats.max_abs_r_ref_deg = std::max(stats.max_abs_r_ref_deg, rad_to_deg(std::abs(row.r_ref)));
-    over += std::abs(row.r) > bound ? 1 : 0;
-    stats.mean_abs_d += std::abs(row.d);
-  }
-  if (!result.log.empty()) {
-    const auto n = static_cast<double>(result.log.size());
-    stats.frac_over_bound = over / n;
-    stats.mean_abs_d /= n;
-  }
-  return stats;
-}
-
-nlohmann::json scheme_json(const SchemeRun& run) {
-  const double bound = run.scenario.r_max;
-  const double bound_deg = rad_to_deg(bound);
-  const BoundStatistics stats = bound_statistics(run.result, bound);
-  const nlohmann::json summary = simulation::summary_json(run.scenario, run.result);
-  return {
-      {"guidance", run.name},
-      {"log", run.name + "/log.csv"},
-      {"max_abs_r_deg", stats.max_abs_r_deg},
-      {"max_abs_r_ref_deg", stats.max_abs_r_ref_deg},
-      {"frac_over_bound", stats.frac_over_bound},
-      {"over_bound_max_pct", std::max(0.0, 100.0 * (stats.max_abs_r_deg / bound_deg - 1.0))},
-      {"within_bound_plus_margin", stats.max_abs_r_deg <= bound_deg + kTrackingMarginDeg},
-      {"legs_completed", simulation::lines_completed(run.result)},
-      {"lines_total", static_cast<int>(path::lines_from_waypoints(run.scenario.waypoints).size())},
-      {"mission_complete", run.result.mission_complete},
-      {"end_time_s", run.result.log.empty() ? 0.0 : run.result.log.back().t},
-      {"mean_abs_d_m", stats.mean_abs_d},
-      {"legs", summary["legs"]},
-      {"navigation", summary["navigation"]},
-      {"solver", summary["solver"]}};
-}
-
 nlohmann::json compare_json(const std::string& spec, const std::vector<SchemeRun>& runs) {
   const Scenario& scenario = runs.front().scenario;
   nlohmann::json schemes = nlohmann::json::object();
   nlohmann::json order = nlohmann::json::array();
   for (const SchemeRun& run : runs) {
-    schemes[run.name] = scheme_json(run);
+    schemes[run.name] = scheme_json(run.name, run.scenario, run.result);
     order.push_back(run.name);
   }
   nlohmann::json scenario_keys = simulation::scenario_json(scenario);
@@ -187,43 +142,6 @@ void write_report(const fs::path& file, const nlohmann::json& compare, bool with
   if (!md) throw std::runtime_error("error writing " + file.string());
 }
 
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-/// Draws the figures with the python script; false (and a message) if python3
-/// or matplotlib or the script is missing.
-bool draw_figures(const CompareOptions& options) {
-  if (options.no_plots) return false;
-  if (!fs::is_regular_file(options.plot_script)) {
-    std::printf("figures skipped: no plot script at %s\n", options.plot_script.c_str());
-    return false;
-  }
-  // The first interpreter on PATH may be a virtual environment without
-  // matplotlib while the system one has it (Debian's python3-matplotlib).
-  std::string python;
-  for (const char* candidate : {"python3", "/usr/bin/python3"}) {
-    const std::string probe = std::string(candidate) + " -c 'import matplotlib' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) {
-      python = candidate;
-      break;
-    }
-  }
-  if (python.empty()) {
-    std::printf("figures skipped: python3 with matplotlib is not available\n");
-    return false;
-  }
-  const std::string command =
-      python + " " + quoted(options.plot_script) + " " + quoted(options.out);
-  if (std::system(command.c_str()) != 0) {
-    std::printf("figures: the plot script failed (%s)\n", command.c_str());
-    return false;
-  }
-  return true;
-}
-
 int run_compare(const CompareOptions& options, const scenarios::ScenarioOptions& settings) {
   const Scenario base = settings.build(base_scenario(options.scenario));
   std::vector<SchemeRun> runs;
@@ -237,7 +155,7 @@ int run_compare(const CompareOptions& options, const scenarios::ScenarioOptions&
   }
   const nlohmann::json compare = compare_json(options.scenario, runs);
   std::ofstream(fs::path(options.out) / "compare.json") << compare.dump(2) << '\n';
-  const bool figures = draw_figures(options);
+  const bool figures = !options.no_plots && draw_figures(options.plot_script, options.out);
   write_report(fs::path(options.out) / "report.md", compare, figures);
   std::ostringstream table;
   write_summary_table(table, compare);
@@ -247,20 +165,42 @@ int run_compare(const CompareOptions& options, const scenarios::ScenarioOptions&
   return 0;
 }
 
+// `mpcg compare --suite FILE`: the survey benchmark over a suite of scenarios.
+int run_suite(CLI::App& command, const CompareOptions& options,
+              const scenarios::ScenarioOptions& settings) {
+  SurveyRequest request;
+  request.suite_file = options.suite;
+  request.out = command.count("--out") ? options.out : "runs/survey";
+  if (command.count("--schemes")) request.schemes = options.schemes;
+  request.jobs = options.jobs;
+  request.logs = options.logs;
+  request.no_plots = options.no_plots;
+  request.plot_script =
+      command.count("--plot-script") ? options.plot_script : MPCG_SURVEY_PLOT_SCRIPT;
+  return run_survey(request, settings);
+}
+
 }  // namespace
 
 CommandRunner add_compare_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
-      "compare", "Run MPC-PID, LCF-PID and ILOS-PID on one scenario and report (section V)");
+      "compare",
+      "Run MPC-PID, LCF-PID and ILOS-PID on one scenario and report (section V), or every "
+      "scheme on every scenario of a suite (--suite, docs/survey.md)");
   auto options = std::make_shared<CompareOptions>();
   auto settings = std::make_shared<scenarios::ScenarioOptions>();
-  command
-      ->add_option("scenario", options->scenario,
-                   "YAML scenario file, or 'surface' / 'underwater' (the paper's experiments)")
-      ->required();
+  command->add_option("scenario", options->scenario,
+                      "YAML scenario file, or 'surface' / 'underwater' (the paper's experiments)");
+  command->add_option("--suite", options->suite, "a suite of scenarios (config/survey.yaml)")
+      ->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "output directory")->capture_default_str();
-  command->add_option("--schemes", options->schemes, "guidance laws to run (mpc lcf ilos los)")
+  command
+      ->add_option("--schemes", options->schemes,
+                   "guidance laws to run (mpc lcf ilos los; a suite's default: mpc ilos los lcf)")
       ->capture_default_str();
+  command->add_option("--jobs", options->jobs, "suite: worker processes (0 = every core)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--logs", options->logs, "suite: also write every run's log.csv");
   command->add_option("--plot-script", options->plot_script, "the figure script")
       ->capture_default_str();
   command->add_flag("--no-plots", options->no_plots, "do not draw the figures");
@@ -268,6 +208,10 @@ CommandRunner add_compare_command(CLI::App& app) {
   return [command, options, settings]() {
     if (!command->parsed()) return -1;
     if (options->schemes.empty()) throw InputError("schemes", "must name at least one law");
+    if (options->suite.empty() == options->scenario.empty()) {
+      throw InputError("scenario", "give either a scenario or --suite FILE, not both or neither");
+    }
+    if (!options->suite.empty()) return run_suite(*command, *options, *settings);
     return run_compare(*options, *settings);
   };
 }
