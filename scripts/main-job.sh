@@ -20,3 +20,9 @@ for d0 in 0 5; do
     --d0 "$d0" --out "out/paper-d0-$d0"
   echo
 done
+# 3. The survey benchmark (docs/survey.md): MPC, ILOS, LOS and LCF on the 40
+#    lawnmower scenarios of config/survey.yaml in 2 worker processes; prints
+#    the headline rows and the time it took, writes out/survey/.
+survey_start=$(date +%s)
+./build/bin/mpcg compare --suite config/survey.yaml --jobs 2 --out out/survey
+echo "survey: $(($(date +%s) - survey_start)) s, report in out/survey/report.md"

@@ -277,13 +277,15 @@ std::string line_times(const json& run) {
   return text + " | " + h2;
 }
 
-void write_scenario_table(std::ostream& md, const json& scenario) {
+void write_scenario_table(std::ostream& md, const json& scenario, const json& schemes) {
   md << "\n### " << scenario["name"].get<std::string>() << "\n\n"
      << "| scheme | settle [s] | mean abs(d) after [m] | max abs(d) after [m] | worst turn "
         "overshoot [m] | complete at [s] | max abs(r) [deg/s] | samples over bound | "
         "t_s per line [s] | max H2 [m] |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const auto& [scheme, run] : scenario["runs"].items()) {
+  for (const json& name : schemes) {
+    const std::string scheme = name.get<std::string>();
+    const json& run = scenario["runs"][scheme];
     if (!run.contains("survey")) {
       md << "| " << scheme << " | failed: " << run["error"].get<std::string>() << " |\n";
       continue;
@@ -302,13 +304,15 @@ void write_report(const fs::path& file, const json& survey, bool figures) {
   md << "# mpcg survey: " << survey["suite"].get<std::string>() << "\n\n"
      << survey["description"].get<std::string>() << "\n\n"
      << "Metrics from the true position, d to the path with its arcs (docs/survey.md). "
-     << survey["scenarios"].size() << " scenarios, " << survey["wall_s"].get<double>()
+     << survey["scenarios"].size() << " scenarios, " << number(survey["wall_s"], "%.0f")
      << " s wall time.\n\n## Headline\n\n";
   write_headline(md, survey);
   md << "\n## Figures\n\n"
      << (figures ? "![paths](paths.png)\n\n![mean abs(d) and turn overshoot](mean_abs_d.png)\n" : "Not drawn: python3 with matplotlib was not available.\n")
      << "\n## Per scenario\n";
-  for (const json& scenario : survey["scenarios"]) write_scenario_table(md, scenario);
+  for (const json& scenario : survey["scenarios"]) {
+    write_scenario_table(md, scenario, survey["schemes"]);
+  }
   if (!md) throw std::runtime_error("error writing " + file.string());
 }
 

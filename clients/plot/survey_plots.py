@@ -45,7 +45,7 @@ def draw_paths(out, survey):
         ax.tick_params(labelsize=6)
     axes.flat[0].legend(fontsize=6, loc="upper left")
     fig.suptitle("Survey paths (x, y in m)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.98))  # room for the title
     fig.savefig(os.path.join(out, "paths.png"), dpi=90)
     plt.close(fig)
 

@@ -72,6 +72,8 @@ struct BadSuite {
   std::string named;  // the field the message must name
 };
 
+void PrintTo(const BadSuite& bad, std::ostream* os) { *os << bad.name; }
+
 class CliSurveyBadInput : public ::testing::TestWithParam<BadSuite> {};
 
 TEST_P(CliSurveyBadInput, IsRefusedNamingTheFieldWithExit2AndNothingWritten) {
@@ -100,6 +102,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadSuite{"bad_scheme", "schemes: [mpc, pid]\n" + kAxes, "schemes[1]"},
         BadSuite{"bad_label", "axes:\n  current:\n    c/0: {current-x: 0}\n",
                  "axes.current.c/0"}),
-    [](const ::testing::TestParamInfo<BadSuite>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<BadSuite>& param) { return param.param.name; });
 
 }  // namespace

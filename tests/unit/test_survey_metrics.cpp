@@ -38,6 +38,7 @@ std::vector<SurveySample> make_run(const std::vector<Piece>& pieces) {
 }
 
 // t 0-4 line 0, t 5-7 arc 1, t 8-13 line 2, t 14-18 line 3 after a corner.
+// Turns start on leaving a line: at t 5 (onto the arc) and t 14 (the corner).
 std::vector<SurveySample> mission() {
   return make_run({{0, false, {0, 1, 2, 3, 4}, {0.5, 0.3, 0.1, 0.05, -0.02}},
                    {1, true, {0, 1, 2}, {0.2, -0.4, 0.3}},
@@ -100,6 +101,21 @@ TEST(SurveyMetrics, ATurnNeverBackCoversItsWholeLineAndOneEndingInTheArcHasNoLin
   EXPECT_FALSE(m.turns[1].t_line.has_value());
   EXPECT_NEAR(m.turns[1].overshoot, 1.5, kTol);
   EXPECT_NEAR(*m.worst_turn_overshoot, 1.5, kTol);
+}
+
+TEST(SurveyMetrics, TwoArcsInARowAreOneTurn) {
+  // A semicircle between survey legs is two quarter arcs (segments 1 and 2).
+  const std::vector<SurveySample> samples =
+      make_run({{0, false, {0, 1}, {0.0, 0.05}},
+                {1, true, {0, 1}, {0.3, 0.2}},
+                {2, true, {0, 1}, {0.4, 0.1}},
+                {3, false, {0, 1, 2}, {0.25, 0.05, 0.0}}});
+  const SurveyMetrics m = compute_survey_metrics(samples, options());
+  ASSERT_EQ(m.turns.size(), 1u);
+  EXPECT_EQ(m.turns[0].segment, 1);
+  EXPECT_EQ(*m.turns[0].t_line, 6.0);
+  EXPECT_EQ(*m.turns[0].t_back, 7.0);
+  EXPECT_NEAR(m.turns[0].overshoot, 0.4, kTol);
 }
 
 TEST(SurveyMetrics, NeverWithinEpsilonHasNoSettleAndNoMeansAfterIt) {

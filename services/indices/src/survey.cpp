@@ -28,12 +28,12 @@ void validate(const std::vector<SurveySample>& samples, const SurveyOptions& opt
   }
 }
 
-// A turn begins where the vehicle enters an arc, or switches from one line
-// straight onto the next (a corner): entering a line from an arc is the same
-// turn going on.
+// A turn begins where the vehicle leaves a line: onto an arc, or straight
+// onto the next line (a corner). Leaving an arc, onto the line after it or
+// onto a second arc (a lawnmower's semicircle is two quarter arcs), is the
+// same turn going on.
 bool starts_turn(const std::vector<SurveySample>& samples, std::size_t k) {
-  if (k == 0 || samples[k].segment == samples[k - 1].segment) return false;
-  return samples[k].turn || !samples[k - 1].turn;
+  return k > 0 && samples[k].segment != samples[k - 1].segment && !samples[k - 1].turn;
 }
 
 // The window of the turn starting at `start` (docs/indices.md).
