@@ -13,11 +13,11 @@
 
 #include "commands.hpp"
 #include "compare_common.hpp"
-#include "survey_command.hpp"
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "survey_command.hpp"
 
 #ifndef MPCG_PLOT_SCRIPT
 #define MPCG_PLOT_SCRIPT "clients/plot/compare_plots.py"
@@ -77,13 +77,6 @@ nlohmann::json compare_json(const std::string& spec, const std::vector<SchemeRun
           {"order", order},
           {"schemes", schemes},
           {"settings", scenario_keys}};
-}
-
-std::string format_optional(const nlohmann::json& value, const char* format) {
-  if (value.is_null()) return "n/a";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value.get<double>());
-  return buffer;
 }
 
 void write_summary_table(std::ostream& md, const nlohmann::json& compare) {

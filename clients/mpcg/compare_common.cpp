@@ -103,6 +103,13 @@ nlohmann::json scheme_json(const std::string& name, const scenarios::Scenario& s
           {"solver", summary["solver"]}};
 }
 
+std::string format_optional(const nlohmann::json& value, const char* format) {
+  if (value.is_null()) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value.get<double>());
+  return buffer;
+}
+
 bool draw_figures(const std::string& script, const std::filesystem::path& directory) {
   if (!std::filesystem::is_regular_file(script)) {
     std::printf("figures skipped: no plot script at %s\n", script.c_str());

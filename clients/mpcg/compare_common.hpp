@@ -29,6 +29,9 @@ indices::SurveyMetrics survey_metrics(const scenarios::Scenario& scenario,
 nlohmann::json scheme_json(const std::string& name, const scenarios::Scenario& scenario,
                            const simulation::RunResult& result);
 
+/// A JSON number printed with `format` ("%.3f"), "n/a" for null.
+std::string format_optional(const nlohmann::json& value, const char* format);
+
 /// Runs `python3 SCRIPT DIR`; false (and a message) if python3 with
 /// matplotlib or the script is missing, or the script fails.
 bool draw_figures(const std::string& script, const std::filesystem::path& directory);

@@ -170,8 +170,8 @@ json scheme_headline(const json& scenarios_json, const std::string& scheme) {
       continue;
     }
     max_r = std::max(max_r, run["max_abs_r_deg"].get<double>());
-    worst_excess = std::max(worst_excess,
-                            run["max_abs_r_deg"].get<double>() - scenario["bound_deg"].get<double>());
+    worst_excess = std::max(
+        worst_excess, run["max_abs_r_deg"].get<double>() - scenario["bound_deg"].get<double>());
     completed += run["mission_complete"].get<bool>() ? 1 : 0;
     over += run["survey"]["samples_over_bound"].get<int>() > 0 ? 1 : 0;
   }
@@ -233,11 +233,12 @@ json survey_json(const SurveyRequest& request, const Plan& plan,
 
 // --- report.md ---
 
-std::string number(const json& value, const char* format = "%.3f") {
-  if (value.is_null()) return "n/a";
-  char text[64];
-  std::snprintf(text, sizeof text, format, value.get<double>());
-  return text;
+// "worst / mean", and how many scenarios had no value (never settled, no turn).
+std::string worst_and_mean(const json& spread) {
+  std::string text =
+      format_optional(spread["worst"], "%.3f") + " / " + format_optional(spread["mean"], "%.3f");
+  const int undefined = spread["undefined"].get<int>();
+  return undefined ? text + " (" + std::to_string(undefined) + " n/a)" : text;
 }
 
 void write_headline(std::ostream& md, const json& survey) {
@@ -246,14 +247,12 @@ void write_headline(std::ostream& md, const json& survey) {
         "missions completed |\n| --- | --- | --- | --- | --- | --- |\n";
   for (const json& name : survey["schemes"]) {
     const json& h = survey["headline"][name.get<std::string>()];
-    const json& d = h["mean_abs_d_after_settle_m"];
-    const json& o = h["worst_turn_overshoot_m"];
-    md << "| " << name.get<std::string>() << " | " << number(d["worst"]) << " / "
-       << number(d["mean"]) << (d["undefined"].get<int>() ? " (" + std::to_string(d["undefined"].get<int>()) + " never settled)" : "")
-       << " | " << number(o["worst"]) << " / " << number(o["mean"]) << " | "
-       << number(h["max_abs_r_deg"], "%.2f") << " | " << h["scenarios_over_bound"].get<int>()
-       << " of " << h["scenarios"].get<int>() << " | " << h["missions_completed"].get<int>()
-       << " of " << h["scenarios"].get<int>() << " |\n";
+    const std::string of = " of " + std::to_string(h["scenarios"].get<int>());
+    md << "| " << name.get<std::string>() << " | " << worst_and_mean(h["mean_abs_d_after_settle_m"])
+       << " | " << worst_and_mean(h["worst_turn_overshoot_m"]) << " | "
+       << format_optional(h["max_abs_r_deg"], "%.2f") << " | "
+       << h["scenarios_over_bound"].get<int>() << of << " | " << h["missions_completed"].get<int>()
+       << of << " |\n";
   }
   const json& mpc = survey["headline"].value("mpc", json::object());
   if (mpc.contains("beats_every_baseline_on_mean_abs_d")) {
@@ -269,7 +268,7 @@ std::string line_times(const json& run) {
   std::string text;
   double worst_h2 = 0.0;
   for (const json& line : run["survey_lines"]) {
-    text += (text.empty() ? "" : " ") + number(line["t_s"], "%.0f");
+    text += (text.empty() ? "" : " ") + format_optional(line["t_s"], "%.0f");
     if (!line["H2"].is_null()) worst_h2 = std::max(worst_h2, line["H2"].get<double>());
   }
   char h2[32];
@@ -291,11 +290,13 @@ void write_scenario_table(std::ostream& md, const json& scenario, const json& sc
       continue;
     }
     const json& s = run["survey"];
-    md << "| " << scheme << " | " << number(s["settle_time_s"], "%.1f") << " | "
-       << number(s["mean_abs_d_after_settle_m"]) << " | " << number(s["max_abs_d_after_settle_m"])
-       << " | " << number(s["worst_turn_overshoot_m"]) << " | "
-       << number(s["completion_time_s"], "%.1f") << " | " << number(run["max_abs_r_deg"], "%.2f")
-       << " | " << s["samples_over_bound"].get<int>() << " | " << line_times(run) << " |\n";
+    md << "| " << scheme << " | " << format_optional(s["settle_time_s"], "%.1f") << " | "
+       << format_optional(s["mean_abs_d_after_settle_m"], "%.3f") << " | "
+       << format_optional(s["max_abs_d_after_settle_m"], "%.3f") << " | "
+       << format_optional(s["worst_turn_overshoot_m"], "%.3f") << " | "
+       << format_optional(s["completion_time_s"], "%.1f") << " | "
+       << format_optional(run["max_abs_r_deg"], "%.2f") << " | "
+       << s["samples_over_bound"].get<int>() << " | " << line_times(run) << " |\n";
   }
 }
 
@@ -304,11 +305,12 @@ void write_report(const fs::path& file, const json& survey, bool figures) {
   md << "# mpcg survey: " << survey["suite"].get<std::string>() << "\n\n"
      << survey["description"].get<std::string>() << "\n\n"
      << "Metrics from the true position, d to the path with its arcs (docs/survey.md). "
-     << survey["scenarios"].size() << " scenarios, " << number(survey["wall_s"], "%.0f")
+     << survey["scenarios"].size() << " scenarios, " << format_optional(survey["wall_s"], "%.0f")
      << " s wall time.\n\n## Headline\n\n";
   write_headline(md, survey);
   md << "\n## Figures\n\n"
-     << (figures ? "![paths](paths.png)\n\n![mean abs(d) and turn overshoot](mean_abs_d.png)\n" : "Not drawn: python3 with matplotlib was not available.\n")
+     << (figures ? "![paths](paths.png)\n\n![mean abs(d) and turn overshoot](mean_abs_d.png)\n"
+                 : "Not drawn: python3 with matplotlib was not available.\n")
      << "\n## Per scenario\n";
   for (const json& scenario : survey["scenarios"]) {
     write_scenario_table(md, scenario, survey["schemes"]);

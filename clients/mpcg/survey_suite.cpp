@@ -84,8 +84,8 @@ std::string reason_of(const InputError& error) {
 
 // Settings of the suite's part `where` ("base", "axes.current.c0"): a bad
 // one is named with its place, e.g. "axes.current.c0.current-x".
-void apply_part(scenarios::Scenario& scenario, const YAML::Node& settings,
-                const std::string& where, const std::string& source) {
+void apply_part(scenarios::Scenario& scenario, const YAML::Node& settings, const std::string& where,
+                const std::string& source) {
   try {
     scenarios::apply_yaml_node(scenario, settings, source + ": " + where);
   } catch (const InputError& error) {

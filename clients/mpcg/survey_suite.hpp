@@ -28,8 +28,8 @@ struct SuiteScenario {
 
 struct Suite {
   std::string description;
-  std::vector<std::string> schemes;  ///< empty: the caller's default
-  std::vector<std::string> axes;     ///< in file order
+  std::vector<std::string> schemes;      ///< empty: the caller's default
+  std::vector<std::string> axes;         ///< in file order
   std::vector<SuiteScenario> scenarios;  ///< the cross product, the last axis fastest
 };
 

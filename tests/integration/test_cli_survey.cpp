@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/fresh_directory.hpp"
 #include "support/run_mpcg.hpp"
 
 namespace {
@@ -18,10 +19,7 @@ using mpcg::test::Outcome;
 using mpcg::test::run_mpcg;
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mpcg_test_cli_survey_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return mpcg::test::fresh_directory("mpcg_test_cli_survey_", name);
 }
 
 bool finite_number(const nlohmann::json& value) {
@@ -30,8 +28,8 @@ bool finite_number(const nlohmann::json& value) {
 
 TEST(CliSurvey, MiniSuiteHasEverySchemeAndScenarioWithFiniteMetrics) {
   const fs::path out = fresh_directory("mini") / "out";
-  const Outcome outcome = run_mpcg("compare --suite " MPCG_MINI_SUITE " --jobs 2 --no-plots --out " +
-                                   out.string());
+  const Outcome outcome =
+      run_mpcg("compare --suite " MPCG_MINI_SUITE " --jobs 2 --no-plots --out " + out.string());
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   EXPECT_NE(outcome.output.find("| mpc |"), std::string::npos) << outcome.output;
   const nlohmann::json survey = nlohmann::json::parse(std::ifstream(out / "survey.json"));
@@ -50,8 +48,8 @@ TEST(CliSurvey, MiniSuiteHasEverySchemeAndScenarioWithFiniteMetrics) {
       }
       EXPECT_EQ(run["survey"]["turns"].size(), 1u);  // one semicircle
       EXPECT_EQ(run["survey_lines"].size(), 2u);
-      EXPECT_TRUE(fs::is_regular_file(out / scenario["name"].get<std::string>() / scheme /
-                                      "track.csv"));
+      EXPECT_TRUE(
+          fs::is_regular_file(out / scenario["name"].get<std::string>() / scheme / "track.csv"));
     }
     // The MPC flies the whole mission inside its yaw-rate bound.
     const nlohmann::json& mpc = scenario["runs"]["mpc"];
@@ -72,7 +70,9 @@ struct BadSuite {
   std::string named;  // the field the message must name
 };
 
-void PrintTo(const BadSuite& bad, std::ostream* os) { *os << bad.name; }
+void PrintTo(const BadSuite& bad, std::ostream* os) {
+  *os << bad.name;
+}
 
 class CliSurveyBadInput : public ::testing::TestWithParam<BadSuite> {};
 
@@ -100,8 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "axes.current.c0.currant-x"},
         BadSuite{"bad_base_value", "base: {turn-radius: -1}\n" + kAxes, "turn-radius"},
         BadSuite{"bad_scheme", "schemes: [mpc, pid]\n" + kAxes, "schemes[1]"},
-        BadSuite{"bad_label", "axes:\n  current:\n    c/0: {current-x: 0}\n",
-                 "axes.current.c/0"}),
+        BadSuite{"bad_label", "axes:\n  current:\n    c/0: {current-x: 0}\n", "axes.current.c/0"}),
     [](const ::testing::TestParamInfo<BadSuite>& param) { return param.param.name; });
 
 }  // namespace

@@ -93,7 +93,7 @@ TEST(SurveyMetrics, ATurnNeverBackCoversItsWholeLineAndOneEndingInTheArcHasNoLin
       make_run({{0, false, {0, 1}, {0.0, 0.0}},
                 {1, true, {0, 1}, {0.3, 0.2}},
                 {2, false, {0, 10, 20}, {0.5, 0.4, 0.9}},  // never within 0.1
-                {3, true, {0, 1}, {1.2, 1.5}}});            // the run ends in this arc
+                {3, true, {0, 1}, {1.2, 1.5}}});           // the run ends in this arc
   const SurveyMetrics m = compute_survey_metrics(samples, options());
   ASSERT_EQ(m.turns.size(), 2u);
   EXPECT_FALSE(m.turns[0].t_back.has_value());
@@ -105,11 +105,10 @@ TEST(SurveyMetrics, ATurnNeverBackCoversItsWholeLineAndOneEndingInTheArcHasNoLin
 
 TEST(SurveyMetrics, TwoArcsInARowAreOneTurn) {
   // A semicircle between survey legs is two quarter arcs (segments 1 and 2).
-  const std::vector<SurveySample> samples =
-      make_run({{0, false, {0, 1}, {0.0, 0.05}},
-                {1, true, {0, 1}, {0.3, 0.2}},
-                {2, true, {0, 1}, {0.4, 0.1}},
-                {3, false, {0, 1, 2}, {0.25, 0.05, 0.0}}});
+  const std::vector<SurveySample> samples = make_run({{0, false, {0, 1}, {0.0, 0.05}},
+                                                      {1, true, {0, 1}, {0.3, 0.2}},
+                                                      {2, true, {0, 1}, {0.4, 0.1}},
+                                                      {3, false, {0, 1, 2}, {0.25, 0.05, 0.0}}});
   const SurveyMetrics m = compute_survey_metrics(samples, options());
   ASSERT_EQ(m.turns.size(), 1u);
   EXPECT_EQ(m.turns[0].segment, 1);

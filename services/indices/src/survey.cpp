@@ -109,8 +109,8 @@ SurveyMetrics compute_survey_metrics(const std::vector<SurveySample>& samples,
   for (std::size_t k = 0; k < samples.size(); ++k) {
     if (!starts_turn(samples, k)) continue;
     out.turns.push_back(measure_turn(samples, k, options));
-    out.worst_turn_overshoot = std::max(out.worst_turn_overshoot.value_or(0.0),
-                                        out.turns.back().overshoot);
+    out.worst_turn_overshoot =
+        std::max(out.worst_turn_overshoot.value_or(0.0), out.turns.back().overshoot);
   }
   if (options.mission_complete) out.completion_time = samples.back().t;
   return out;

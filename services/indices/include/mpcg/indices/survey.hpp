@@ -22,7 +22,7 @@ struct SurveySample {
 };
 
 struct SurveyOptions {
-  double epsilon = 0.1;         ///< m, "on the line"
+  double epsilon = 0.1;  ///< m, "on the line"
   /// m: a turn's window covers at least this much of the line after it, so
   /// that a swing through the line and out the other side counts.
   double recovery_length = 10.0;
@@ -51,11 +51,11 @@ struct TurnOvershoot {
 };
 
 struct SurveyMetrics {
-  std::optional<double> settle_time;       ///< s, first t with |d| <= epsilon
-  std::optional<double> max_abs_d_after;   ///< m, over t >= settle_time
-  std::optional<double> mean_abs_d_after;  ///< m, sample mean over t >= settle_time
-  double mean_abs_d = 0.0;                 ///< m, sample mean over the whole run
-  std::vector<TurnOvershoot> turns;        ///< in mission order
+  std::optional<double> settle_time;           ///< s, first t with |d| <= epsilon
+  std::optional<double> max_abs_d_after;       ///< m, over t >= settle_time
+  std::optional<double> mean_abs_d_after;      ///< m, sample mean over t >= settle_time
+  double mean_abs_d = 0.0;                     ///< m, sample mean over the whole run
+  std::vector<TurnOvershoot> turns;            ///< in mission order
   std::optional<double> worst_turn_overshoot;  ///< m, the largest overshoot of `turns`
   std::optional<double> completion_time;       ///< s, last sample's t when the mission completed
   YawRateStatistics yaw_rate;
