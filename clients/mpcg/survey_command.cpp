@@ -243,14 +243,15 @@ std::string worst_and_mean(const json& spread) {
 
 void write_headline(std::ostream& md, const json& survey) {
   md << "| scheme | mean abs(d) after settle, worst / mean [m] | worst turn overshoot, "
-        "worst / mean [m] | max abs(r) [deg/s] | scenarios over the bound | "
+        "worst / mean [m] | max abs(r) (minus the bound) [deg/s] | scenarios over the bound | "
         "missions completed |\n| --- | --- | --- | --- | --- | --- |\n";
   for (const json& name : survey["schemes"]) {
     const json& h = survey["headline"][name.get<std::string>()];
     const std::string of = " of " + std::to_string(h["scenarios"].get<int>());
     md << "| " << name.get<std::string>() << " | " << worst_and_mean(h["mean_abs_d_after_settle_m"])
        << " | " << worst_and_mean(h["worst_turn_overshoot_m"]) << " | "
-       << format_optional(h["max_abs_r_deg"], "%.2f") << " | "
+       << format_optional(h["max_abs_r_deg"], "%.2f") << " ("
+       << format_optional(h["max_abs_r_minus_bound_deg"], "%+.2f") << ") | "
        << h["scenarios_over_bound"].get<int>() << of << " | " << h["missions_completed"].get<int>()
        << of << " |\n";
   }

@@ -57,6 +57,9 @@ TEST(CliSurvey, MiniSuiteHasEverySchemeAndScenarioWithFiniteMetrics) {
     EXPECT_TRUE(finite_number(mpc["survey"]["completion_time_s"]));
     EXPECT_EQ(mpc["survey"]["samples_over_bound"].get<int>(), 0);
     EXPECT_LE(mpc["max_abs_r_deg"].get<double>(), 20.0 + 1e-9);
+    // d is measured to the arcs: to the line before the semicircle it would
+    // reach 10 m in the turn.
+    EXPECT_LT(mpc["survey"]["worst_turn_overshoot_m"].get<double>(), 1.5);
   }
   const nlohmann::json& headline = survey["headline"]["mpc"];
   EXPECT_EQ(headline["missions_completed"].get<int>(), 2);
