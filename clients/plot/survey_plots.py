@@ -59,7 +59,7 @@ def draw_bars(out, survey):
     names = [s["name"] for s in survey["scenarios"]]
     schemes = survey["schemes"]
     width = 0.8 / len(schemes)
-    fig, axes = plt.subplots(2, 1, figsize=(max(8, 0.35 * len(names) * len(schemes) / 2), 7))
+    fig, axes = plt.subplots(2, 1, figsize=(max(8.0, 0.4 * len(names)), 8))
     for ax, key, label in zip(
         axes,
         ["mean_abs_d_after_settle_m", "worst_turn_overshoot_m"],
