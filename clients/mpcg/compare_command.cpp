@@ -205,6 +205,9 @@ CommandRunner add_compare_command(CLI::App& app) {
       throw InputError("scenario", "give either a scenario or --suite FILE, not both or neither");
     }
     if (!options->suite.empty()) return run_suite(*command, *options, *settings);
+    for (const char* flag : {"--jobs", "--logs"}) {
+      if (command->count(flag)) throw InputError(flag + 2, "only with --suite");
+    }
     return run_compare(*options, *settings);
   };
 }

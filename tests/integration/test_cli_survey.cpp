@@ -106,4 +106,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadSuite{"bad_label", "axes:\n  current:\n    c/0: {current-x: 0}\n", "axes.current.c/0"}),
     [](const ::testing::TestParamInfo<BadSuite>& param) { return param.param.name; });
 
+TEST(CliSurvey, SuiteFlagsWithoutASuiteAndBothFormsAtOnceAreRefused) {
+  const fs::path out = fresh_directory("flags") / "out";
+  Outcome outcome = run_mpcg("compare surface --jobs 2 --out " + out.string());
+  EXPECT_EQ(outcome.status, 2) << outcome.output;
+  EXPECT_NE(outcome.output.find("jobs: only with --suite"), std::string::npos) << outcome.output;
+  outcome = run_mpcg("compare surface --suite " MPCG_MINI_SUITE " --out " + out.string());
+  EXPECT_EQ(outcome.status, 2) << outcome.output;
+  EXPECT_NE(outcome.output.find("scenario:"), std::string::npos) << outcome.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
