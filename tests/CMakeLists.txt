@@ -44,6 +44,7 @@ if(MPCG_IPOPT_INTERPOSERS)
 endif()
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning)
+mpcg_add_unit_test(test_scenario_presets SOURCES unit/test_scenario_presets.cpp LIBS mpcg_scenario)
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp unit/test_current_estimator.cpp
                    LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)

@@ -54,7 +54,7 @@ struct SchemeRun {
 /// A YAML file if one exists at `spec`, else a built-in experiment's name.
 Scenario base_scenario(const std::string& spec) {
   if (fs::is_regular_file(spec)) {
-    Scenario scenario;
+    Scenario scenario = scenarios::preset_scenario();  // what `mpcg simulate` starts from
     scenarios::apply_yaml_file(scenario, spec);
     return scenario;
   }

@@ -74,14 +74,6 @@ std::vector<Axis> read_axes(const YAML::Node& node) {
   return axes;
 }
 
-// The reason of an InputError, without the field its message starts with.
-std::string reason_of(const InputError& error) {
-  std::string reason = error.what();
-  const std::string prefix = error.field() + ": ";
-  if (reason.rfind(prefix, 0) == 0) reason.erase(0, prefix.size());
-  return reason;
-}
-
 // Settings of the suite's part `where` ("base", "axes.current.c0"): a bad
 // one is named with its place, e.g. "axes.current.c0.current-x".
 void apply_part(scenarios::Scenario& scenario, const YAML::Node& settings, const std::string& where,
@@ -89,7 +81,7 @@ void apply_part(scenarios::Scenario& scenario, const YAML::Node& settings, const
   try {
     scenarios::apply_yaml_node(scenario, settings, source + ": " + where);
   } catch (const InputError& error) {
-    throw InputError(where + "." + error.field(), reason_of(error));
+    throw InputError(where + "." + error.field(), error.reason());
   }
 }
 
@@ -102,6 +94,7 @@ SuiteScenario expand(const std::vector<Axis>& axes, const YAML::Node& base, std:
     index /= axes[a].variants.size();
   }
   SuiteScenario out;
+  out.scenario = scenarios::preset_scenario();  // what `mpcg simulate` starts from
   apply_part(out.scenario, base, "base", source);
   for (std::size_t a = 0; a < axes.size(); ++a) {
     const std::string where = "axes." + axes[a].name + "." + picks[a]->label;
@@ -114,7 +107,7 @@ SuiteScenario expand(const std::vector<Axis>& axes, const YAML::Node& base, std:
     out.scenario = overrides.build(out.scenario);
   } catch (const InputError& error) {
     // The whole scenario is checked here: say which one.
-    throw InputError(error.field(), reason_of(error) + " (suite scenario '" + out.name + "')");
+    throw InputError(error.field(), error.reason() + " (suite scenario '" + out.name + "')");
   }
   return out;
 }

@@ -271,6 +271,74 @@ TEST(TuningGrading, StatusOfAFinishedRun) {
   EXPECT_TRUE(over.run_indices().constraint_violated);
 }
 
+// Two legs with A2 = 3 and 5 m^2 s, t_s only on the second: the mission
+// objective averages each index over the legs where it is defined.
+simulation::RunResult two_leg_run(bool second_settled, bool complete) {
+  simulation::RunResult result = finished_run(true, 1.0, 0, 0.1);
+  simulation::LegResult second;
+  second.indices.A2 = 5.0;
+  second.indices.entered_zone = true;
+  second.indices.settled = second_settled;
+  if (second_settled) second.indices.t_s = 10.0;
+  result.legs.push_back(second);
+  result.mission_complete = complete;
+  return result;
+}
+
+TEST(TuningGrading, TheMissionObjectiveAveragesEveryIndexOverTheLegs) {
+  const Scenario scenario;
+  const RunOutcome first = classify(scenario, two_leg_run(true, true), {}, Objective::kFirstLeg);
+  EXPECT_EQ(first.values[3], 3.0);   // A2 of the first leg
+  EXPECT_EQ(first.values[8], 30.0);  // t_s
+  const RunOutcome mission = classify(scenario, two_leg_run(true, true), {}, Objective::kMission);
+  EXPECT_EQ(mission.status, "ok");
+  EXPECT_EQ(mission.values[3], 4.0);   // (3 + 5) / 2
+  EXPECT_EQ(mission.values[8], 20.0);  // (30 + 10) / 2
+  EXPECT_FALSE(mission.values[0].has_value());  // H_par: on no leg
+  // A leg that never settles, or a mission not completed, fails the run.
+  EXPECT_EQ(classify(scenario, two_leg_run(false, true), {}, Objective::kMission).status,
+            "not_settled");
+  EXPECT_EQ(classify(scenario, two_leg_run(true, false), {}, Objective::kMission).status,
+            "not_settled");
+}
+
+TEST(TuningConfigParse, MissionScenariosOverlayTheBaseAndKeepTheTunedSettings) {
+  const TuningConfig config = parse(R"(
+objective: mission
+scenario: {waypoints: [[0, 0], [50, 0], [50, 10], [0, 10]], turn-radius: 5, d0: 0, beta0: 0,
+           Kd: 7}
+stage2:
+  Kd: [1, 2]
+  Kbeta: [0.1]
+  Kdint: [0.01]
+  Tp: 10
+  Nsteps: 10
+  scenarios:
+    - {current-x: 0.1}
+    - {navigation: gps, seed: 3, Kd: 99}
+)");
+  EXPECT_EQ(config.objective, Objective::kMission);
+  const StagePlan plan = plan_stage2(config, 10.0, 10);
+  ASSERT_EQ(plan.runs.size(), 4u);  // 2 candidates x 2 missions
+  EXPECT_EQ(plan.run(0, 0).scenario.current.x, 0.1);
+  EXPECT_EQ(plan.run(0, 1).scenario.navigation.sensor, navigation::SensorKind::kGps);
+  EXPECT_EQ(plan.run(0, 1).scenario.current.x, config.base.current.x);
+  EXPECT_EQ(plan.run(1, 1).scenario.mpc.Kd, 2.0);  // the candidate's, not the mission's 99
+  EXPECT_EQ(plan.run(1, 1).scenario.mpc.Tp, 10.0);
+  EXPECT_EQ(plan.run(0, 0).scenario.turn_radius, 5.0);
+  EXPECT_TRUE(plan.run(0, 0).scenario.current_estimation);  // the mission preset by default
+}
+
+TEST(TuningConfigParse, BadMissionScenariosAreNamed) {
+  const std::string head = "stage2: {Kd: [1], Kbeta: [1], Kdint: [1], ";
+  EXPECT_EQ(config_field(head + "scenarios: [{current-x: x}]}"), "stage2.scenarios[0].current-x");
+  EXPECT_EQ(config_field(head + "scenarios: [{}, {bogus: 1}]}"), "stage2.scenarios[1].bogus");
+  EXPECT_EQ(config_field(head + "scenarios: []}"), "stage2.scenarios");
+  EXPECT_EQ(config_field(head + "scenarios: [{}], initial_conditions: [{d0: 0}]}"),
+            "stage2.scenarios");
+  EXPECT_EQ(config_field("objective: best\n" + head + "}"), "objective");
+}
+
 TEST(TuningGrading, OutcomeJsonIsExact) {
   RunOutcome o = classify(Scenario{}, finished_run(true, 1.0 / 3.0, 0, 0.1), Limits{});
   o.values[4] = 0.1 + 0.2;
