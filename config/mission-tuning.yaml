@@ -2,8 +2,8 @@
 # (docs/survey.md): every candidate flies the survey lawnmower in four
 # conditions, and each index is averaged over the mission's legs and arcs.
 #   build/bin/mpcg tune config/mission-tuning.yaml --out runs/mission-tuning
-# Stage 1: 4 horizons x 3 interval counts x 4 missions = 48 runs; stage 2:
-# 27 weight sets x 4 missions = 108 runs at the stage-1 pick.
+# Stage 1: 3 horizons x 2 interval counts x 4 missions = 24 runs; stage 2:
+# 18 weight sets x 4 missions = 72 runs at the stage-1 pick.
 
 objective: mission
 
@@ -24,22 +24,27 @@ scenario:
   Kdint: 0.01
 
 stage1:
-  Tp: [5, 10, 15, 30]
-  Nsteps: [5, 10, 20]
+  Tp: [5, 10, 15]
+  Nsteps: [10, 20]
   scenarios: &missions
     - {current-x: 0.1414, current-y: 0.1414}                         # 0.2 m/s at 45 deg
-    - {current-x: 0.1414, current-y: 0.1414, navigation: gps, seed: 7}
+    # The zone must be wider than the fixes' noise, or no leg ever settles.
+    - {current-x: 0.1414, current-y: 0.1414, navigation: gps, seed: 7, epsilon: 0.3}
     - {current-x: 0.1414, current-y: 0.1414, vehicle: dynamic}
     - {current-x: 0, current-y: 0.3}                                 # 0.3 m/s across the legs
 
 stage2:
-  Kd: [0.5, 1, 5]
-  Kbeta: [0.01, 0.1, 1]
-  Kdint: [0.001, 0.01, 0.1]
+  Kd: [0.5, 1, 2]
+  Kbeta: [0.1, 0.3, 1]
+  Kdint: [0.01, 0.1]
   scenarios: *missions
 
-# All ten indices weigh 1, as in the paper's tuning.
-weights: {}
+# A survey is judged by how tightly and how smoothly it holds its lines:
+# the largest error once in the zone (H2) counts twice, the areas, the
+# settling time and the yaw-rate activity once; the approach angles and the
+# U-turn's overshoots (chi, H_par, H_perp) describe the paper's start, not a
+# survey leg, and count nothing.
+weights: {H2: 2, A1: 1, A2: 1, A3_star: 1, t_s: 1, dr_mean: 1, chi_mean: 0, chi_max: 0, H_par: 0, H_perp: 0}
 
 limits:
   max_abs_d: 20           # m: further from the path than this = diverged

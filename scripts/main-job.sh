@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
   --out out/system-lawnmower
 echo
 for d0 in 0 5; do
-  ./build/bin/mpcg simulate --Tp 30 --Nsteps 10 --Kd 1 --Kbeta 0.001 --Kdint 0.01 \
+  ./build/bin/mpcg simulate --preset paper --Tp 30 --Nsteps 10 --Kd 1 --Kbeta 0.001 --Kdint 0.01 \
     --d0 "$d0" --out "out/paper-d0-$d0"
   echo
 done

@@ -234,23 +234,83 @@ TEST(Survey, ThePathModelHoldsTheLinesAndArcsTighterThanIlos) {
   EXPECT_LT(mean_abs_d(with_preview), 0.8 * mean_abs_d(ilos));
 }
 
-// With the current estimated and given to the model across and along the
-// path, the MPC holds the survey's lines and turns within 0.15 m once the
-// estimate has converged (the first 20 s: the drift before it has).
-TEST(Survey, TheEstimatedCurrentKeepsTheWholeSurveyWithinFifteenCentimetres) {
+// The survey with the defaults (the mission preset: path model,
+// current estimation, anti-windup, the mission tuning's horizon and
+// weights): once |d| first reaches 0.1 m it stays within 0.15 m for the rest
+// of the mission, turns included, within the yaw-rate bound.
+TEST(Survey, TheMissionPresetKeepsTheWholeSurveyWithinFifteenCentimetres) {
   Scenario mpc = survey(LawKind::kMpc);
-  mpc.current_estimation = true;
+  scenarios::apply_preset(mpc, scenarios::Preset::kMission);
+  mpc.turn_radius = 5.0;  // the preset leaves the mission's radius to the mission
   const RunResult run = run_closed_loop(mpc);
   ASSERT_TRUE(run.mission_complete);
+  const auto first_in = std::find_if(run.log.begin(), run.log.end(),
+                                     [](const LogRow& row) { return std::abs(row.d) <= 0.1; });
+  ASSERT_NE(first_in, run.log.end());
   double worst = 0.0;
-  for (const LogRow& row : run.log) {
-    if (row.t >= 20.0) worst = std::max(worst, std::abs(row.d));
-  }
+  for (auto row = first_in; row != run.log.end(); ++row) worst = std::max(worst, std::abs(row->d));
   EXPECT_LT(worst, 0.15);
   EXPECT_LE(run.max_abs_r_ref, deg_to_rad(20.0) + 1e-12);
   EXPECT_EQ(run.solver.failures, 0);
   const RunResult ilos = run_closed_loop(survey(LawKind::kIlos));
   EXPECT_LT(mean_abs_d(run), 0.25 * mean_abs_d(ilos));
+}
+
+// The same survey with GPS fixes (sigma 0.3 m, 1 Hz, seed 7): the MPC's mean
+// |d| after its first settle is below ILOS's on the same path.
+TEST(Survey, WithGpsTheMissionPresetHoldsTheSurveyTighterThanIlos) {
+  const auto mean_after_settle = [](const RunResult& run) {
+    const auto first_in = std::find_if(run.log.begin(), run.log.end(),
+                                       [](const LogRow& row) { return std::abs(row.d) <= 0.1; });
+    double sum = 0.0;
+    for (auto row = first_in; row != run.log.end(); ++row) sum += std::abs(row->d);
+    return sum / static_cast<double>(std::distance(first_in, run.log.end()));
+  };
+  Scenario mpc = survey(LawKind::kMpc);
+  scenarios::apply_preset(mpc, scenarios::Preset::kMission);
+  mpc.turn_radius = 5.0;
+  Scenario ilos = survey(LawKind::kIlos);
+  for (Scenario* s : {&mpc, &ilos}) {
+    s->navigation.sensor = navigation::SensorKind::kGps;
+    s->navigation.seed = 7;
+  }
+  const RunResult with_mpc = run_closed_loop(mpc);
+  const RunResult with_ilos = run_closed_loop(ilos);
+  ASSERT_TRUE(with_mpc.mission_complete);
+  EXPECT_LT(mean_after_settle(with_mpc), 0.8 * mean_after_settle(with_ilos));
+  EXPECT_LE(with_mpc.max_abs_r_ref, deg_to_rad(20.0) + 1e-12);
+}
+
+// The paper's stage-2 pick (Tp 30, Nsteps 10, Kd 1, Kbeta 5, Kdint 0.001) in
+// the paper's scenario (d0 0, beta0 pi, 0.2 m/s across): with the paper's OCP
+// it does not settle within 120 s; with current estimation and the mission
+// preset's anti-windup it settles within 60 s.
+TEST(PaperScenario, TheStageTwoPickSettlesWithinAMinuteWithTheCurrentEstimated) {
+  Scenario s = scenarios::preset_scenario(scenarios::Preset::kMission);
+  s.mpc.Tp = 30.0;
+  s.mpc.Nsteps = 10;
+  s.mpc.Kd = 1.0;
+  s.mpc.Kbeta = 5.0;
+  s.mpc.Kdint = 0.001;
+  s.current_estimation = true;
+  const RunResult run = run_closed_loop(s);
+  ASSERT_FALSE(run.legs.empty());
+  const indices::EpisodeIndices& first = run.legs.front().indices;
+  ASSERT_TRUE(first.settled);
+  ASSERT_TRUE(first.t_s.has_value());
+  EXPECT_LT(*first.t_s, 60.0);
+}
+
+// `--preset paper` is the paper's run: the indices of README's table.
+TEST(PaperScenario, ThePaperPresetGivesTheReadmeIndices) {
+  const RunResult run = run_closed_loop(scenarios::preset_scenario(scenarios::Preset::kPaper));
+  ASSERT_FALSE(run.legs.empty());
+  const indices::EpisodeIndices& first = run.legs.front().indices;
+  EXPECT_NEAR(first.H_par.value_or(NAN), 1.432, 5e-4);
+  EXPECT_NEAR(first.H_perp.value_or(NAN), 1.181, 5e-4);
+  EXPECT_NEAR(first.A2.value_or(NAN), 3.004, 5e-4);
+  EXPECT_NEAR(first.H2.value_or(NAN), 1.107, 5e-4);
+  EXPECT_NEAR(first.t_s.value_or(NAN), 39.4, 0.05);
 }
 
 // A lawnmower of 4 legs: each leg is its own episode, and the mission ends.

@@ -72,6 +72,11 @@ void apply_preset(Scenario& s, Preset preset) {
   s.mpc.path_model = true;
   s.current_estimation = true;
   s.mpc.d_int_zone = kMissionDintZone;
+  s.mpc.Tp = 15.0;  // s: 1.5 s control intervals, the paper's 3 s react late to a current
+  s.mpc.Nsteps = 10;
+  s.mpc.Kd = 2.0;
+  s.mpc.Kbeta = 0.3;
+  s.mpc.Kdint = 0.1;
 }
 
 Scenario preset_scenario(Preset preset) {
