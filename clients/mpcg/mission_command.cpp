@@ -29,6 +29,7 @@ struct MissionOptions {
   std::uint32_t mission_id = 1;
   double exit_after = -1.0;  // s; < 0: until SIGINT/SIGTERM
   std::string guidance;      // overrides the config's; "" keeps it (default mpc)
+  std::string turn_radius;   // overrides the config's (and the lawnmower's); "" keeps it
 };
 
 msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::Point>& points,
@@ -43,22 +44,48 @@ msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::P
   return mission;
 }
 
+/// A flag parsed as the scenario table parses it (the same name in errors).
+void apply_setting(scenarios::Scenario& scenario, const std::string& key,
+                   const std::string& value) {
+  for (const scenarios::SettingSpec& spec : scenarios::scenario_settings()) {
+    if (spec.key == key) spec.apply(scenario, value);
+  }
+}
+
+/// The scenario the mission comes from: the config's, else the default
+/// lawnmower's at --surge; --waypoints and --turn-radius on top. Checked as
+/// `mpcg simulate` checks it, so a radius the bound cannot fly (with the
+/// scenario's current) is refused naming turn-radius.
+scenarios::Scenario mission_scenario(const MissionOptions& o) {
+  scenarios::Scenario scenario = default_lawnmower_scenario();
+  scenario.U = o.surge;
+  if (!o.config.empty()) scenarios::apply_yaml_file(scenario, o.config);
+  if (!o.waypoints.empty()) {
+    scenario.waypoints = scenarios::parse_waypoints(o.waypoints);
+    if (o.turn_radius.empty()) scenario.turn_radius = 0.0;  // no lawnmower semicircles
+  }
+  if (!o.turn_radius.empty()) apply_setting(scenario, "turn-radius", o.turn_radius);
+  scenarios::validate(scenario);
+  return scenario;
+}
+
 int run_mission(const MissionOptions& o) {
+  const scenarios::Scenario scenario = mission_scenario(o);
   std::optional<msg::GuidanceConfig> config;
   msg::Mission mission = default_lawnmower_mission(o.vehicle, o.surge);
   mission.mission_id = o.mission_id;
   if (!o.config.empty()) {
-    scenarios::Scenario scenario;
-    scenarios::apply_yaml_file(scenario, o.config);
-    scenarios::validate(scenario);
     mission = waypoint_mission(o, scenario.waypoints, scenario.U, scenario.switch_distance);
     mission.guidance_law = scenario.guidance;
-    config = checks::to_guidance_config(scenarios::effective_mpc(scenario));
+    std::optional<navigation::CurrentEstimatorSettings> estimator;
+    if (scenario.current_estimation) estimator = scenario.current_estimator;
+    config = checks::to_guidance_config(scenarios::effective_mpc(scenario), estimator);
     config->vehicle_id = o.vehicle;
     config->config_id = o.mission_id;
   }
   if (!o.waypoints.empty())
-    mission = waypoint_mission(o, scenarios::parse_waypoints(o.waypoints), o.surge, 0.0);
+    mission = waypoint_mission(o, scenario.waypoints, o.surge, scenario.switch_distance);
+  mission.turn_radius = scenario.turn_radius;
   if (!o.guidance.empty()) mission.guidance_law = guidance::parse_law(o.guidance);
   checks::check(mission);  // refuse to publish what the server would reject
 
@@ -71,10 +98,14 @@ int run_mission(const MissionOptions& o) {
     configs.write(*config);
   }
   std::printf(
-      "mpcg mission: vehicle '%s', mission %u (%s, %zu waypoints, %g m/s)%s on %s domain %d\n",
+      "mpcg mission: vehicle '%s', mission %u (%s, %zu waypoints, turn radius %g m, %g m/s)%s "
+      "on %s domain %d\n",
       mission.vehicle_id.c_str(), mission.mission_id, msg::to_string(mission.kind),
-      checks::mission_waypoints(mission).size(), mission.surge_speed,
-      config ? " + guidance config" : "", o.process.dds.c_str(), o.process.domain);
+      checks::mission_waypoints(mission).size(), mission.turn_radius, mission.surge_speed,
+      config ? (config->current_estimation ? " + guidance config (current estimation on)"
+                                           : " + guidance config")
+             : "",
+      o.process.dds.c_str(), o.process.domain);
   std::fflush(stdout);
   // Transient-local samples live in this writer: stay up for late joiners.
   const double start = process::monotonic_seconds();
@@ -87,19 +118,35 @@ int run_mission(const MissionOptions& o) {
 
 }  // namespace
 
+namespace {
+
+// The default lawnmower (docs/scenarios.md), the one definition of it.
+constexpr double kLawnmowerLeg = 20.0;     // m
+constexpr double kLawnmowerSpacing = 5.0;  // m
+constexpr int kLawnmowerLegs = 4;
+
+}  // namespace
+
+double default_lawnmower_turn_radius() {
+  return 0.5 * kLawnmowerSpacing;  // a semicircle from one survey leg to the next
+}
+
 msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double surge_speed) {
   msg::Mission mission;
   mission.vehicle_id = vehicle_id;
   mission.mission_id = 1;
   mission.kind = msg::MissionKind::kLawnmower;
-  mission.lawnmower = {{0.0, 0.0}, 0.0, 20.0, 5.0, 4};
+  mission.lawnmower = {{0.0, 0.0}, 0.0, kLawnmowerLeg, kLawnmowerSpacing, kLawnmowerLegs};
   mission.surge_speed = surge_speed;
+  mission.turn_radius = default_lawnmower_turn_radius();
   return mission;
 }
 
 scenarios::Scenario default_lawnmower_scenario() {
   scenarios::Scenario scenario;
-  scenario.waypoints = path::lawnmower_waypoints({0.0, 0.0}, 0.0, 20.0, 5.0, 4);
+  scenario.waypoints =
+      path::lawnmower_waypoints({0.0, 0.0}, 0.0, kLawnmowerLeg, kLawnmowerSpacing, kLawnmowerLegs);
+  scenario.turn_radius = default_lawnmower_turn_radius();
   scenario.duration = 400.0;  // 95 m at 0.5 m/s, turns and current included
   return scenario;
 }
@@ -122,6 +169,9 @@ CommandRunner add_mission_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--guidance", o->guidance,
                       "guidance law: mpc | lcf | ilos (default: the config's, else mpc)");
+  command->add_option("--turn-radius", o->turn_radius,
+                      "join the lines by arcs of this radius [m]; 0 = corners (default: the "
+                      "config's; the lawnmower's is half its spacing)");
   command->add_option("--exit-after", o->exit_after, "exit after this many s (default: never)");
   return [command, o]() {
     if (!command->parsed()) return -1;

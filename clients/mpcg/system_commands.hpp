@@ -19,8 +19,12 @@ CommandRunner add_monitor_command(CLI::App& app);
 CommandRunner add_launch_command(CLI::App& app);
 
 /// The default mission (docs/scenarios.md): a lawnmower of 4 legs of
-/// 20 m, 5 m apart, from the origin along +x, at the scenario's U.
+/// 20 m, 5 m apart, from the origin along +x, at the scenario's U, turning
+/// on semicircles (default_lawnmower_turn_radius) from one leg to the next.
 msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double surge_speed);
+
+/// m, half the default lawnmower's spacing.
+double default_lawnmower_turn_radius();
 
 /// The scenario `mpcg launch` runs by default: `mpcg simulate`'s defaults
 /// with the default lawnmower's waypoints and a duration long enough to

@@ -3,7 +3,9 @@
 // NavState with the YawRateReference of the same seq; sends safe references
 // for vehicles whose NavState went stale (wall clock, also in lock-step,
 // where the vehicle republishes an unanswered NavState every few ms); Status
-// about once a second (process-wide under vehicle_id "", and per vehicle).
+// about once a second (process-wide under vehicle_id "", and per vehicle);
+// the CurrentEstimate of each vehicle that estimates the current, after
+// each of its references.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -45,6 +47,8 @@ class GuidanceServer {
         navs_(participant_->create_reader<msg::NavState>()),
         references_(participant_->create_writer<msg::YawRateReference>(process::stream_qos(
             *participant_, dds::MessageType::kYawRateReference, options.process.lockstep))),
+        estimates_(participant_->create_writer<msg::CurrentEstimate>(process::stream_qos(
+            *participant_, dds::MessageType::kCurrentEstimate, options.process.lockstep))),
         status_(*participant_, "guidance_server") {
     missions_.set_on_data([this] { wakeup_.notify(); });
     configs_.set_on_data([this] { wakeup_.notify(); });
@@ -68,7 +72,10 @@ class GuidanceServer {
       }
       for (const msg::NavState& nav : navs_.take()) {
         if (!serves(nav.vehicle_id)) continue;
-        if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) write(*ref);
+        if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
+          write(*ref);
+          write_estimate(nav.vehicle_id);
+        }
       }
       const double now = process::monotonic_seconds();
       if (now >= next_tick) {
@@ -107,6 +114,17 @@ class GuidanceServer {
     }
   }
 
+  // After the reference, so a lock-step vehicle is never kept waiting for it.
+  void write_estimate(const std::string& vehicle_id) {
+    const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
+    if (!estimate) return;
+    try {
+      estimates_.write(*estimate);
+    } catch (const std::exception& error) {
+      spdlog::error("guidance_server: current estimate not published: {}", error.what());
+    }
+  }
+
   void publish_status(bool force) {
     if (!force && !status_.due()) return;
     service::Counters total = service_.counters();
@@ -130,6 +148,7 @@ class GuidanceServer {
   dds::Reader<msg::GuidanceConfig> configs_;
   dds::Reader<msg::NavState> navs_;
   dds::Writer<msg::YawRateReference> references_;
+  dds::Writer<msg::CurrentEstimate> estimates_;
   process::StatusPublisher status_;
   process::Wakeup wakeup_;
 };

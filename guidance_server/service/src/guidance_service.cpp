@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+
 #include "mpcg/common/input_error.hpp"
 #include "vehicle_session.hpp"
 
@@ -40,16 +42,27 @@ void GuidanceService::reject(const std::string& vehicle_id, const std::string& w
   last_logged_ = text;
 }
 
+const VehicleSession* GuidanceService::find(const std::string& vehicle_id) const {
+  const auto found = sessions_.find(vehicle_id);
+  return found == sessions_.end() ? nullptr : found->second.get();
+}
+
 bool GuidanceService::on_mission(const msg::Mission& mission) {
-  std::vector<path::Point> waypoints;
+  std::optional<path::Path> path;
   try {
-    waypoints = checks::mission_waypoints(mission);
+    path = checks::mission_path(mission);
+    const VehicleSession* known = find(mission.vehicle_id);
+    const double current =
+        known ? known->current_allowance() : std::abs(options_.mpc_defaults.nu_hat);
+    checks::require_flyable_turns("Mission.turn_radius", mission.turn_radius,
+                                  mission.surge_speed + current,
+                                  known ? known->r_max() : options_.mpc_defaults.r_max);
   } catch (const InputError& error) {
     reject(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id), error.what());
     return false;
   }
   VehicleSession& vehicle = session(mission.vehicle_id);
-  vehicle.set_mission(mission, waypoints);
+  vehicle.set_mission(mission, std::move(*path));
   ++vehicle.counters.received;
   ++total_.received;
   return true;
@@ -57,18 +70,41 @@ bool GuidanceService::on_mission(const msg::Mission& mission) {
 
 bool GuidanceService::on_config(const msg::GuidanceConfig& config) {
   mpc::MpcSettings settings;
+  std::optional<navigation::CurrentEstimatorSettings> estimator;
   try {
     // U arrives with the mission; any positive value validates the rest.
     settings = checks::to_mpc_settings(config, options_.mpc_defaults, options_.mpc_defaults.U);
+    estimator = checks::to_estimator_settings(config);
+    check_turns(config, settings, estimator.has_value());
   } catch (const InputError& error) {
     reject(config.vehicle_id, "GuidanceConfig " + std::to_string(config.config_id), error.what());
     return false;
   }
   VehicleSession& vehicle = session(config.vehicle_id);
-  vehicle.set_config(config, settings);
+  vehicle.set_config(config, settings, estimator);
   ++vehicle.counters.received;
   ++total_.received;
   return true;
+}
+
+// A new yaw-rate bound (or current allowance) must still fly the arcs of
+// the mission the vehicle is on; the field named is the bound's.
+void GuidanceService::check_turns(const msg::GuidanceConfig& config,
+                                  const mpc::MpcSettings& settings, bool estimation) const {
+  const VehicleSession* known = find(config.vehicle_id);
+  if (!known || !known->mission()) return;
+  const msg::Mission& mission = *known->mission();
+  const std::optional<msg::CurrentEstimate>& estimate = known->current_estimate();
+  double current = std::abs(settings.nu_hat);
+  if (estimation) current = estimate ? std::hypot(estimate->nu_x, estimate->nu_y) : 0.0;
+  checks::require_flyable_turns("GuidanceConfig.r_max", mission.turn_radius,
+                                mission.surge_speed + current, settings.r_max);
+}
+
+std::optional<msg::CurrentEstimate> GuidanceService::current_estimate(
+    const std::string& vehicle_id) const {
+  const VehicleSession* known = find(vehicle_id);
+  return known ? known->current_estimate() : std::nullopt;
 }
 
 std::optional<msg::YawRateReference> GuidanceService::on_nav_state(const msg::NavState& nav,

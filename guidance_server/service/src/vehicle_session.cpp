@@ -58,27 +58,30 @@ bool same_sample(const msg::NavState& a, const msg::NavState& b) {
 VehicleSession::VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options)
     : vehicle_id_(std::move(vehicle_id)), options_(options) {}
 
-bool VehicleSession::set_mission(const msg::Mission& mission,
-                                 const std::vector<path::Point>& waypoints) {
+bool VehicleSession::set_mission(const msg::Mission& mission, path::Path path) {
   if (mission_ && *mission_ == mission) return false;
   // A different mission for a vehicle already on one starts from its first
   // line; the first one this server sees may be a resume after a restart.
   const Start start = mission_ ? Start::kFirstLine : Start::kNearest;
   mission_ = mission;
-  lines_ = path::lines_from_waypoints(waypoints);
+  path_ = std::move(path);
   current_line_ = 0;
   complete_ = false;
   restart_guidance(start);
-  spdlog::info("guidance: vehicle '{}': mission {} with {} lines at {} m/s", vehicle_id_,
-               mission.mission_id, lines_.size(), mission.surge_speed);
+  spdlog::info("guidance: vehicle '{}': mission {} with {} segments (turn radius {} m) at {} m/s",
+               vehicle_id_, mission.mission_id, path_->segments().size(), mission.turn_radius,
+               mission.surge_speed);
   return true;
 }
 
-bool VehicleSession::set_config(const msg::GuidanceConfig& config,
-                                const mpc::MpcSettings& settings) {
+bool VehicleSession::set_config(
+    const msg::GuidanceConfig& config, const mpc::MpcSettings& settings,
+    const std::optional<navigation::CurrentEstimatorSettings>& estimator) {
   if (config_ && *config_ == config) return false;
   config_ = config;
   config_settings_ = settings;
+  estimator_ = estimator;
+  if (!estimator_) estimate_.reset();
   // Before the first sample the mission's own start rule still applies.
   restart_guidance(guidance_ ? Start::kCurrent : next_start_);
   spdlog::info(
@@ -137,11 +140,37 @@ double VehicleSession::r_max() const {
   return config_settings_ ? config_settings_->r_max : options_.mpc_defaults.r_max;
 }
 
+// With estimation on, the magnitude of the latest estimate (none yet: 0, so
+// a mission sent before the first fix is judged on the surge alone); off,
+// the configured |nu_hat|, the current the model is told about.
+double VehicleSession::current_allowance() const {
+  if (estimator_) return estimate_ ? std::hypot(estimate_->nu_x, estimate_->nu_y) : 0.0;
+  return std::abs(config_settings_ ? config_settings_->nu_hat : options_.mpc_defaults.nu_hat);
+}
+
+void VehicleSession::record_estimate(const msg::NavState& nav) {
+  const std::optional<navigation::CurrentEstimate> estimate = guidance_->current_estimate();
+  if (!estimate) return;
+  msg::CurrentEstimate out;
+  out.vehicle_id = vehicle_id_;
+  out.stamp = nav.stamp;
+  out.seq = nav.seq;
+  out.mission_id = mission_->mission_id;
+  out.nu_x = estimate->nu_x;
+  out.nu_y = estimate->nu_y;
+  out.sigma_x = estimate->sigma_x;
+  out.sigma_y = estimate->sigma_y;
+  out.cov_xy = estimate->covariance(0, 1);
+  out.valid = estimate->valid;
+  out.samples = estimate->samples;
+  estimate_ = out;
+}
+
 void VehicleSession::build_guidance(path::Point position) {
   mpc::MpcSettings settings = config_settings_ ? *config_settings_ : options_.mpc_defaults;
   settings.U = mission_->surge_speed;
   std::size_t start = 0;
-  if (next_start_ == Start::kNearest) start = nearest_line(lines_, position);
+  if (next_start_ == Start::kNearest) start = nearest_segment(*path_, position);
   // Not the nearest line from the current one on: a lawnmower's next leg is
   // one spacing away, so a vehicle blown off its leg during an outage can be
   // nearer a later leg, and the last leg ends beside the first one's start,
@@ -149,18 +178,17 @@ void VehicleSession::build_guidance(path::Point position) {
   // follower moves on from the current line by itself if the vehicle went
   // past its end.
   if (next_start_ == Start::kCurrent) start = current_line_;
-  const std::vector<path::Line> remaining(lines_.begin() + static_cast<std::ptrdiff_t>(start),
-                                          lines_.end());
-  path::PathFollower follower(remaining, mission_->switch_distance);
   guidance::LawSettings law;
   law.kind = mission_->guidance_law;
   law.mpc = settings;
-  guidance_ = guidance::make_guidance(law, std::move(follower), mission_->surge_speed);
-  line_offset_ = start;
+  law.current_estimator = estimator_;
+  guidance_ = guidance::make_guidance(
+      law, follower_from(*path_, mission_->switch_distance, start), mission_->surge_speed);
   current_line_ = start;
   if (start > 0) {
-    spdlog::info("guidance: vehicle '{}': resuming on line {} of {} (nearest to ({:.2f}, {:.2f}))",
-                 vehicle_id_, start, lines_.size(), position.x, position.y);
+    spdlog::info(
+        "guidance: vehicle '{}': resuming on segment {} of {} (nearest to ({:.2f}, {:.2f}))",
+        vehicle_id_, start, path_->segments().size(), position.x, position.y);
   }
 }
 
@@ -216,8 +244,9 @@ msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
     if (!guidance_) build_guidance({nav.x, nav.y});
     const guidance::GuidanceOutput out =
         guidance_->step({guidance_time(nav), nav.x, nav.y, nav.psi, nav.u, nav.r});
-    current_line_ = line_offset_ + out.line;
+    current_line_ = out.line;
     complete_ = out.mission_complete;
+    record_estimate(nav);
     if (complete_) {
       spdlog::info("guidance: vehicle '{}': mission {} complete", vehicle_id_,
                    mission_->mission_id);

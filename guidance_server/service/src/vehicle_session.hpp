@@ -20,10 +20,18 @@ class VehicleSession {
   VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options);
 
   /// Both return false when the message repeats what the session has.
-  bool set_mission(const msg::Mission& mission, const std::vector<path::Point>& waypoints);
-  bool set_config(const msg::GuidanceConfig& config, const mpc::MpcSettings& settings);
+  bool set_mission(const msg::Mission& mission, path::Path path);
+  bool set_config(const msg::GuidanceConfig& config, const mpc::MpcSettings& settings,
+                  const std::optional<navigation::CurrentEstimatorSettings>& estimator);
 
   bool has_mission() const { return mission_.has_value(); }
+  const std::optional<msg::Mission>& mission() const { return mission_; }
+  /// rad/s, the yaw-rate bound of the configuration in use.
+  double r_max() const;
+  /// m/s, the current the turn-radius check allows for (guidance_service.hpp).
+  double current_allowance() const;
+  /// The estimate after the last NavState answered, while estimation is on.
+  const std::optional<msg::CurrentEstimate>& current_estimate() const { return estimate_; }
   /// Whether `nav` is older than a NavState answered already (overtaken on
   /// the way: delayed or reordered) by at most kLateWindow samples; further
   /// back, or any older seq once NavState has gone stale, means the source
@@ -45,19 +53,20 @@ class VehicleSession {
   msg::YawRateReference solve(const msg::NavState& nav);
   msg::YawRateReference safe_reference(const msg::NavState& nav, msg::SolverStatus status) const;
   void restart_guidance(Start start);
-  double r_max() const;
+  void record_estimate(const msg::NavState& nav);
   double sample_time() const;
   double guidance_time(const msg::NavState& nav);
 
   std::string vehicle_id_;
   const GuidanceServiceOptions& options_;
   std::optional<msg::Mission> mission_;
-  std::vector<path::Line> lines_;
+  std::optional<path::Path> path_;  // the mission's lines and arcs
   std::optional<msg::GuidanceConfig> config_;
   std::optional<mpc::MpcSettings> config_settings_;  // validated, U set at build
+  std::optional<navigation::CurrentEstimatorSettings> estimator_;  // estimation on
+  std::optional<msg::CurrentEstimate> estimate_;
   std::unique_ptr<guidance::GuidanceLaw> guidance_;
-  std::size_t line_offset_ = 0;  // lines_ index of the guidance's line 0
-  std::size_t current_line_ = 0;
+  std::size_t current_line_ = 0;  // the active segment of path_
   Start next_start_ = Start::kNearest;
   bool complete_ = false;
 

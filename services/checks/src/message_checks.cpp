@@ -1,6 +1,7 @@
 #include "mpcg/checks/message_checks.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "mpcg/common/input_error.hpp"
@@ -22,16 +23,18 @@ void require_within(const std::string& field, double value, double limit) {
 }
 
 // Re-labels an InputError from a component ("Tp") in the message's terms
-// ("GuidanceConfig.Tp"), so the log names what the sender got wrong.
+// ("GuidanceConfig.Tp"), so the log names what the sender got wrong: the
+// component's field, less `strip` if it starts with it, after `prefix`.
 template <class Function>
-auto relabel(const std::string& prefix, Function&& function) {
+auto relabel(const std::string& prefix, Function&& function, const std::string& strip = "") {
   try {
     return function();
   } catch (const InputError& error) {
     const std::string what = error.what();
     const auto colon = what.find(": ");
-    throw InputError(prefix + error.field(),
-                     colon == std::string::npos ? what : what.substr(colon + 2));
+    std::string field = error.field();
+    if (!strip.empty() && field.rfind(strip, 0) == 0) field = field.substr(strip.size());
+    throw InputError(prefix + field, colon == std::string::npos ? what : what.substr(colon + 2));
   }
 }
 
@@ -74,6 +77,23 @@ struct SettingOf {
   MPCG_SETTING(acceptable_tol, ipopt.acceptable_tol)
   MPCG_SETTING(max_iter, ipopt.max_iter)
   MPCG_SETTING(d_int_zone, d_int_zone)
+  MPCG_SETTING(path_model, path_model)
+  MPCG_NOT_A_SETTING(current_estimation)  // the estimator's, not the MPC's (to_estimator_settings)
+  MPCG_NOT_A_SETTING(current_estimator)
+};
+
+/// Where each CurrentEstimatorConfig member lives in
+/// navigation::CurrentEstimatorSettings, as SettingOf for the MPC.
+struct EstimatorSettingOf {
+  MPCG_SETTING(position_noise, filter.position_noise)
+  MPCG_SETTING(current_noise, filter.current_noise)
+  MPCG_SETTING(initial_current_sigma, filter.initial_current_sigma)
+  MPCG_SETTING(gate, filter.gate)
+  MPCG_SETTING(max_consecutive_rejections, filter.max_consecutive_rejections)
+  MPCG_SETTING(fix_sigma, fix_sigma)
+  MPCG_SETTING(max_gap, max_gap)
+  MPCG_SETTING(min_samples, min_samples)
+  MPCG_SETTING(valid_sigma, valid_sigma)
 #undef MPCG_NOT_A_SETTING
 #undef MPCG_SETTING
 };
@@ -121,7 +141,26 @@ void check(const msg::NavState& nav, const NavLimits& limits) {
 }
 
 void check(const msg::Mission& mission) {
-  mission_waypoints(mission);
+  mission_path(mission);
+}
+
+path::Path mission_path(const msg::Mission& mission) {
+  const std::vector<path::Point> points = mission_waypoints(mission);
+  require_non_negative("Mission.turn_radius", mission.turn_radius);
+  // The one construction of a mission's arcs (scenarios::mission_path uses it too).
+  return relabel(
+      "Mission.turn_radius",
+      [&] { return path::Path::from_waypoints(points, mission.turn_radius); }, "turn-radius");
+}
+
+void require_flyable_turns(const std::string& field, double turn_radius, double speed,
+                           double r_max) {
+  if (turn_radius <= 0.0 || turn_radius * r_max >= speed) return;
+  throw InputError(field, "a radius of " + std::to_string(turn_radius) +
+                              " m needs a yaw rate of " + std::to_string(speed / turn_radius) +
+                              " rad/s at " + std::to_string(speed) +
+                              " m/s over ground; the bound r_max is " + std::to_string(r_max) +
+                              " rad/s");
 }
 
 std::vector<path::Point> mission_waypoints(const msg::Mission& mission) {
@@ -183,11 +222,39 @@ mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSett
   return base;
 }
 
-msg::GuidanceConfig to_guidance_config(const mpc::MpcSettings& settings) {
+std::optional<navigation::CurrentEstimatorSettings> to_estimator_settings(
+    const msg::GuidanceConfig& config) {
+  if (!config.current_estimation) return std::nullopt;
+  navigation::CurrentEstimatorSettings settings;
+#define MPCG_TO_SETTING(name) \
+  copy_setting(config.current_estimator.name, EstimatorSettingOf::name(settings));
+  MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(MPCG_TO_SETTING)
+#undef MPCG_TO_SETTING
+  // "current-estimator.fix_sigma" is "GuidanceConfig.current_estimator.fix_sigma" here.
+  relabel(
+      "GuidanceConfig.current_estimator.",
+      [&] {
+        navigation::validate(settings);
+        return 0;
+      },
+      "current-estimator.");
+  return settings;
+}
+
+msg::GuidanceConfig to_guidance_config(
+    const mpc::MpcSettings& settings,
+    const std::optional<navigation::CurrentEstimatorSettings>& estimator) {
   msg::GuidanceConfig config;
 #define MPCG_FROM_SETTING(name) copy_setting(SettingOf::name(settings), config.name);
   MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_FROM_SETTING)
 #undef MPCG_FROM_SETTING
+  config.current_estimation = estimator.has_value();
+  if (estimator) {
+#define MPCG_FROM_SETTING(name) \
+  copy_setting(EstimatorSettingOf::name(*estimator), config.current_estimator.name);
+    MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(MPCG_FROM_SETTING)
+#undef MPCG_FROM_SETTING
+  }
   return config;
 }
 

@@ -27,6 +27,7 @@ static_assert(same_text(mpcg_TOPIC_GUIDANCE_CONFIG, kTopicGuidanceConfig));
 static_assert(same_text(mpcg_TOPIC_YAW_RATE_REFERENCE, kTopicYawRateReference));
 static_assert(same_text(mpcg_TOPIC_ACTUATOR_COMMAND, kTopicActuatorCommand));
 static_assert(same_text(mpcg_TOPIC_STATUS, kTopicStatus));
+static_assert(same_text(mpcg_TOPIC_CURRENT_ESTIMATE, kTopicCurrentEstimate));
 static_assert(mpcg_NAV_SOURCE_FILTER == static_cast<int>(msg::NavSource::kFilter));
 static_assert(mpcg_MISSION_KIND_LAWNMOWER == static_cast<int>(msg::MissionKind::kLawnmower));
 static_assert(mpcg_GUIDANCE_LAW_LOS == static_cast<int>(msg::GuidanceLaw::kLos));
@@ -120,6 +121,7 @@ MPCG_CYCLONE_CONVERT(Time, MPCG_MSG_TIME_FIELDS)
 MPCG_CYCLONE_CONVERT(Point2, MPCG_MSG_POINT2_FIELDS)
 MPCG_CYCLONE_CONVERT(LawnmowerPattern, MPCG_MSG_LAWNMOWER_PATTERN_FIELDS)
 MPCG_CYCLONE_CONVERT(HorizonPoint, MPCG_MSG_HORIZON_POINT_FIELDS)
+MPCG_CYCLONE_CONVERT(CurrentEstimatorConfig, MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS)
 
 /// The C sequence points into `buffer` (not owned: _release = false).
 template <class Plain, class CElement, class CSequence>
@@ -166,5 +168,6 @@ MPCG_CYCLONE_CONVERT(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS)
 MPCG_CYCLONE_CONVERT(YawRateReference, MPCG_MSG_YAW_RATE_REFERENCE_FIELDS)
 MPCG_CYCLONE_CONVERT(ActuatorCommand, MPCG_MSG_ACTUATOR_COMMAND_FIELDS)
 MPCG_CYCLONE_CONVERT(Status, MPCG_MSG_STATUS_FIELDS)
+MPCG_CYCLONE_CONVERT(CurrentEstimate, MPCG_MSG_CURRENT_ESTIMATE_FIELDS)
 
 }  // namespace mpcg::dds::detail

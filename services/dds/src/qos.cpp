@@ -76,6 +76,13 @@ QosProfile default_qos(MessageType type, const QosTiming& timing) {
       qos.deadline = timing.status_deadline;
       qos.liveliness_lease = timing.liveliness_lease;
       break;
+    case MessageType::kCurrentEstimate:
+      // Only while estimation is on: a deadline would count a vehicle that
+      // never estimates, so there is none.
+      qos.durability = Durability::kVolatile;
+      qos.deadline = 0.0;
+      qos.liveliness_lease = timing.liveliness_lease;
+      break;
   }
   return qos;
 }

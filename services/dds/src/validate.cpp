@@ -77,6 +77,11 @@ void validate_bounds(const msg::ActuatorCommand& s) {
   check_enum("ActuatorCommand.mode", s.mode, msg::ActuatorMode::kSafeHold);
 }
 
+void validate_bounds(const msg::CurrentEstimate& s) {
+  check_string("CurrentEstimate.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
+  check_time("CurrentEstimate.stamp", s.stamp);
+}
+
 void validate_bounds(const msg::Status& s) {
   check_string("Status.vehicle_id", s.vehicle_id, msg::kVehicleIdMax);
   check_string("Status.process", s.process, msg::kProcessNameMax);

@@ -8,6 +8,16 @@
 // vehicle without a mission) is rejected with a logged reason and counted;
 // the session keeps its previous mission, configuration and solver state.
 //
+// Turn radius (Mission.turn_radius, tangent arcs between the lines): refused
+// when negative or not finite, when a leg is too short for its arcs, and
+// when the yaw-rate bound cannot fly it, R < (U + c) / r_max. The server
+// does not know the current c: it takes the magnitude of the vehicle's
+// latest current estimate when its configuration has current_estimation
+// (0 before the first estimate), else |nu_hat| of its configuration. A
+// GuidanceConfig whose r_max (or nu_hat) would make the mission's arcs
+// unflyable is refused naming GuidanceConfig.r_max. Estimator settings out
+// of range are refused naming them (GuidanceConfig.current_estimator.gate).
+//
 // Where a session starts following its mission (documented in
 // docs/integration.md):
 // - the first mission this service sees for a vehicle: the line nearest to
@@ -78,6 +88,10 @@ class GuidanceService {
   /// new solve, so a repeat never changes the trajectory.
   std::optional<msg::YawRateReference> on_nav_state(const msg::NavState& nav, double now);
 
+  /// The current estimate of `vehicle_id` after its last answered NavState,
+  /// while its configuration has current_estimation (the CurrentEstimate topic).
+  std::optional<msg::CurrentEstimate> current_estimate(const std::string& vehicle_id) const;
+
   /// Safe references (r_ref = 0, kStaleNav) for every vehicle whose
   /// NavState is older than stale_after at `now`; call it once per Ts.
   std::vector<msg::YawRateReference> stale_references(double now);
@@ -92,6 +106,9 @@ class GuidanceService {
 
  private:
   VehicleSession& session(const std::string& vehicle_id);
+  const VehicleSession* find(const std::string& vehicle_id) const;
+  void check_turns(const msg::GuidanceConfig& config, const mpc::MpcSettings& settings,
+                   bool estimation) const;
   void reject(const std::string& vehicle_id, const std::string& what, const std::string& reason);
 
   GuidanceServiceOptions options_;

@@ -7,11 +7,15 @@
 // carry on with their previous state.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "mpcg/dds/messages.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/navigation/current_estimator.hpp"
 #include "mpcg/path/line.hpp"
+#include "mpcg/path/path.hpp"
 
 namespace mpcg::checks {
 
@@ -30,20 +34,41 @@ struct NavLimits {
 void check(const msg::NavState& nav, const NavLimits& limits = {});
 
 /// vehicle_id non-empty, surge_speed > 0, switch_distance >= 0, the MPC law,
-/// and a path with at least two distinct finite waypoints.
+/// a path with at least two distinct finite waypoints, and a turn radius
+/// (finite, >= 0) whose arcs fit the legs (mission_path).
 void check(const msg::Mission& mission);
 
 /// The mission's waypoints (kWaypoints) or its lawnmower expanded
-/// (mpcg::path::lawnmower_waypoints). Runs check(mission) first.
+/// (mpcg::path::lawnmower_waypoints). Checks all but the turn radius.
 std::vector<path::Point> mission_waypoints(const msg::Mission& mission);
+
+/// The mission's path: its waypoints joined by tangent arcs of turn_radius
+/// (path::Path::from_waypoints, as scenarios::mission_path). Throws
+/// mpcg::InputError naming the field ("Mission.turn_radius" for a negative
+/// or non-finite radius, or one whose arcs do not fit a leg).
+path::Path mission_path(const msg::Mission& mission);
+
+/// Throws mpcg::InputError(field) if arcs of `turn_radius` (m; 0: none) need
+/// more than `r_max` (rad/s) at `speed` (m/s over ground: the surge plus the
+/// current at worst), i.e. turn_radius < speed / r_max.
+void require_flyable_turns(const std::string& field, double turn_radius, double speed,
+                           double r_max);
 
 /// `base` with every field the configuration carries, checked by
 /// mpc::validate (field names prefixed "GuidanceConfig."). `U` is the model
 /// speed, which comes with the mission rather than the configuration.
 mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSettings base,
                                  double U);
-/// The configuration that reproduces `settings` (the reverse of the above).
-msg::GuidanceConfig to_guidance_config(const mpc::MpcSettings& settings);
+/// The current estimator a configuration asks for: empty when
+/// current_estimation is off, else its settings checked by
+/// navigation::validate (fields named "GuidanceConfig.current_estimator.gate", ...).
+std::optional<navigation::CurrentEstimatorSettings> to_estimator_settings(
+    const msg::GuidanceConfig& config);
+/// The configuration that reproduces `settings` and `estimator` (the reverse
+/// of the two above).
+msg::GuidanceConfig to_guidance_config(
+    const mpc::MpcSettings& settings,
+    const std::optional<navigation::CurrentEstimatorSettings>& estimator = std::nullopt);
 
 /// Finite fields, |r_ref| <= r_max (the guidance's bound; r_max <= 0 skips
 /// that test), u_ref >= 0.

@@ -145,10 +145,11 @@ struct Mission {
   double surge_speed = 0.0;       ///< m/s, through the water
   GuidanceLaw guidance_law = GuidanceLaw::kMpc;
   double switch_distance = 0.0;  ///< m
+  double turn_radius = 0.0;      ///< m, tangent arcs join the lines (path::Path); 0: corners
 };
 // clang-format off
 #define MPCG_MSG_MISSION_FIELDS(X) X(vehicle_id) X(mission_id) X(kind) X(waypoints) \
-  X(lawnmower) X(surge_speed) X(guidance_law) X(switch_distance)
+  X(lawnmower) X(surge_speed) X(guidance_law) X(switch_distance) X(turn_radius)
 // clang-format on
 MPCG_MSG_CHECK_FIELDS(Mission, MPCG_MSG_MISSION_FIELDS);
 
@@ -156,6 +157,26 @@ MPCG_MSG_CHECK_FIELDS(Mission, MPCG_MSG_MISSION_FIELDS);
 
 enum class PredictionModel : std::uint32_t { kLinear, kSin };
 enum class HorizonMode : std::uint32_t { kAcado, kControlHorizon };
+
+/// The current estimator's settings (mpcg::navigation::CurrentEstimatorSettings,
+/// whose defaults these are: checked by tests/integration/test_estimate_wire.cpp).
+struct CurrentEstimatorConfig {
+  double position_noise = 0.02;         ///< m / sqrt(s)
+  double current_noise = 0.002;         ///< m/s / sqrt(s)
+  double initial_current_sigma = 0.1;   ///< m/s
+  double gate = 13.8155;                ///< squared Mahalanobis distance
+  std::int32_t max_consecutive_rejections = 5;
+  double fix_sigma = 0.3;               ///< m
+  double max_gap = 10.0;                ///< s
+  std::int32_t min_samples = 30;
+  double valid_sigma = 0.03;            ///< m/s
+};
+// clang-format off
+#define MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(X) X(position_noise) X(current_noise) \
+  X(initial_current_sigma) X(gate) X(max_consecutive_rejections) X(fix_sigma) X(max_gap) \
+  X(min_samples) X(valid_sigma)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(CurrentEstimatorConfig, MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS);
 
 /// client -> guidance_server: the MPC parameters (mpcg::mpc::MpcSettings);
 /// reliable, transient-local. Defaults are MpcSettings' defaults.
@@ -181,12 +202,16 @@ struct GuidanceConfig {
   double acceptable_tol = 1e-4;  ///< Ipopt "acceptable_tol"
   std::int32_t max_iter = 100;   ///< Ipopt "max_iter" per solve
   double d_int_zone = 0.0;       ///< m, anti-windup zone of d_int (0: always integrate)
+  bool path_model = false;       ///< predict along the path's lines and arcs
+  bool current_estimation = false;  ///< estimate the current (nu_hat then unused)
+  CurrentEstimatorConfig current_estimator;  ///< used when current_estimation
 };
 // clang-format off
 #define MPCG_MSG_GUIDANCE_CONFIG_FIELDS(X) X(vehicle_id) X(config_id) X(Tp) X(Nsteps) \
   X(horizon_mode) X(Ts) X(model) X(use_dint) X(Kd) X(Kbeta) X(Kdint) X(r_max) X(beta_bound) \
   X(nu_hat) X(collocation_degree) X(elements_per_interval) X(max_solve_time) X(tol) \
-  X(acceptable_tol) X(max_iter) X(d_int_zone)
+  X(acceptable_tol) X(max_iter) X(d_int_zone) X(path_model) X(current_estimation) \
+  X(current_estimator)
 // clang-format on
 MPCG_MSG_CHECK_FIELDS(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS);
 
@@ -263,6 +288,29 @@ struct ActuatorCommand {
 // clang-format on
 MPCG_MSG_CHECK_FIELDS(ActuatorCommand, MPCG_MSG_ACTUATOR_COMMAND_FIELDS);
 
+// --------------------------------------------------------- CurrentEstimate
+
+/// guidance_server -> operators and the recorder: the water current the
+/// guidance estimates, each guidance sample while estimation is on.
+struct CurrentEstimate {
+  std::string vehicle_id;  ///< key
+  Time stamp;              ///< the stamp of the NavState it includes
+  std::uint64_t seq = 0;   ///< the seq of that NavState
+  std::uint32_t mission_id = 0;
+  double nu_x = 0.0;     ///< m/s, earth frame
+  double nu_y = 0.0;     ///< m/s, earth frame
+  double sigma_x = 0.0;  ///< m/s
+  double sigma_y = 0.0;  ///< m/s
+  double cov_xy = 0.0;   ///< (m/s)^2
+  bool valid = false;    ///< converged
+  std::int32_t samples = 0;  ///< fixes fused since the estimator last reset
+};
+// clang-format off
+#define MPCG_MSG_CURRENT_ESTIMATE_FIELDS(X) X(vehicle_id) X(stamp) X(seq) X(mission_id) \
+  X(nu_x) X(nu_y) X(sigma_x) X(sigma_y) X(cov_xy) X(valid) X(samples)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(CurrentEstimate, MPCG_MSG_CURRENT_ESTIMATE_FIELDS);
+
 // ------------------------------------------------------------------ Status
 
 enum class ProcessState : std::uint32_t { kStarting, kRunning, kDegraded, kStopping, kFailed };
@@ -302,6 +350,8 @@ MPCG_MSG_DECLARE_EQUALITY(Mission)
 MPCG_MSG_DECLARE_EQUALITY(GuidanceConfig)
 MPCG_MSG_DECLARE_EQUALITY(YawRateReference)
 MPCG_MSG_DECLARE_EQUALITY(ActuatorCommand)
+MPCG_MSG_DECLARE_EQUALITY(CurrentEstimatorConfig)
+MPCG_MSG_DECLARE_EQUALITY(CurrentEstimate)
 MPCG_MSG_DECLARE_EQUALITY(Status)
 #undef MPCG_MSG_DECLARE_EQUALITY
 

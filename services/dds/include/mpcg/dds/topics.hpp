@@ -13,6 +13,7 @@ inline constexpr const char* kTopicGuidanceConfig = "mpcg/guidance_config";
 inline constexpr const char* kTopicYawRateReference = "mpcg/yaw_rate_reference";
 inline constexpr const char* kTopicActuatorCommand = "mpcg/actuator_command";
 inline constexpr const char* kTopicStatus = "mpcg/status";
+inline constexpr const char* kTopicCurrentEstimate = "mpcg/current_estimate";
 
 /// Every topic type: X(Struct, Enumerator, default topic), the list that the
 /// MessageType enumerators, MessageTraits, the topic and type names and each
@@ -23,7 +24,8 @@ inline constexpr const char* kTopicStatus = "mpcg/status";
   X(GuidanceConfig, kGuidanceConfig, kTopicGuidanceConfig)       \
   X(YawRateReference, kYawRateReference, kTopicYawRateReference) \
   X(ActuatorCommand, kActuatorCommand, kTopicActuatorCommand)    \
-  X(Status, kStatus, kTopicStatus)
+  X(Status, kStatus, kTopicStatus)                               \
+  X(CurrentEstimate, kCurrentEstimate, kTopicCurrentEstimate)
 
 enum class MessageType {
 #define MPCG_DDS_ENUMERATOR(Struct, Enumerator, topic) Enumerator,

@@ -18,5 +18,6 @@ void validate_bounds(const msg::GuidanceConfig& sample);
 void validate_bounds(const msg::YawRateReference& sample);
 void validate_bounds(const msg::ActuatorCommand& sample);
 void validate_bounds(const msg::Status& sample);
+void validate_bounds(const msg::CurrentEstimate& sample);
 
 }  // namespace mpcg::dds

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mpcg/mpc/mpc_solver.hpp"
+#include "mpcg/navigation/current_estimator.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/path/path_follower.hpp"
 
@@ -65,6 +66,9 @@ class GuidanceLaw {
   /// The law's plan over its horizon from the last sample, as far as it has
   /// one (the MPC's last successful plan); empty for a law that plans nothing.
   virtual std::vector<mpc::PredictedPoint> prediction() const { return {}; }
+  /// The water current the law estimates, if it runs an estimator (the MPC
+  /// with LawSettings::current_estimator); read by the guidance_server.
+  virtual std::optional<navigation::CurrentEstimate> current_estimate() const { return {}; }
 };
 
 /// A law that follows a mission's lines. The base owns the leg switching and

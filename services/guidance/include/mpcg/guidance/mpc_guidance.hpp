@@ -33,7 +33,7 @@ class MpcGuidance final : public LineFollowingLaw {
 
   const mpc::MpcSolver& solver() const { return solver_; }
   /// The current estimate, if the law estimates one.
-  std::optional<navigation::CurrentEstimate> current_estimate() const;
+  std::optional<navigation::CurrentEstimate> current_estimate() const override;
 
  private:
   void step_on_line(const Navigation& navigation, std::optional<double> dt,
