@@ -50,6 +50,7 @@ std::string write_default_scenario(const fs::path& out) {
          << "]";
   }
   yaml << "]\n";
+  yaml << "turn-radius: " << scenario.turn_radius << "  # semicircles between the survey legs\n";
   return file.string();
 }
 

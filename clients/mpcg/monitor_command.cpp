@@ -1,5 +1,6 @@
-// mpcg monitor: a line a second per vehicle from the YawRateReference and
-// Status topics: active line, d, beta, r_ref, solve time, deadline misses.
+// mpcg monitor: a line a second per vehicle from the YawRateReference,
+// Status and CurrentEstimate topics: active line, d, beta, r_ref, solve
+// time, deadline misses, and the current estimate while there is one.
 // --json prints the same as one JSON object per line (SI units), for scripts
 // and tests; --duration ends it.
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -27,17 +28,39 @@ struct MonitorOptions {
   bool json = false;
 };
 
-void print_text(double t, const msg::YawRateReference& r, const msg::Status* status) {
+// What one vehicle's line is made of (the Status and the estimate may be missing).
+struct VehicleView {
+  const msg::YawRateReference& reference;
+  const msg::Status* status;
+  const msg::CurrentEstimate* estimate;
+};
+
+void print_text(double t, const VehicleView& v) {
+  const msg::YawRateReference& r = v.reference;
   std::printf(
       "%8.1f s  %-12s line %2d  d %+8.3f m  beta %+8.2f deg  r_ref %+7.2f deg/s  "
-      "solve %6.2f ms  %-18s deadline misses %llu%s\n",
+      "solve %6.2f ms  %-18s deadline misses %llu",
       t, r.vehicle_id.c_str(), r.active_line, r.d, rad_to_deg(r.beta), rad_to_deg(r.r_ref),
       r.solve_time * 1e3, msg::to_string(r.solver_status),
-      status == nullptr ? 0ULL : static_cast<unsigned long long>(status->deadline_misses),
-      r.mission_complete ? "  complete" : "");
+      v.status == nullptr ? 0ULL : static_cast<unsigned long long>(v.status->deadline_misses));
+  if (v.estimate != nullptr) {
+    const msg::CurrentEstimate& e = *v.estimate;
+    std::printf("  current (%+.3f, %+.3f) +- (%.3f, %.3f) m/s %s", e.nu_x, e.nu_y, e.sigma_x,
+                e.sigma_y, e.valid ? "valid" : "converging");
+  }
+  std::printf("%s\n", r.mission_complete ? "  complete" : "");
 }
 
-void print_json(double t, const msg::YawRateReference& r, const msg::Status* status) {
+nlohmann::json estimate_json(const msg::CurrentEstimate* e) {
+  if (e == nullptr) return nullptr;
+  return {{"nu_x", e->nu_x},       {"nu_y", e->nu_y},   {"sigma_x", e->sigma_x},
+          {"sigma_y", e->sigma_y}, {"cov_xy", e->cov_xy}, {"valid", e->valid},
+          {"samples", e->samples}, {"seq", e->seq}};
+}
+
+void print_json(double t, const VehicleView& v) {
+  const msg::YawRateReference& r = v.reference;
+  const msg::Status* status = v.status;
   nlohmann::json line = {{"t", t},
                          {"vehicle", r.vehicle_id},
                          {"seq", r.seq},
@@ -54,6 +77,7 @@ void print_json(double t, const msg::YawRateReference& r, const msg::Status* sta
   line["deadline_misses"] = status ? nlohmann::json(status->deadline_misses) : nlohmann::json();
   line["rejected"] = status ? nlohmann::json(status->rejected_messages) : nlohmann::json();
   line["solver_failures"] = status ? nlohmann::json(status->solver_failures) : nlohmann::json();
+  line["current_estimate"] = estimate_json(v.estimate);
   std::printf("%s\n", line.dump().c_str());
 }
 
@@ -63,7 +87,9 @@ int run_monitor(const MonitorOptions& o) {
   auto participant = process::make_participant(o.process, "mpcg-monitor");
   auto refs = participant->create_reader<msg::YawRateReference>();
   auto statuses = participant->create_reader<msg::Status>();
+  auto estimates = participant->create_reader<msg::CurrentEstimate>();
   std::map<std::string, msg::YawRateReference> latest;
+  std::map<std::string, msg::CurrentEstimate> latest_estimate;
   std::map<std::string, msg::Status> guidance_status;
   const double start = process::monotonic_seconds();
   double next = start + 1.0;
@@ -71,6 +97,7 @@ int run_monitor(const MonitorOptions& o) {
          (o.duration < 0 || process::monotonic_seconds() - start < o.duration)) {
     refs.wait_for_data(50ms);
     for (auto& r : refs.take()) latest[r.vehicle_id] = r;
+    for (auto& e : estimates.take()) latest_estimate[e.vehicle_id] = e;
     for (auto& s : statuses.take()) {
       if (s.process == "guidance_server") guidance_status[s.vehicle_id] = s;
     }
@@ -79,11 +106,13 @@ int run_monitor(const MonitorOptions& o) {
     const double t = process::monotonic_seconds() - start;
     for (const auto& [id, r] : latest) {
       const auto found = guidance_status.find(id);
-      const msg::Status* status = found == guidance_status.end() ? nullptr : &found->second;
+      const auto estimate = latest_estimate.find(id);
+      const VehicleView view{r, found == guidance_status.end() ? nullptr : &found->second,
+                             estimate == latest_estimate.end() ? nullptr : &estimate->second};
       if (o.json) {
-        print_json(t, r, status);
+        print_json(t, view);
       } else {
-        print_text(t, r, status);
+        print_text(t, view);
       }
     }
     std::fflush(stdout);
@@ -101,7 +130,8 @@ CommandRunner add_monitor_command(CLI::App& app) {
   command->add_flag("--json", o->json,
                     "one JSON object per line: t, vehicle, seq, line, d, beta, r_ref, u_ref, "
                     "solve_time, iterations, status, complete, deadline_misses, rejected, "
-                    "solver_failures (SI units)");
+                    "solver_failures, current_estimate (nu_x, nu_y, sigma_x, sigma_y, cov_xy, "
+                    "valid, samples, seq; null without estimation) (SI units)");
   return [command, o]() {
     if (!command->parsed()) return -1;
     process::install_stop_handlers();

@@ -1,6 +1,8 @@
-// mpcg record: subscribes NavState, YawRateReference and ActuatorCommand of
-// one vehicle (plus its Mission and GuidanceConfig) and writes the same
-// log.csv and summary.json as `mpcg simulate`, one row per NavState seq.
+// mpcg record: subscribes NavState, YawRateReference, ActuatorCommand and
+// CurrentEstimate of one vehicle (plus its Mission and GuidanceConfig) and
+// writes the same log.csv and summary.json as `mpcg simulate`, one row per
+// NavState seq (with the estimate's columns when the guidance estimates the
+// current).
 // summary.json also gets "processes": the last Status heard from each
 // process (its deadline misses, rejections, solver failures), and their sum
 // "deadline_misses_total", so a run's health is in one file.
@@ -43,7 +45,12 @@ struct Entry {
   std::optional<msg::NavState> nav;
   std::optional<msg::YawRateReference> ref;
   std::optional<msg::ActuatorCommand> command;
+  std::optional<msg::CurrentEstimate> estimate;
 };
+
+simulation::EstimateColumns estimate_columns(const msg::CurrentEstimate& e) {
+  return {e.nu_x, e.nu_y, e.sigma_x, e.sigma_y, e.valid, e.samples};
+}
 
 std::pair<const char*, const char*> status_and_source(msg::SolverStatus status) {
   switch (status) {
@@ -79,6 +86,8 @@ class Recorder {
         process::stream_qos(*participant_, MessageType::kYawRateReference, true));
     commands_ = participant_->create_reader<msg::ActuatorCommand>(
         process::stream_qos(*participant_, MessageType::kActuatorCommand, true));
+    estimates_ = participant_->create_reader<msg::CurrentEstimate>(
+        process::stream_qos(*participant_, MessageType::kCurrentEstimate, true));
     missions_ = participant_->create_reader<msg::Mission>();
     configs_ = participant_->create_reader<msg::GuidanceConfig>();
     statuses_ = participant_->create_reader<msg::Status>();
@@ -119,6 +128,9 @@ class Recorder {
     }
     for (auto& c : commands_.take()) {
       if (c.vehicle_id == o_.vehicle && !entries_[c.seq].command) entries_[c.seq].command = c;
+    }
+    for (auto& e : estimates_.take()) {
+      if (e.vehicle_id == o_.vehicle && !entries_[e.seq].estimate) entries_[e.seq].estimate = e;
     }
     for (auto& st : statuses_.take()) {
       // Process-wide ones and this vehicle's (the server has one per vehicle).
@@ -180,6 +192,7 @@ class Recorder {
         s.waypoints = checks::mission_waypoints(*mission_);
         s.U = mission_->surge_speed;
         s.switch_distance = mission_->switch_distance;
+        s.turn_radius = mission_->turn_radius;
       } catch (const std::exception& error) {
         spdlog::warn("mpcg record: mission not usable: {}", error.what());
       }
@@ -189,6 +202,9 @@ class Recorder {
         s.mpc = checks::to_mpc_settings(*config_, s.mpc, s.U);
         s.r_max = config_->r_max;
         s.Ts = config_->Ts;
+        const auto estimator = checks::to_estimator_settings(*config_);
+        s.current_estimation = estimator.has_value();
+        if (estimator) s.current_estimator = *estimator;
       } catch (const std::exception& error) {
         spdlog::warn("mpcg record: configuration not usable: {}", error.what());
       }
@@ -196,7 +212,7 @@ class Recorder {
     return s;
   }
 
-  std::optional<simulation::LogRow> row(const Entry& e, const std::vector<path::Line>& lines,
+  std::optional<simulation::LogRow> row(const Entry& e, const std::optional<path::Path>& path,
                                         double origin, int& line) const {
     if (!e.nav || (!e.ref && !e.command)) return std::nullopt;
     simulation::LogRow row;
@@ -229,23 +245,27 @@ class Recorder {
       row.reference_source = "safe_hold";
     }
     row.line = line;
-    if (!lines.empty()) {
-      const path::Line& l =
-          lines[std::min<std::size_t>(static_cast<std::size_t>(line), lines.size() - 1)];
-      const path::LineFrame frame = l.frame({row.x, row.y}, row.psi);
+    if (path) {
+      // active_line is the segment of the path with its arcs, as in `mpcg simulate`.
+      const std::vector<path::PathSegment>& segments = path->segments();
+      const path::Segment& segment =
+          segments[std::min<std::size_t>(static_cast<std::size_t>(line), segments.size() - 1)]
+              .geometry;
+      const path::LineFrame frame = segment.frame({row.x, row.y}, row.psi);
       row.s = frame.s;
       row.d = frame.d;
       row.beta = frame.beta;
     }
     if (e.ref) row.d_int = e.ref->d_int;
+    if (e.estimate) row.estimate = estimate_columns(*e.estimate);
     return row;
   }
 
   int write(double wall_s) {
     const scenarios::Scenario s = scenario();
-    std::vector<path::Line> lines;
+    std::optional<path::Path> path;
     try {
-      lines = path::lines_from_waypoints(s.waypoints);
+      path = scenarios::mission_path(s);
     } catch (const std::exception&) {
     }
     simulation::RunResult result;
@@ -253,7 +273,7 @@ class Recorder {
     int line = 0;
     for (const auto& [seq, e] : entries_) {
       if (complete_seq_ && seq > *complete_seq_) break;
-      if (auto r = row(e, lines, origin, line)) {
+      if (auto r = row(e, path, origin, line)) {
         if (r->t > o_.duration + 1e-9) break;
         result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(r->r_ref));
         result.log.push_back(std::move(*r));
@@ -279,6 +299,7 @@ class Recorder {
   dds::Reader<msg::NavState> navs_;
   dds::Reader<msg::YawRateReference> refs_;
   dds::Reader<msg::ActuatorCommand> commands_;
+  dds::Reader<msg::CurrentEstimate> estimates_;
   dds::Reader<msg::Mission> missions_;
   dds::Reader<msg::GuidanceConfig> configs_;
   dds::Reader<msg::Status> statuses_;

@@ -48,6 +48,13 @@ LogRow make_row(double t, const vehicle::VehicleState& state, const guidance::Gu
 
 }  // namespace
 
+std::optional<EstimateColumns> estimate_columns(
+    const std::optional<navigation::CurrentEstimate>& estimate) {
+  if (!estimate) return std::nullopt;
+  return EstimateColumns{estimate->nu_x,    estimate->nu_y,  estimate->sigma_x,
+                         estimate->sigma_y, estimate->valid, estimate->samples};
+}
+
 std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& scenario) {
   guidance::LawSettings law;
   law.kind = scenario.guidance;
@@ -94,6 +101,7 @@ RunResult run_closed_loop(const scenarios::Scenario& scenario) {
     const guidance::GuidanceOutput out = guidance->step({t, m.x, m.y, m.psi, m.u, m.r});
     result.log.push_back(
         make_row(t, state, out, path.segments().at(out.line).geometry, {m.x, m.y}, seen.fix));
+    result.log.back().estimate = estimate_columns(guidance->current_estimate());
     result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(out.r_ref));
     result.mission_complete = out.mission_complete;
     if (scenario.stop_when_complete && out.mission_complete) break;

@@ -99,6 +99,15 @@ LogRow parse_row(const Header& header, const std::vector<std::string>& cells, st
   r.fix = whole("fix");
   r.fix_x = number("fix_x", false, std::nan(""));
   r.fix_y = number("fix_y", false, std::nan(""));
+  // A log of a run that estimated the current (estimate_log_columns).
+  if (header.has("nu_x_hat")) {
+    r.estimate = EstimateColumns{number("nu_x_hat", false, std::nan("")),
+                                 number("nu_y_hat", false, std::nan("")),
+                                 number("nu_x_sigma", false, std::nan("")),
+                                 number("nu_y_sigma", false, std::nan("")),
+                                 whole("nu_valid") != 0,
+                                 whole("nu_samples")};
+  }
   return r;
 }
 

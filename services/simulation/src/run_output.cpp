@@ -1,5 +1,6 @@
 #include "mpcg/simulation/run_output.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -20,7 +21,30 @@ std::ofstream open_for_writing(const std::filesystem::path& file) {
   return out;
 }
 
+bool has_estimates(const std::vector<LogRow>& log) {
+  return std::any_of(log.begin(), log.end(), [](const LogRow& row) { return row.estimate; });
+}
+
+/// The estimate's cells after a row's others (NaN before the first estimate).
+void write_estimate_cells(std::ostream& out, const std::optional<EstimateColumns>& estimate) {
+  char buffer[160];
+  if (estimate) {
+    std::snprintf(buffer, sizeof buffer, ",%.17g,%.17g,%.17g,%.17g,%d,%d", estimate->nu_x,
+                  estimate->nu_y, estimate->sigma_x, estimate->sigma_y, estimate->valid ? 1 : 0,
+                  estimate->samples);
+  } else {
+    std::snprintf(buffer, sizeof buffer, ",nan,nan,nan,nan,0,0");
+  }
+  out << buffer;
+}
+
 }  // namespace
+
+const std::vector<const char*>& estimate_log_columns() {
+  static const std::vector<const char*> columns = {"nu_x_hat",   "nu_y_hat", "nu_x_sigma",
+                                                   "nu_y_sigma", "nu_valid", "nu_samples"};
+  return columns;
+}
 
 const std::vector<const char*>& log_columns() {
   static const std::vector<const char*> columns = {"t",          "x",
@@ -41,6 +65,10 @@ void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>&
   std::ofstream out = open_for_writing(file);
   const auto& columns = log_columns();
   for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  const bool estimates = has_estimates(log);
+  if (estimates) {
+    for (const char* column : estimate_log_columns()) out << ',' << column;
+  }
   out << '\n';
   char buffer[512];
   for (const LogRow& row : log) {
@@ -48,12 +76,14 @@ void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>&
     std::snprintf(
         buffer, sizeof buffer,
         "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s,"
-        "%.17g,%.17g,%.17g,%d,%.17g,%.17g\n",
+        "%.17g,%.17g,%.17g,%d,%.17g,%.17g",
         row.t, row.x, row.y, row.psi, row.u, row.r, row.r_ref, row.s, row.d, row.beta, row.d_int,
         row.line, row.solve_ms, row.solver_status.c_str(), row.iterations,
         row.reference_source.c_str(), row.psi_ref, row.x_nav, row.y_nav, row.fix, row.fix_x,
         row.fix_y);
     out << buffer;
+    if (estimates) write_estimate_cells(out, row.estimate);
+    out << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + file.string());
 }
@@ -127,10 +157,29 @@ nlohmann::json navigation_json(const navigation::NavigationStatistics& n) {
           {"max_error_m", n.max_error}, {"rms_error_m", n.rms_error}};
 }
 
+namespace {
+
+nlohmann::json current_estimate_json(const std::vector<LogRow>& log) {
+  nlohmann::json first_valid_t = nullptr;
+  const LogRow* last = nullptr;
+  for (const LogRow& row : log) {
+    if (!row.estimate) continue;
+    if (row.estimate->valid && first_valid_t.is_null()) first_valid_t = row.t;
+    last = &row;
+  }
+  if (last == nullptr) return nullptr;
+  const EstimateColumns& e = *last->estimate;
+  return {{"nu_x", e.nu_x},       {"nu_y", e.nu_y},   {"sigma_x", e.sigma_x},
+          {"sigma_y", e.sigma_y}, {"valid", e.valid}, {"samples", e.samples},
+          {"t", last->t},         {"first_valid_t", first_valid_t}};
+}
+
+}  // namespace
+
 nlohmann::json summary_json(const scenarios::Scenario& scenario, const RunResult& result) {
   const nlohmann::json legs = legs_json(result.legs);
   const SolverStatistics& solver = result.solver;
-  return {{"indices", result.legs.empty() ? nlohmann::json(nullptr)
+  nlohmann::json summary = {{"indices", result.legs.empty() ? nlohmann::json(nullptr)
                                           : indices_json(result.legs.front().indices)},
           {"legs", legs},
           {"solver",
@@ -147,6 +196,9 @@ nlohmann::json summary_json(const scenarios::Scenario& scenario, const RunResult
           {"navigation", navigation_json(result.navigation)},
           {"wall_s", result.wall_s},
           {"scenario", scenario_json(scenario)}};
+  // Only with an estimate: a run without one keeps today's summary.
+  if (has_estimates(result.log)) summary["current_estimate"] = current_estimate_json(result.log);
+  return summary;
 }
 
 void write_run(const std::filesystem::path& directory, const scenarios::Scenario& scenario,

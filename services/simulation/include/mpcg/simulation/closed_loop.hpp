@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,15 @@
 #include "mpcg/scenario/scenario.hpp"
 
 namespace mpcg::simulation {
+
+/// The guidance's current estimate after one sample (log.csv's nu_*_hat,
+/// nu_*_sigma, nu_valid and nu_samples columns).
+struct EstimateColumns {
+  double nu_x = 0.0, nu_y = 0.0;        ///< m/s, earth frame
+  double sigma_x = 0.0, sigma_y = 0.0;  ///< m/s
+  bool valid = false;
+  int samples = 0;  ///< fixes fused since the estimator last reset
+};
 
 /// One row of the run log, SI units (m, s, rad, rad/s).
 struct LogRow {
@@ -33,6 +43,9 @@ struct LogRow {
   double x_nav = 0.0, y_nav = 0.0;  ///< the position guidance was given
   int fix = 0;  ///< 0 no fix, 1 accepted, 2 rejected by the gate, 3 (re)initialised
   double fix_x = 0.0, fix_y = 0.0;  ///< the raw fix (NaN in log.csv when there was none)
+  /// Only while the guidance estimates the current: a log without any keeps
+  /// today's columns, byte for byte.
+  std::optional<EstimateColumns> estimate;
 };
 
 struct SolverStatistics {
@@ -59,6 +72,10 @@ struct RunResult {
   double wall_s = 0.0;  ///< wall time of the run
   navigation::NavigationStatistics navigation;
 };
+
+/// A law's current estimate as log columns (empty without one).
+std::optional<EstimateColumns> estimate_columns(
+    const std::optional<navigation::CurrentEstimate>& estimate);
 
 /// The guidance law the scenario asks for, on its mission path.
 std::unique_ptr<guidance::GuidanceLaw> make_guidance(const scenarios::Scenario& scenario);

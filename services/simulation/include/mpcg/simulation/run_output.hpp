@@ -11,6 +11,10 @@ namespace mpcg::simulation {
 
 /// The header of log.csv, in column order.
 const std::vector<const char*>& log_columns();
+/// The columns after them when any row has a current estimate (LogRow::estimate):
+/// nu_x_hat, nu_y_hat, nu_x_sigma, nu_y_sigma (m/s), nu_valid (0/1), nu_samples.
+/// Rows before the first estimate have NaN there.
+const std::vector<const char*>& estimate_log_columns();
 
 void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>& log);
 
@@ -21,7 +25,10 @@ nlohmann::json indices_json(const indices::EpisodeIndices& indices);
 nlohmann::json legs_json(const std::vector<LegResult>& legs);
 
 /// summary.json: "indices" (the first leg), "legs", "solver",
-/// "max_abs_r_ref_deg", "mission_complete", "wall_s" and the "scenario".
+/// "max_abs_r_ref_deg", "mission_complete", "wall_s" and the "scenario"; with
+/// a current estimate in the log, "current_estimate": the last one (nu_x,
+/// nu_y, sigma_x, sigma_y, valid, samples, t) and "first_valid_t" (s, null
+/// if it never became valid).
 nlohmann::json summary_json(const scenarios::Scenario& scenario, const RunResult& result);
 
 /// The scenario as the flat key/value map that `mpcg simulate --config` reads.
