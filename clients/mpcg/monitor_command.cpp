@@ -87,7 +87,9 @@ int run_monitor(const MonitorOptions& o) {
   auto participant = process::make_participant(o.process, "mpcg-monitor");
   auto refs = participant->create_reader<msg::YawRateReference>();
   auto statuses = participant->create_reader<msg::Status>();
-  auto estimates = participant->create_reader<msg::CurrentEstimate>();
+  auto estimates = process::optional_entity(dds::kTopicCurrentEstimate, [&] {
+    return participant->create_reader<msg::CurrentEstimate>();
+  });
   std::map<std::string, msg::YawRateReference> latest;
   std::map<std::string, msg::CurrentEstimate> latest_estimate;
   std::map<std::string, msg::Status> guidance_status;
@@ -97,7 +99,9 @@ int run_monitor(const MonitorOptions& o) {
          (o.duration < 0 || process::monotonic_seconds() - start < o.duration)) {
     refs.wait_for_data(50ms);
     for (auto& r : refs.take()) latest[r.vehicle_id] = r;
-    for (auto& e : estimates.take()) latest_estimate[e.vehicle_id] = e;
+    if (estimates) {
+      for (auto& e : estimates.take()) latest_estimate[e.vehicle_id] = e;
+    }
     for (auto& s : statuses.take()) {
       if (s.process == "guidance_server") guidance_status[s.vehicle_id] = s;
     }

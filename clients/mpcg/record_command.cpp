@@ -86,8 +86,10 @@ class Recorder {
         process::stream_qos(*participant_, MessageType::kYawRateReference, true));
     commands_ = participant_->create_reader<msg::ActuatorCommand>(
         process::stream_qos(*participant_, MessageType::kActuatorCommand, true));
-    estimates_ = participant_->create_reader<msg::CurrentEstimate>(
-        process::stream_qos(*participant_, MessageType::kCurrentEstimate, true));
+    estimates_ = process::optional_entity(dds::kTopicCurrentEstimate, [this] {
+      return participant_->create_reader<msg::CurrentEstimate>(
+          process::stream_qos(*participant_, dds::MessageType::kCurrentEstimate, true));
+    });
     missions_ = participant_->create_reader<msg::Mission>();
     configs_ = participant_->create_reader<msg::GuidanceConfig>();
     statuses_ = participant_->create_reader<msg::Status>();
@@ -129,7 +131,7 @@ class Recorder {
     for (auto& c : commands_.take()) {
       if (c.vehicle_id == o_.vehicle && !entries_[c.seq].command) entries_[c.seq].command = c;
     }
-    for (auto& e : estimates_.take()) {
+    for (auto& e : estimates_ ? estimates_.take() : std::vector<msg::CurrentEstimate>{}) {
       if (e.vehicle_id == o_.vehicle && !entries_[e.seq].estimate) entries_[e.seq].estimate = e;
     }
     for (auto& st : statuses_.take()) {

@@ -47,8 +47,12 @@ class GuidanceServer {
         navs_(participant_->create_reader<msg::NavState>()),
         references_(participant_->create_writer<msg::YawRateReference>(process::stream_qos(
             *participant_, dds::MessageType::kYawRateReference, options.process.lockstep))),
-        estimates_(participant_->create_writer<msg::CurrentEstimate>(process::stream_qos(
-            *participant_, dds::MessageType::kCurrentEstimate, options.process.lockstep))),
+        estimates_(process::optional_entity(
+            dds::kTopicCurrentEstimate,
+            [&] {
+              return participant_->create_writer<msg::CurrentEstimate>(process::stream_qos(
+                  *participant_, dds::MessageType::kCurrentEstimate, options.process.lockstep));
+            })),
         status_(*participant_, "guidance_server") {
     missions_.set_on_data([this] { wakeup_.notify(); });
     configs_.set_on_data([this] { wakeup_.notify(); });
@@ -117,7 +121,7 @@ class GuidanceServer {
   // After the reference, so a lock-step vehicle is never kept waiting for it.
   void write_estimate(const std::string& vehicle_id) {
     const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
-    if (!estimate) return;
+    if (!estimate || !estimates_) return;
     try {
       estimates_.write(*estimate);
     } catch (const std::exception& error) {

@@ -102,11 +102,13 @@ inline int launch_lockstep(const fs::path& out, int domain, const std::vector<st
 }
 
 /// The recorder's summary in `dir` of a run of the default 4-leg lawnmower:
-/// the mission complete and every line visited.
+/// the mission complete and every segment visited.
 inline void expect_lawnmower_summary(const fs::path& dir) {
   const nlohmann::json summary = read_json(dir / "summary.json");
   EXPECT_TRUE(summary["mission_complete"].get<bool>());
-  EXPECT_EQ(summary["legs"].size(), 7u);  // 4 legs and the 3 cross segments
+  // 4 legs and 6 quarter circles: the semicircles between the legs leave
+  // nothing of the cross legs (their length is twice the turn radius).
+  EXPECT_EQ(summary["legs"].size(), 10u);
 }
 
 }  // namespace mpcg::test

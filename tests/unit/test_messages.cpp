@@ -43,6 +43,9 @@ void change(Point2& value) {
 void change(LawnmowerPattern& value) {
   change(value.legs);
 }
+void change(CurrentEstimatorConfig& value) {
+  change(value.gate);
+}
 template <class T>
 void change(std::vector<T>& value) {
   value.emplace_back();
@@ -75,22 +78,47 @@ TEST(Messages, EqualityComparesEveryMember) {
   MPCG_EXPECT_EVERY_MEMBER_COMPARED(YawRateReference, MPCG_MSG_YAW_RATE_REFERENCE_FIELDS);
   MPCG_EXPECT_EVERY_MEMBER_COMPARED(ActuatorCommand, MPCG_MSG_ACTUATOR_COMMAND_FIELDS);
   MPCG_EXPECT_EVERY_MEMBER_COMPARED(Status, MPCG_MSG_STATUS_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(CurrentEstimatorConfig,
+                                    MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS);
+  MPCG_EXPECT_EVERY_MEMBER_COMPARED(CurrentEstimate, MPCG_MSG_CURRENT_ESTIMATE_FIELDS);
 }
 
-// vehicle_id and config_id name the message; the rest are settings.
-#define MPCG_EXPECT_SETTING_KEPT(name)                                                        \
-  if (std::string(#name) != "vehicle_id" && std::string(#name) != "config_id") {              \
-    GuidanceConfig config;                                                                    \
-    config.vehicle_id = "v1";                                                                 \
-    change(config.name);                                                                      \
-    GuidanceConfig back =                                                                     \
-        checks::to_guidance_config(checks::to_mpc_settings(config, mpc::MpcSettings{}, 1.0)); \
-    back.vehicle_id = config.vehicle_id;                                                      \
-    EXPECT_EQ(back, config) << #name;                                                         \
+/// The configuration back from the settings it maps to (MPC and estimator).
+GuidanceConfig round_trip(const GuidanceConfig& config) {
+  GuidanceConfig back =
+      checks::to_guidance_config(checks::to_mpc_settings(config, mpc::MpcSettings{}, 1.0),
+                                 checks::to_estimator_settings(config));
+  back.vehicle_id = config.vehicle_id;
+  return back;
+}
+
+// vehicle_id and config_id name the message; the rest are settings. With
+// estimation on, so that the estimator's settings count (changing
+// current_estimation turns it off, and its settings go back to defaults).
+#define MPCG_EXPECT_SETTING_KEPT(name)                                           \
+  if (std::string(#name) != "vehicle_id" && std::string(#name) != "config_id") { \
+    GuidanceConfig config;                                                       \
+    config.vehicle_id = "v1";                                                    \
+    config.current_estimation = true;                                            \
+    change(config.name);                                                         \
+    EXPECT_EQ(round_trip(config), config) << #name;                              \
   }
 
 TEST(MessageChecks, GuidanceConfigKeepsEveryMemberThroughMpcSettings){
     MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_EXPECT_SETTING_KEPT)}
+
+#define MPCG_EXPECT_ESTIMATOR_SETTING_KEPT(name)      \
+  {                                                   \
+    GuidanceConfig config;                            \
+    config.vehicle_id = "v1";                         \
+    config.current_estimation = true;                 \
+    change(config.current_estimator.name);            \
+    EXPECT_EQ(round_trip(config), config) << #name;   \
+  }
+
+TEST(MessageChecks, GuidanceConfigKeepsEveryEstimatorSetting) {
+  MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(MPCG_EXPECT_ESTIMATOR_SETTING_KEPT)
+}
 
 // Every law a Mission may name must be writable in the references it gives.
 TEST(MessageBounds, EveryLawOfAMissionFitsItsReferences) {

@@ -64,6 +64,10 @@ dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType
   return qos;
 }
 
+void warn_topic_unavailable(const std::string& topic, const std::exception& error) {
+  spdlog::warn("{}: not available, carrying on without it: {}", topic, error.what());
+}
+
 msg::Time wall_time() {
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                       std::chrono::system_clock::now().time_since_epoch())

@@ -51,6 +51,22 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
 dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType type,
                            bool keep_every_sample);
 
+/// Logs that an optional topic is not available (optional_entity).
+void warn_topic_unavailable(const std::string& topic, const std::exception& error);
+
+/// A writer or reader, made by `make`, of a topic the process can do without
+/// (the CurrentEstimate): empty, with a warning, when the middleware refuses
+/// it, e.g. under DDS Security permissions that do not grant the topic.
+template <class Make>
+auto optional_entity(const std::string& topic, Make&& make) -> decltype(make()) {
+  try {
+    return make();
+  } catch (const dds::DdsError& error) {
+    warn_topic_unavailable(topic, error);
+    return {};
+  }
+}
+
 /// The wall clock as a message time (real-time stamps).
 msg::Time wall_time();
 
