@@ -101,6 +101,7 @@ inline msg::Mission sample_mission(const std::string& vehicle = "auv-1", std::ui
   s.surge_speed = 0.2;
   s.guidance_law = msg::GuidanceLaw::kIlos;
   s.switch_distance = 1.75;
+  s.turn_radius = 2.5;
   return s;
 }
 
@@ -127,6 +128,12 @@ inline msg::GuidanceConfig sample_guidance_config(const std::string& vehicle = "
   s.acceptable_tol = 3e-5;
   s.max_iter = 37;
   s.d_int_zone = 1.5;
+  s.path_model = true;
+  s.current_estimation = true;
+  s.current_estimator.gate = 9.21;
+  s.current_estimator.max_consecutive_rejections = 7;
+  s.current_estimator.min_samples = 12;
+  s.current_estimator.valid_sigma = 0.025;
   return s;
 }
 
@@ -182,6 +189,22 @@ inline msg::Status sample_status(const std::string& vehicle = "auv-1",
   s.published = 6000000000ull;
   s.received = 7;
   s.text = "NavState stale for 0.5 s; holding a safe reference";
+  return s;
+}
+
+inline msg::CurrentEstimate sample_current_estimate(const std::string& vehicle = "auv-1") {
+  msg::CurrentEstimate s;
+  s.vehicle_id = vehicle;
+  s.stamp = msg::Time{1700000002, 125000000};
+  s.seq = 4242;
+  s.mission_id = 8;
+  s.nu_x = 0.1414;
+  s.nu_y = -0.0707;
+  s.sigma_x = 0.012;
+  s.sigma_y = 0.015;
+  s.cov_xy = -1.5e-5;
+  s.valid = true;
+  s.samples = 333;
   return s;
 }
 

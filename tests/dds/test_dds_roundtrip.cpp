@@ -11,7 +11,7 @@
 namespace mpcg::dds::test {
 namespace {
 
-// Domains 110..133: 110 + 4 * message type + vendor pair (VendorPair::index 0..3).
+// Domains 110..137: 110 + 4 * message type + vendor pair (VendorPair::index 0..3).
 constexpr int kDomainBase = 110;
 
 class DdsRoundTrip : public ::testing::TestWithParam<VendorPair> {
@@ -64,6 +64,10 @@ TEST_P(DdsRoundTrip, ActuatorCommand) {
 
 TEST_P(DdsRoundTrip, Status) {
   expect_round_trip(5, sample_status());
+}
+
+TEST_P(DdsRoundTrip, CurrentEstimate) {
+  expect_round_trip(6, sample_current_estimate());
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, DdsRoundTrip,
