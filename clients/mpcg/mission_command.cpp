@@ -159,8 +159,8 @@ CommandRunner add_mission_command(CLI::App& app) {
   command->add_option("--vehicle", o->vehicle, "vehicle id")->capture_default_str();
   command
       ->add_option("--config", o->config,
-                   "scenario YAML: its waypoints, U, switch-distance and MPC settings "
-                   "(published as a GuidanceConfig too)")
+                   "scenario YAML: its waypoints, U, switch-distance, turn-radius, MPC and "
+                   "current-estimation settings (published as a GuidanceConfig too)")
       ->check(CLI::ExistingFile);
   command->add_option("--waypoints", o->waypoints, "'x1,y1;x2,y2;...' instead of the lawnmower");
   command->add_option("--surge", o->surge, "surge speed [m/s] (without --config)")

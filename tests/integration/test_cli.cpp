@@ -101,7 +101,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --duration", "duration"},
         BadInput{"simulate --turn-radius -1", "turn-radius"},
         BadInput{"simulate --turn-radius 1", "turn-radius"},
-        BadInput{"simulate --waypoints '0,0;10,0;10,10' --turn-radius 11", "turn-radius"}));
+        BadInput{"simulate --waypoints '0,0;10,0;10,10' --turn-radius 11", "turn-radius"},
+        BadInput{"mission --turn-radius -1", "turn-radius"},
+        BadInput{"mission --turn-radius nan", "turn-radius"},
+        BadInput{"mission --turn-radius 1", "turn-radius"},
+        BadInput{"mission --waypoints '0,0;10,0;10,10' --turn-radius 11", "turn-radius"}));
 
 TEST(Cli, BadConfigValueExitsWithStatusTwoNamingTheKey) {
   const fs::path dir = fresh_directory("bad_config");

@@ -162,8 +162,8 @@ enum class HorizonMode : std::uint32_t { kAcado, kControlHorizon };
 /// whose defaults these are: checked by tests/integration/test_estimate_wire.cpp).
 struct CurrentEstimatorConfig {
   double position_noise = 0.02;         ///< m / sqrt(s)
-  double current_noise = 0.002;         ///< m/s / sqrt(s)
-  double initial_current_sigma = 0.1;   ///< m/s
+  double current_noise = 0.005;         ///< m/s / sqrt(s)
+  double initial_current_sigma = 0.5;   ///< m/s
   double gate = 13.8155;                ///< squared Mahalanobis distance
   std::int32_t max_consecutive_rejections = 5;
   double fix_sigma = 0.3;               ///< m
