@@ -30,6 +30,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
+constexpr double kEstimateGrace = 2.0;  // s
+
 struct RecordOptions {
   process::ProcessOptions process;
   std::string vehicle = "asv-1";
@@ -132,7 +134,9 @@ class Recorder {
       if (c.vehicle_id == o_.vehicle && !entries_[c.seq].command) entries_[c.seq].command = c;
     }
     for (auto& e : estimates_ ? estimates_.take() : std::vector<msg::CurrentEstimate>{}) {
-      if (e.vehicle_id == o_.vehicle && !entries_[e.seq].estimate) entries_[e.seq].estimate = e;
+      if (e.vehicle_id != o_.vehicle || entries_[e.seq].estimate) continue;
+      entries_[e.seq].estimate = e;
+      saw_estimate_ = true;
     }
     for (auto& st : statuses_.take()) {
       // Process-wide ones and this vehicle's (the server has one per vehicle).
@@ -175,16 +179,30 @@ class Recorder {
     return 0.0;
   }
 
-  bool done() const {
+  // The last row is there, and in a run that estimates the current its
+  // estimate too: that comes on a topic of its own, in no fixed order with
+  // the reference (waited for kEstimateGrace s of wall time at most).
+  bool done() {
+    const Entry* last = last_entry();
+    if (last == nullptr) return false;
+    if (!saw_estimate_ || last->estimate) return true;
+    const double now = process::monotonic_seconds();
+    if (!estimate_wait_since_) estimate_wait_since_ = now;
+    return now - *estimate_wait_since_ > kEstimateGrace;
+  }
+
+  const Entry* last_entry() const {
     if (o_.until_complete && complete_seq_) {
       const auto found = entries_.find(*complete_seq_);
-      return found != entries_.end() && found->second.nav;
+      return found != entries_.end() && found->second.nav ? &found->second : nullptr;
     }
     const double origin = t0();
     for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
-      if (it->second.nav) return it->second.nav->stamp.seconds() - origin >= o_.duration - 1e-9;
+      if (!it->second.nav) continue;
+      return it->second.nav->stamp.seconds() - origin >= o_.duration - 1e-9 ? &it->second
+                                                                              : nullptr;
     }
-    return false;
+    return nullptr;
   }
 
   scenarios::Scenario scenario() const {
@@ -310,6 +328,8 @@ class Recorder {
   std::optional<msg::Mission> mission_;
   std::optional<msg::GuidanceConfig> config_;
   std::optional<std::uint64_t> complete_seq_;
+  bool saw_estimate_ = false;
+  std::optional<double> estimate_wait_since_;
   std::map<std::pair<std::string, std::string>, msg::Status> last_status_;
 };
 

@@ -77,8 +77,8 @@ class GuidanceServer {
       for (const msg::NavState& nav : navs_.take()) {
         if (!serves(nav.vehicle_id)) continue;
         if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
-          write(*ref);
           write_estimate(nav.vehicle_id);
+          write(*ref);
         }
       }
       const double now = process::monotonic_seconds();
@@ -118,7 +118,8 @@ class GuidanceServer {
     }
   }
 
-  // After the reference, so a lock-step vehicle is never kept waiting for it.
+  // Before its reference: a recorder that stops at the reference completing
+  // the mission then mostly has the estimate of that sample already.
   void write_estimate(const std::string& vehicle_id) {
     const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
     if (!estimate || !estimates_) return;
