@@ -53,7 +53,7 @@ void print_text(double t, const VehicleView& v) {
 
 nlohmann::json estimate_json(const msg::CurrentEstimate* e) {
   if (e == nullptr) return nullptr;
-  return {{"nu_x", e->nu_x},       {"nu_y", e->nu_y},   {"sigma_x", e->sigma_x},
+  return {{"nu_x", e->nu_x},       {"nu_y", e->nu_y},     {"sigma_x", e->sigma_x},
           {"sigma_y", e->sigma_y}, {"cov_xy", e->cov_xy}, {"valid", e->valid},
           {"samples", e->samples}, {"seq", e->seq}};
 }

@@ -199,8 +199,7 @@ class Recorder {
     const double origin = t0();
     for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
       if (!it->second.nav) continue;
-      return it->second.nav->stamp.seconds() - origin >= o_.duration - 1e-9 ? &it->second
-                                                                              : nullptr;
+      return it->second.nav->stamp.seconds() - origin >= o_.duration - 1e-9 ? &it->second : nullptr;
     }
     return nullptr;
   }

@@ -46,11 +46,11 @@ Flown fly(const fs::path& dir, int domain, const std::string& scenario) {
   const fs::path config = dir / "scenario.yaml";
   write_file(config, scenario);
   Flown flown;
-  const int launched = run("launch",
-                           {bin("mpcg"), "launch", "--lockstep", "--dds", "cyclone", "--domain",
-                            std::to_string(domain), "--config", config.string(), "--out",
-                            dir.string(), "--timeout", "120"},
-                           dir / "launch.out");
+  const int launched = run(
+      "launch",
+      {bin("mpcg"), "launch", "--lockstep", "--dds", "cyclone", "--domain", std::to_string(domain),
+       "--config", config.string(), "--out", dir.string(), "--timeout", "120"},
+      dir / "launch.out");
   EXPECT_EQ(launched, 0) << file_text(dir / "launch.out");
   const int simulated =
       run("simulate",
@@ -71,8 +71,8 @@ double worst_difference(const Flown& flown, const std::vector<const char*>& keys
   double worst = 0.0;
   for (std::size_t i = 0; i < flown.system.size() && i < flown.simulated.size(); ++i) {
     for (const char* key : keys) {
-      worst = std::max(worst, std::abs(number(flown.system[i], key) -
-                                       number(flown.simulated[i], key)));
+      worst =
+          std::max(worst, std::abs(number(flown.system[i], key) - number(flown.simulated[i], key)));
     }
   }
   return worst;

@@ -106,19 +106,17 @@ GuidanceConfig round_trip(const GuidanceConfig& config) {
 
 TEST(MessageChecks, GuidanceConfigKeepsEveryMemberThroughMpcSettings){
     MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_EXPECT_SETTING_KEPT)}
-
-#define MPCG_EXPECT_ESTIMATOR_SETTING_KEPT(name)      \
-  {                                                   \
-    GuidanceConfig config;                            \
-    config.vehicle_id = "v1";                         \
-    config.current_estimation = true;                 \
-    change(config.current_estimator.name);            \
-    EXPECT_EQ(round_trip(config), config) << #name;   \
+#define MPCG_EXPECT_ESTIMATOR_SETTING_KEPT(name)    \
+  {                                                 \
+    GuidanceConfig config;                          \
+    config.vehicle_id = "v1";                       \
+    config.current_estimation = true;               \
+    change(config.current_estimator.name);          \
+    EXPECT_EQ(round_trip(config), config) << #name; \
   }
 
-TEST(MessageChecks, GuidanceConfigKeepsEveryEstimatorSetting) {
-  MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(MPCG_EXPECT_ESTIMATOR_SETTING_KEPT)
-}
+TEST(MessageChecks, GuidanceConfigKeepsEveryEstimatorSetting){
+    MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(MPCG_EXPECT_ESTIMATOR_SETTING_KEPT)}
 
 // Every law a Mission may name must be writable in the references it gives.
 TEST(MessageBounds, EveryLawOfAMissionFitsItsReferences) {

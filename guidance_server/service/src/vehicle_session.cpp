@@ -182,8 +182,8 @@ void VehicleSession::build_guidance(path::Point position) {
   law.kind = mission_->guidance_law;
   law.mpc = settings;
   law.current_estimator = estimator_;
-  guidance_ = guidance::make_guidance(
-      law, follower_from(*path_, mission_->switch_distance, start), mission_->surge_speed);
+  guidance_ = guidance::make_guidance(law, follower_from(*path_, mission_->switch_distance, start),
+                                      mission_->surge_speed);
   current_line_ = start;
   if (start > 0) {
     spdlog::info(

@@ -62,7 +62,7 @@ class VehicleSession {
   std::optional<msg::Mission> mission_;
   std::optional<path::Path> path_;  // the mission's lines and arcs
   std::optional<msg::GuidanceConfig> config_;
-  std::optional<mpc::MpcSettings> config_settings_;  // validated, U set at build
+  std::optional<mpc::MpcSettings> config_settings_;                // validated, U set at build
   std::optional<navigation::CurrentEstimatorSettings> estimator_;  // estimation on
   std::optional<msg::CurrentEstimate> estimate_;
   std::unique_ptr<guidance::GuidanceLaw> guidance_;

@@ -169,8 +169,9 @@ nlohmann::json current_estimate_json(const std::vector<LogRow>& log) {
   }
   if (last == nullptr) return nullptr;
   const EstimateColumns& e = *last->estimate;
-  return {{"nu_x", e.nu_x},       {"nu_y", e.nu_y},   {"sigma_x", e.sigma_x},
-          {"sigma_y", e.sigma_y}, {"valid", e.valid}, {"samples", e.samples},
+  return {{"nu_x", e.nu_x},       {"nu_y", e.nu_y},
+          {"sigma_x", e.sigma_x}, {"sigma_y", e.sigma_y},
+          {"valid", e.valid},     {"samples", e.samples},
           {"t", last->t},         {"first_valid_t", first_valid_t}};
 }
 
@@ -179,23 +180,24 @@ nlohmann::json current_estimate_json(const std::vector<LogRow>& log) {
 nlohmann::json summary_json(const scenarios::Scenario& scenario, const RunResult& result) {
   const nlohmann::json legs = legs_json(result.legs);
   const SolverStatistics& solver = result.solver;
-  nlohmann::json summary = {{"indices", result.legs.empty() ? nlohmann::json(nullptr)
-                                          : indices_json(result.legs.front().indices)},
-          {"legs", legs},
-          {"solver",
-           {{"median_ms", solver.median_ms},
-            {"p95_ms", solver.p95_ms},
-            {"p99_ms", solver.p99_ms},
-            {"max_ms", solver.max_ms},
-            {"failures", solver.failures},
-            {"samples", solver.samples},
-            {"mean_iterations", solver.mean_iterations}}},
-          {"max_abs_r_ref_deg", rad_to_deg(result.max_abs_r_ref)},
-          {"mission_complete", result.mission_complete},
-          {"lines_completed", lines_completed(result)},
-          {"navigation", navigation_json(result.navigation)},
-          {"wall_s", result.wall_s},
-          {"scenario", scenario_json(scenario)}};
+  nlohmann::json summary = {
+      {"indices",
+       result.legs.empty() ? nlohmann::json(nullptr) : indices_json(result.legs.front().indices)},
+      {"legs", legs},
+      {"solver",
+       {{"median_ms", solver.median_ms},
+        {"p95_ms", solver.p95_ms},
+        {"p99_ms", solver.p99_ms},
+        {"max_ms", solver.max_ms},
+        {"failures", solver.failures},
+        {"samples", solver.samples},
+        {"mean_iterations", solver.mean_iterations}}},
+      {"max_abs_r_ref_deg", rad_to_deg(result.max_abs_r_ref)},
+      {"mission_complete", result.mission_complete},
+      {"lines_completed", lines_completed(result)},
+      {"navigation", navigation_json(result.navigation)},
+      {"wall_s", result.wall_s},
+      {"scenario", scenario_json(scenario)}};
   // Only with an estimate: a run without one keeps today's summary.
   if (has_estimates(result.log)) summary["current_estimate"] = current_estimate_json(result.log);
   return summary;

@@ -161,15 +161,15 @@ enum class HorizonMode : std::uint32_t { kAcado, kControlHorizon };
 /// The current estimator's settings (mpcg::navigation::CurrentEstimatorSettings,
 /// whose defaults these are: checked by tests/integration/test_estimate_wire.cpp).
 struct CurrentEstimatorConfig {
-  double position_noise = 0.02;         ///< m / sqrt(s)
-  double current_noise = 0.005;         ///< m/s / sqrt(s)
-  double initial_current_sigma = 0.5;   ///< m/s
-  double gate = 13.8155;                ///< squared Mahalanobis distance
+  double position_noise = 0.02;        ///< m / sqrt(s)
+  double current_noise = 0.005;        ///< m/s / sqrt(s)
+  double initial_current_sigma = 0.5;  ///< m/s
+  double gate = 13.8155;               ///< squared Mahalanobis distance
   std::int32_t max_consecutive_rejections = 5;
-  double fix_sigma = 0.3;               ///< m
-  double max_gap = 10.0;                ///< s
+  double fix_sigma = 0.3;  ///< m
+  double max_gap = 10.0;   ///< s
   std::int32_t min_samples = 30;
-  double valid_sigma = 0.03;            ///< m/s
+  double valid_sigma = 0.03;  ///< m/s
 };
 // clang-format off
 #define MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(X) X(position_noise) X(current_noise) \
@@ -197,13 +197,13 @@ struct GuidanceConfig {
   double nu_hat = 0.0;                    ///< m/s
   std::int32_t collocation_degree = 3;
   std::int32_t elements_per_interval = 1;
-  double max_solve_time = 0.1;   ///< s, solver budget per sample
-  double tol = 1e-6;             ///< Ipopt "tol"
-  double acceptable_tol = 1e-4;  ///< Ipopt "acceptable_tol"
-  std::int32_t max_iter = 100;   ///< Ipopt "max_iter" per solve
-  double d_int_zone = 0.0;       ///< m, anti-windup zone of d_int (0: always integrate)
-  bool path_model = false;       ///< predict along the path's lines and arcs
-  bool current_estimation = false;  ///< estimate the current (nu_hat then unused)
+  double max_solve_time = 0.1;               ///< s, solver budget per sample
+  double tol = 1e-6;                         ///< Ipopt "tol"
+  double acceptable_tol = 1e-4;              ///< Ipopt "acceptable_tol"
+  std::int32_t max_iter = 100;               ///< Ipopt "max_iter" per solve
+  double d_int_zone = 0.0;                   ///< m, anti-windup zone of d_int (0: always integrate)
+  bool path_model = false;                   ///< predict along the path's lines and arcs
+  bool current_estimation = false;           ///< estimate the current (nu_hat then unused)
   CurrentEstimatorConfig current_estimator;  ///< used when current_estimation
 };
 // clang-format off
@@ -297,12 +297,12 @@ struct CurrentEstimate {
   Time stamp;              ///< the stamp of the NavState it includes
   std::uint64_t seq = 0;   ///< the seq of that NavState
   std::uint32_t mission_id = 0;
-  double nu_x = 0.0;     ///< m/s, earth frame
-  double nu_y = 0.0;     ///< m/s, earth frame
-  double sigma_x = 0.0;  ///< m/s
-  double sigma_y = 0.0;  ///< m/s
-  double cov_xy = 0.0;   ///< (m/s)^2
-  bool valid = false;    ///< converged
+  double nu_x = 0.0;         ///< m/s, earth frame
+  double nu_y = 0.0;         ///< m/s, earth frame
+  double sigma_x = 0.0;      ///< m/s
+  double sigma_y = 0.0;      ///< m/s
+  double cov_xy = 0.0;       ///< (m/s)^2
+  bool valid = false;        ///< converged
   std::int32_t samples = 0;  ///< fixes fused since the estimator last reset
 };
 // clang-format off

@@ -39,7 +39,8 @@ struct QosTiming {
 ///   keep-last 1, deadline = deadline_periods * ts, liveliness lease;
 /// - Mission, GuidanceConfig: reliable, transient-local, keep-last 1 per key,
 ///   no deadline, infinite liveliness;
-/// - Status: reliable, volatile, keep-last 1, status_deadline, lease.
+/// - Status: reliable, volatile, keep-last 1, status_deadline, lease;
+/// - CurrentEstimate: reliable, volatile, keep-last 1, no deadline, lease.
 /// Throws mpcg::InputError for a bad timing.
 QosProfile default_qos(MessageType type, const QosTiming& timing = {});
 
