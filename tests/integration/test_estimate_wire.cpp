@@ -126,6 +126,22 @@ TEST(GuidanceServiceArcs, RefusesAndCountsBadRadiiAndKeepsTheMission) {
   EXPECT_FALSE(service.current_estimate("asv-1").has_value());
 }
 
+TEST(GuidanceServiceArcs, ResumesOnTheSegmentNearestTheVehicle) {
+  // Line (0,0)-(25,0), the arc about (25,5), line (30,5)-(30,30).
+  const std::pair<path::Point, std::int32_t> cases[] = {
+      {{10.0, 0.5}, 0}, {{28.5, 1.5}, 1}, {{30.2, 20.0}, 2}};
+  for (const auto& [position, segment] : cases) {
+    guidance_service::GuidanceService service;
+    ASSERT_TRUE(service.on_mission(corner_mission(5.0)));
+    msg::NavState nav = nav_at(0, position.x);
+    nav.y = position.y;
+    nav.psi = segment == 2 ? 0.5 * kPi : 0.0;
+    const auto ref = service.on_nav_state(nav, 0.0);
+    ASSERT_TRUE(ref.has_value());
+    EXPECT_EQ(ref->active_line, segment) << position.x << ", " << position.y;
+  }
+}
+
 TEST(GuidanceServiceArcs, EstimatesTheCurrentWhenConfigured) {
   guidance_service::GuidanceService service;
   ASSERT_TRUE(service.on_mission(corner_mission(5.0)));
