@@ -3,7 +3,9 @@
 // NavState with the YawRateReference of the same seq; sends safe references
 // for vehicles whose NavState went stale (wall clock, also in lock-step,
 // where the vehicle republishes an unanswered NavState every few ms); Status
-// about once a second (process-wide under vehicle_id "", and per vehicle).
+// about once a second (process-wide under vehicle_id "", and per vehicle);
+// the CurrentEstimate of each vehicle that estimates the current, after
+// each of its references.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -45,6 +47,12 @@ class GuidanceServer {
         navs_(participant_->create_reader<msg::NavState>()),
         references_(participant_->create_writer<msg::YawRateReference>(process::stream_qos(
             *participant_, dds::MessageType::kYawRateReference, options.process.lockstep))),
+        estimates_(process::optional_entity(
+            dds::kTopicCurrentEstimate,
+            [&] {
+              return participant_->create_writer<msg::CurrentEstimate>(process::stream_qos(
+                  *participant_, dds::MessageType::kCurrentEstimate, options.process.lockstep));
+            })),
         status_(*participant_, "guidance_server") {
     missions_.set_on_data([this] { wakeup_.notify(); });
     configs_.set_on_data([this] { wakeup_.notify(); });
@@ -68,7 +76,10 @@ class GuidanceServer {
       }
       for (const msg::NavState& nav : navs_.take()) {
         if (!serves(nav.vehicle_id)) continue;
-        if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) write(*ref);
+        if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
+          write_estimate(nav.vehicle_id);
+          write(*ref);
+        }
       }
       const double now = process::monotonic_seconds();
       if (now >= next_tick) {
@@ -107,6 +118,18 @@ class GuidanceServer {
     }
   }
 
+  // Before its reference: a recorder that stops at the reference completing
+  // the mission then mostly has the estimate of that sample already.
+  void write_estimate(const std::string& vehicle_id) {
+    const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
+    if (!estimate || !estimates_) return;
+    try {
+      estimates_.write(*estimate);
+    } catch (const std::exception& error) {
+      spdlog::error("guidance_server: current estimate not published: {}", error.what());
+    }
+  }
+
   void publish_status(bool force) {
     if (!force && !status_.due()) return;
     service::Counters total = service_.counters();
@@ -130,6 +153,7 @@ class GuidanceServer {
   dds::Reader<msg::GuidanceConfig> configs_;
   dds::Reader<msg::NavState> navs_;
   dds::Writer<msg::YawRateReference> references_;
+  dds::Writer<msg::CurrentEstimate> estimates_;
   process::StatusPublisher status_;
   process::Wakeup wakeup_;
 };
