@@ -30,6 +30,7 @@ struct LaunchOptions {
   std::string dds_mission, dds_guidance, dds_controller, dds_vehicle, dds_recorder;
   std::string vehicle = "asv-1";
   std::string config;
+  std::string preset;  // passed to the mission and the recorder; "" keeps the config's
   std::string out = "runs/launch";
   double timeout = 900.0;  // s of wall time
   double duration = -1.0;  // s of the run to record; < 0: until the mission is complete
@@ -67,14 +68,16 @@ class Launch {
     check_security();
     config_ = o_.config.empty() ? write_default_scenario(o_.out) : o_.config;
     const std::string mpcg = (bin_dir() / "mpcg").string();
-    start("mission", {mpcg, "mission", "--config", config_, "--vehicle", o_.vehicle},
-          o_.dds_mission);
+    std::vector<std::string> mission{mpcg, "mission", "--config", config_, "--vehicle", o_.vehicle};
+    with_preset(mission);
+    start("mission", mission, o_.dds_mission);
     start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
     start("low_level_controller",
           {(bin_dir() / "low_level_controller").string(), "--config", config_}, o_.dds_controller);
     std::vector<std::string> record{
         mpcg,       "record", "--config", config_,     "--vehicle",
         o_.vehicle, "--out",  o_.out,     "--timeout", std::to_string(o_.timeout)};
+    with_preset(record);
     if (o_.duration > 0) {
       record.insert(record.end(), {"--duration", std::to_string(o_.duration)});
     } else {
@@ -92,6 +95,13 @@ class Launch {
   }
 
  private:
+  /// The guidance settings' preset, where one was asked for.
+  void with_preset(std::vector<std::string>& argv) const {
+    if (o_.preset.empty()) return;
+    argv.push_back("--preset");
+    argv.push_back(o_.preset);
+  }
+
   void start(const std::string& name, std::vector<std::string> argv, const std::string& dds) {
     const std::string vendor = dds.empty() ? o_.process.dds : dds;
     argv.insert(argv.end(), {"--dds", vendor, "--domain", std::to_string(o_.process.domain),
@@ -204,6 +214,9 @@ CommandRunner add_launch_command(CLI::App& app) {
       ->add_option("--config", o->config,
                    "scenario YAML (default: simulate's defaults on the 4-leg lawnmower)")
       ->check(CLI::ExistingFile);
+  command->add_option("--preset", o->preset,
+                      "guidance settings to start from: mission (default) | paper (the paper's "
+                      "OCP); overrides the config's preset");
   command->add_option("--out", o->out, "run directory: log.csv, summary.json, *.log")
       ->capture_default_str();
   command->add_option("--timeout", o->timeout, "s of wall time before giving up")
@@ -213,6 +226,7 @@ CommandRunner add_launch_command(CLI::App& app) {
                       "complete or not (default: until the mission is complete)");
   return [command, o]() {
     if (!command->parsed()) return -1;
+    if (!o->preset.empty()) scenarios::parse_preset(o->preset, "preset");  // before any process
     process::install_stop_handlers();
     Launch launch(*o);
     return launch.run();

@@ -30,6 +30,7 @@ struct MissionOptions {
   double exit_after = -1.0;  // s; < 0: until SIGINT/SIGTERM
   std::string guidance;      // overrides the config's; "" keeps it (default mpc)
   std::string turn_radius;   // overrides the config's (and the lawnmower's); "" keeps it
+  std::string preset;        // overrides the config's; "" keeps it (default mission)
 };
 
 msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::Point>& points,
@@ -59,7 +60,10 @@ void apply_setting(scenarios::Scenario& scenario, const std::string& key,
 scenarios::Scenario mission_scenario(const MissionOptions& o) {
   scenarios::Scenario scenario = default_lawnmower_scenario();
   scenario.U = o.surge;
-  if (!o.config.empty()) scenarios::apply_yaml_file(scenario, o.config);
+  if (!o.preset.empty()) {
+    scenarios::apply_preset(scenario, scenarios::parse_preset(o.preset, "preset"));
+  }
+  if (!o.config.empty()) scenarios::apply_yaml_file(scenario, o.config, o.preset.empty());
   if (!o.waypoints.empty()) {
     scenario.waypoints = scenarios::parse_waypoints(o.waypoints);
     if (o.turn_radius.empty()) scenario.turn_radius = 0.0;  // no lawnmower semicircles
@@ -143,7 +147,7 @@ msg::Mission default_lawnmower_mission(const std::string& vehicle_id, double sur
 }
 
 scenarios::Scenario default_lawnmower_scenario() {
-  scenarios::Scenario scenario;
+  scenarios::Scenario scenario = scenarios::preset_scenario();  // as `mpcg simulate`
   scenario.waypoints =
       path::lawnmower_waypoints({0.0, 0.0}, 0.0, kLawnmowerLeg, kLawnmowerSpacing, kLawnmowerLegs);
   scenario.turn_radius = default_lawnmower_turn_radius();
@@ -163,6 +167,9 @@ CommandRunner add_mission_command(CLI::App& app) {
                    "current-estimation settings (published as a GuidanceConfig too)")
       ->check(CLI::ExistingFile);
   command->add_option("--waypoints", o->waypoints, "'x1,y1;x2,y2;...' instead of the lawnmower");
+  command->add_option("--preset", o->preset,
+                      "guidance settings to start from: mission (default) | paper (the paper's "
+                      "OCP); overrides the config's preset");
   command->add_option("--surge", o->surge, "surge speed [m/s] (without --config)")
       ->capture_default_str();
   command->add_option("--mission-id", o->mission_id, "a new id starts a new mission")

@@ -36,6 +36,7 @@ struct RecordOptions {
   process::ProcessOptions process;
   std::string vehicle = "asv-1";
   std::string config;
+  std::string preset;  // overrides the config's; "" keeps it (default mission)
   std::string out = "runs/record";
   double duration = 120.0;  // s of the run's own time
   bool until_complete = false;
@@ -79,7 +80,10 @@ std::pair<const char*, const char*> status_and_source(msg::SolverStatus status) 
 class Recorder {
  public:
   explicit Recorder(const RecordOptions& o) : o_(o) {
-    if (!o.config.empty()) scenarios::apply_yaml_file(scenario_, o.config);
+    if (!o.preset.empty()) {
+      scenarios::apply_preset(scenario_, scenarios::parse_preset(o.preset, "preset"));
+    }
+    if (!o.config.empty()) scenarios::apply_yaml_file(scenario_, o.config, o.preset.empty());
     participant_ = process::make_participant(o.process, "mpcg-record");
     using dds::MessageType;
     navs_ = participant_->create_reader<msg::NavState>(
@@ -313,7 +317,7 @@ class Recorder {
   }
 
   RecordOptions o_;
-  scenarios::Scenario scenario_;
+  scenarios::Scenario scenario_ = scenarios::preset_scenario();  // as `mpcg simulate`
   std::shared_ptr<dds::Participant> participant_;
   dds::Reader<msg::NavState> navs_;
   dds::Reader<msg::YawRateReference> refs_;
@@ -343,6 +347,9 @@ CommandRunner add_record_command(CLI::App& app) {
   command->add_option("--duration", o->duration, "s of run time to record (simulated in lock-step)")
       ->capture_default_str();
   command->add_option("--out", o->out, "output directory")->capture_default_str();
+  command->add_option("--preset", o->preset,
+                      "the scenario's guidance settings: mission (default) | paper; overrides "
+                      "the config's preset");
   command->add_flag("--until-complete", o->until_complete,
                     "stop at the reference that reports the mission complete");
   command

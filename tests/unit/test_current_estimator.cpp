@@ -286,22 +286,22 @@ TEST(CurrentEstimator, BadSettingsAreRefusedNamingTheField) {
     edit(s);
     return test::field_of([&] { CurrentEstimator estimator(s); });
   };
-  EXPECT_EQ(field([](auto& s) { s.fix_sigma = 0.0; }), "current-estimator.fix_sigma");
-  EXPECT_EQ(field([](auto& s) { s.fix_sigma = 500.0; }), "current-estimator.fix_sigma");
-  EXPECT_EQ(field([](auto& s) { s.max_gap = -1.0; }), "current-estimator.max_gap");
-  EXPECT_EQ(field([](auto& s) { s.max_gap = 1e5; }), "current-estimator.max_gap");
-  EXPECT_EQ(field([](auto& s) { s.min_samples = 1; }), "current-estimator.min_samples");
-  EXPECT_EQ(field([](auto& s) { s.valid_sigma = kNaN; }), "current-estimator.valid_sigma");
-  EXPECT_EQ(field([](auto& s) { s.valid_sigma = 1.0; }), "current-estimator.valid_sigma");
-  EXPECT_EQ(field([](auto& s) { s.filter.gate = 0.0; }), "current-estimator.gate");
+  EXPECT_EQ(field([](auto& s) { s.fix_sigma = 0.0; }), "current-estimator-fix-sigma");
+  EXPECT_EQ(field([](auto& s) { s.fix_sigma = 500.0; }), "current-estimator-fix-sigma");
+  EXPECT_EQ(field([](auto& s) { s.max_gap = -1.0; }), "current-estimator-max-gap");
+  EXPECT_EQ(field([](auto& s) { s.max_gap = 1e5; }), "current-estimator-max-gap");
+  EXPECT_EQ(field([](auto& s) { s.min_samples = 1; }), "current-estimator-min-samples");
+  EXPECT_EQ(field([](auto& s) { s.valid_sigma = kNaN; }), "current-estimator-valid-sigma");
+  EXPECT_EQ(field([](auto& s) { s.valid_sigma = 1.0; }), "current-estimator-valid-sigma");
+  EXPECT_EQ(field([](auto& s) { s.filter.gate = 0.0; }), "current-estimator-gate");
   EXPECT_EQ(field([](auto& s) { s.filter.current_noise = 2.0; }),
-            "current-estimator.current_noise");
+            "current-estimator-current-noise");
   EXPECT_EQ(field([](auto& s) { s.filter.position_noise = -0.1; }),
-            "current-estimator.position_noise");
+            "current-estimator-position-noise");
   EXPECT_EQ(field([](auto& s) { s.filter.initial_current_sigma = 10.0; }),
-            "current-estimator.initial_current_sigma");
+            "current-estimator-initial-current-sigma");
   EXPECT_EQ(field([](auto& s) { s.filter.max_consecutive_rejections = 0; }),
-            "current-estimator.max_consecutive_rejections");
+            "current-estimator-max-consecutive-rejections");
   EXPECT_EQ(field([](auto&) {}), "<no InputError>");
 }
 

@@ -1,5 +1,6 @@
 #include "mpcg/checks/message_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -229,14 +230,17 @@ std::optional<navigation::CurrentEstimatorSettings> to_estimator_settings(
   copy_setting(config.current_estimator.name, EstimatorSettingOf::name(settings));
   MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS(MPCG_TO_SETTING)
 #undef MPCG_TO_SETTING
-  // "current-estimator.fix_sigma" is "GuidanceConfig.current_estimator.fix_sigma" here.
-  relabel(
-      "GuidanceConfig.current_estimator.",
-      [&] {
-        navigation::validate(settings);
-        return 0;
-      },
-      "current-estimator.");
+  // The scenario key "current-estimator-fix-sigma" is the member
+  // "GuidanceConfig.current_estimator.fix_sigma" here.
+  const std::string key_prefix = "current-estimator-";
+  try {
+    navigation::validate(settings);
+  } catch (const InputError& error) {
+    std::string member = error.field();
+    if (member.rfind(key_prefix, 0) == 0) member = member.substr(key_prefix.size());
+    std::replace(member.begin(), member.end(), '-', '_');
+    throw InputError("GuidanceConfig.current_estimator." + member, error.reason());
+  }
   return settings;
 }
 

@@ -232,8 +232,8 @@ void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::
   apply_settings(scenario, settings, source, true);
 }
 
-void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
-  apply_yaml_node(scenario, load_yaml_file(file), file.string());
+void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file, bool with_preset) {
+  apply_settings(scenario, load_yaml_file(file), file.string(), with_preset);
 }
 
 void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& only) {
@@ -261,9 +261,7 @@ Scenario ScenarioOptions::build(Scenario scenario) const {
   // file's other keys and then the other flags override the preset.
   const bool preset_flag = given(kPresetKey);
   if (preset_flag) apply_preset(scenario, parse_preset(values_.at(kPresetKey), kPresetKey));
-  if (!config_file_.empty()) {
-    apply_settings(scenario, load_yaml_file(config_file_), config_file_, !preset_flag);
-  }
+  if (!config_file_.empty()) apply_yaml_file(scenario, config_file_, !preset_flag);
   for (const SettingSpec& spec : scenario_settings()) {
     if (spec.key == kPresetKey || !given(spec.key)) continue;  // not given: keep default/config
     spec.apply(scenario,

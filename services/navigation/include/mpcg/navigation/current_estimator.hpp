@@ -19,7 +19,7 @@ FilterSettings current_filter_defaults();
 
 struct CurrentEstimatorSettings {
   /// The filter (process noise, prior, gate, recovery); fields named
-  /// "current-estimator.position_noise", "current-estimator.gate", ...
+  /// "current-estimator-position-noise", "current-estimator-gate", ...
   FilterSettings filter = current_filter_defaults();
   /// Standard deviation of a position fix per axis, m (GPS: 0.3).
   double fix_sigma = 0.3;
@@ -33,7 +33,7 @@ struct CurrentEstimatorSettings {
   double valid_sigma = 0.03;
 };
 
-/// Throws mpcg::InputError naming the field ("current-estimator.fix_sigma",
+/// Throws mpcg::InputError naming the field ("current-estimator-fix-sigma",
 /// ...): positive and within physical ranges (fix sigma <= 100 m, current
 /// prior sigma <= 5 m/s, max_gap <= 3600 s, valid_sigma <= the prior).
 void validate(const CurrentEstimatorSettings& settings);

@@ -29,8 +29,8 @@ struct FilterSettings {
 };
 
 /// Throws mpcg::InputError naming the field ("filter.gate", ...); `prefix`
-/// names the owner's section ("current-estimator" gives
-/// "current-estimator.gate").
+/// names the owner's section (the current estimator renames the fields to
+/// its keys, "current-estimator-gate").
 void validate(const FilterSettings& settings, const std::string& prefix = "filter");
 
 /// The mean water-relative velocity (earth frame) over an interval whose ends

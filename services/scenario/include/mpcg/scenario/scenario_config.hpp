@@ -52,7 +52,10 @@ class ScenarioOptions {
 /// Applies a YAML mapping of settings (keys as on the command line; '_'
 /// may stand for '-'); a `preset` key first, whatever its place. Throws
 /// mpcg::InputError naming the key.
-void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file);
+/// `with_preset` false leaves the file's `preset` key out (a --preset flag
+/// given beside the file overrides it).
+void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file,
+                     bool with_preset = true);
 
 /// The same for an already parsed mapping (e.g. the `scenario:` part of a
 /// tuning config); `source` names it in messages. A null node changes nothing.
