@@ -57,12 +57,17 @@ void apply_setting(scenarios::Scenario& scenario, const std::string& key,
 /// `mpcg simulate` checks it, so a radius the bound cannot fly (with the
 /// scenario's current) is refused naming turn-radius.
 scenarios::Scenario mission_scenario(const MissionOptions& o) {
-  scenarios::Scenario scenario = default_lawnmower_scenario();
-  scenario.U = o.surge;
-  if (!o.config.empty()) scenarios::apply_yaml_file(scenario, o.config);
+  scenarios::Scenario scenario;  // a config's defaults are `mpcg simulate`'s
+  if (o.config.empty()) {
+    scenario = default_lawnmower_scenario();
+    scenario.U = o.surge;
+  } else {
+    scenarios::apply_yaml_file(scenario, o.config);
+  }
   if (!o.waypoints.empty()) {
     scenario.waypoints = scenarios::parse_waypoints(o.waypoints);
-    if (o.turn_radius.empty()) scenario.turn_radius = 0.0;  // no lawnmower semicircles
+    // The lawnmower's semicircles are not these waypoints' (a config's radius is).
+    if (o.config.empty()) scenario.turn_radius = 0.0;
   }
   if (!o.turn_radius.empty()) apply_setting(scenario, "turn-radius", o.turn_radius);
   scenarios::validate(scenario);
