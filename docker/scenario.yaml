@@ -7,3 +7,4 @@
 # exit (--abort-on-container-exit) is the recorder.
 duration: 1200
 waypoints: [[0, 0], [20, 0], [20, 5], [0, 5], [0, 10], [20, 10], [20, 15], [0, 15]]
+turn-radius: 2.5  # semicircles between the survey legs, as mpcg launch flies them

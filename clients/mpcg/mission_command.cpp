@@ -58,15 +58,19 @@ void apply_setting(scenarios::Scenario& scenario, const std::string& key,
 /// `mpcg simulate` checks it, so a radius the bound cannot fly (with the
 /// scenario's current) is refused naming turn-radius.
 scenarios::Scenario mission_scenario(const MissionOptions& o) {
-  scenarios::Scenario scenario = default_lawnmower_scenario();
-  scenario.U = o.surge;
+  scenarios::Scenario scenario = scenarios::preset_scenario();  // as `mpcg simulate`
+  if (o.config.empty()) {
+    scenario = default_lawnmower_scenario();
+    scenario.U = o.surge;
+  }
   if (!o.preset.empty()) {
     scenarios::apply_preset(scenario, scenarios::parse_preset(o.preset, "preset"));
   }
   if (!o.config.empty()) scenarios::apply_yaml_file(scenario, o.config, o.preset.empty());
   if (!o.waypoints.empty()) {
     scenario.waypoints = scenarios::parse_waypoints(o.waypoints);
-    if (o.turn_radius.empty()) scenario.turn_radius = 0.0;  // no lawnmower semicircles
+    // The lawnmower's semicircles are not these waypoints' (a config's radius is).
+    if (o.config.empty()) scenario.turn_radius = 0.0;
   }
   if (!o.turn_radius.empty()) apply_setting(scenario, "turn-radius", o.turn_radius);
   scenarios::validate(scenario);
@@ -81,6 +85,9 @@ int run_mission(const MissionOptions& o) {
   if (!o.config.empty()) {
     mission = waypoint_mission(o, scenario.waypoints, scenario.U, scenario.switch_distance);
     mission.guidance_law = scenario.guidance;
+  }
+  // Without either the server's own defaults rule (its --preset, mission).
+  if (!o.config.empty() || !o.preset.empty()) {
     std::optional<navigation::CurrentEstimatorSettings> estimator;
     if (scenario.current_estimation) estimator = scenario.current_estimator;
     config = checks::to_guidance_config(scenarios::effective_mpc(scenario), estimator);

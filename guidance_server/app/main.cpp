@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mpcg/scenario/scenario.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/guidance_service/guidance_service.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
@@ -34,6 +35,7 @@ struct ServerOptions {
   std::string vehicle;        // empty: every vehicle
   double stale_after = -1.0;  // < 0: the mode's default (kStaleAfter*)
   double ts = 0.125;
+  std::string preset = "mission";  // the guidance settings of vehicles without a GuidanceConfig
 };
 
 class GuidanceServer {
@@ -96,9 +98,15 @@ class GuidanceServer {
  private:
   static guidance_service::GuidanceServiceOptions service_options(const ServerOptions& o) {
     guidance_service::GuidanceServiceOptions s;
-    // Simulated time gets the simulator's solve budget, so a lock-step run
-    // solves exactly what `mpcg simulate` solves however loaded the machine.
-    if (o.process.lockstep) s.mpc_defaults = mpc::simulated_time_settings();
+    // Without a GuidanceConfig a vehicle flies the preset, as `mpcg simulate`
+    // does. Simulated time keeps the simulator's solve budget, so a lock-step
+    // run solves exactly what `mpcg simulate` solves however loaded the
+    // machine; real time gets the real-time budget.
+    const scenarios::Scenario preset =
+        scenarios::preset_scenario(scenarios::parse_preset(o.preset, "preset"));
+    s.mpc_defaults = preset.mpc;
+    if (!o.process.lockstep) s.mpc_defaults.ipopt.max_solve_time = mpc::IpoptSettings{}.max_solve_time;
+    if (preset.current_estimation) s.estimator_defaults = preset.current_estimator;
     s.detect_stale = true;
     s.stale_after = o.stale_after >= 0.0
                         ? o.stale_after
@@ -165,6 +173,10 @@ int main(int argc, char** argv) {
   ServerOptions options;
   process::add_process_flags(app, options.process);
   app.add_option("--vehicle", options.vehicle, "serve only this vehicle id (default: every one)");
+  app.add_option("--preset", options.preset,
+                 "guidance settings of a vehicle without a GuidanceConfig: mission | paper (the "
+                 "paper's OCP)")
+      ->capture_default_str();
   app.add_option("--stale-after", options.stale_after,
                  "s of wall time without NavState before safe references (default 0.5, "
                  "lock-step 2)");

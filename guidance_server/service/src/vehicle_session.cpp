@@ -56,7 +56,9 @@ bool same_sample(const msg::NavState& a, const msg::NavState& b) {
 }  // namespace
 
 VehicleSession::VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options)
-    : vehicle_id_(std::move(vehicle_id)), options_(options) {}
+    : vehicle_id_(std::move(vehicle_id)),
+      options_(options),
+      estimator_(options.estimator_defaults) {}
 
 bool VehicleSession::set_mission(const msg::Mission& mission, path::Path path) {
   if (mission_ && *mission_ == mission) return false;

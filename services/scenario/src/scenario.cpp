@@ -64,8 +64,10 @@ void apply_preset(Scenario& s, Preset preset) {
   s.mpc = mpc::simulated_time_settings();  // the paper's OCP: Tp 30, Nsteps 10, stage-1 weights
   s.current_estimation = false;
   s.current_estimator = {};
-  s.turn_radius = 0.0;
-  if (preset == Preset::kPaper) return;
+  if (preset == Preset::kPaper) {
+    s.turn_radius = 0.0;  // the paper switches at the corners
+    return;
+  }
   // The mission preset: predict along the path with the estimated current,
   // hold d_int outside a zone around the path, and the weights the mission
   // tuning picked (config/mission-tuning.yaml, docs/survey.md).

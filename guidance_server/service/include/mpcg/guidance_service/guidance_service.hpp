@@ -58,6 +58,9 @@ struct GuidanceServiceOptions {
   /// mission). Real time: the 0.1 s solve budget; lock-step runs pass
   /// mpc::simulated_time_settings() so they match `mpcg simulate`.
   mpc::MpcSettings mpc_defaults;
+  /// The current estimator of vehicles without a GuidanceConfig; none: no
+  /// estimation (a GuidanceConfig says for itself).
+  std::optional<navigation::CurrentEstimatorSettings> estimator_defaults;
   /// s on the caller's clock without a NavState before a vehicle's
   /// navigation counts as stale (system.md: a few Ts).
   double stale_after = 0.5;

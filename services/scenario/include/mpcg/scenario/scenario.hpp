@@ -81,8 +81,9 @@ struct Scenario {
 };
 
 /// Sets the guidance settings of `preset` (the MPC's horizon, weights and
-/// model, d_int's anti-windup, current estimation, the turn radius); the
-/// mission, the vehicle and the environment stay as they are.
+/// model, d_int's anti-windup, current estimation; the paper's also corner
+/// switching, turn radius 0); the mission (otherwise), the vehicle and the
+/// environment stay as they are.
 void apply_preset(Scenario& scenario, Preset preset);
 
 /// Scenario{} with apply_preset(preset): what a command starts from.
