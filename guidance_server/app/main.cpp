@@ -12,12 +12,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mpcg/scenario/scenario.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/guidance_service/guidance_service.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
+#include "mpcg/scenario/scenario.hpp"
 
 namespace {
 
@@ -105,7 +105,8 @@ class GuidanceServer {
     const scenarios::Scenario preset =
         scenarios::preset_scenario(scenarios::parse_preset(o.preset, "preset"));
     s.mpc_defaults = preset.mpc;
-    if (!o.process.lockstep) s.mpc_defaults.ipopt.max_solve_time = mpc::IpoptSettings{}.max_solve_time;
+    if (!o.process.lockstep)
+      s.mpc_defaults.ipopt.max_solve_time = mpc::IpoptSettings{}.max_solve_time;
     if (preset.current_estimation) s.estimator_defaults = preset.current_estimator;
     s.detect_stale = true;
     s.stale_after = o.stale_after >= 0.0

@@ -30,7 +30,9 @@ void write_file(const fs::path& file, const std::string& text) {
 
 TEST(Cli, SimulateWritesTheLogAndTheSummary) {
   const fs::path out = fresh_directory("simulate");
-  const Outcome outcome = run_mpcg("simulate --duration 20 --out " + out.string());
+  // The paper's OCP: its U-turn does not settle within 20 s (the mission
+  // preset's does), so t_s is null below.
+  const Outcome outcome = run_mpcg("simulate --preset paper --duration 20 --out " + out.string());
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   EXPECT_NE(outcome.output.find("H_par"), std::string::npos);
 

@@ -56,9 +56,9 @@ TEST(MissionTurnRadius, BadRadiiNameTheField) {
         << radius;
   }
   // 0.5 m/s + 0.2 m/s of current on 2 m arcs needs 0.35 rad/s.
-  EXPECT_EQ(field_refused([] { checks::require_flyable_turns("f", 2.0, 0.7, 0.3); }), "f");
-  EXPECT_EQ(field_refused([] { checks::require_flyable_turns("f", 2.0, 0.7, 0.35); }), "");
-  EXPECT_EQ(field_refused([] { checks::require_flyable_turns("f", 0.0, 0.7, 0.01); }), "");
+  EXPECT_EQ(field_refused([] { path::require_flyable_turns("f", 2.0, 0.7, 0.3); }), "f");
+  EXPECT_EQ(field_refused([] { path::require_flyable_turns("f", 2.0, 0.7, 0.35); }), "");
+  EXPECT_EQ(field_refused([] { path::require_flyable_turns("f", 0.0, 0.7, 0.01); }), "");
 }
 
 TEST(EstimatorSettings, DefaultsAreTheNavigationDefaults) {

@@ -124,7 +124,7 @@ TEST(ArcsOverDds, TheSemicircleIsFlownAndTheCurrentEstimated) {
 
 TEST(ArcsOverDds, WithoutEstimationTheLogKeepsTodaysColumns) {
   const fs::path dir = scratch("arcs-plain");
-  const Flown flown = fly(dir, 178, kArcsScenario);
+  const Flown flown = fly(dir, 178, std::string(kArcsScenario) + "current-estimation: off\n");
   ASSERT_FALSE(flown.system.empty());
   ASSERT_EQ(flown.system.size(), flown.simulated.size());
   EXPECT_LE(worst_difference(flown, {"t", "x", "y", "psi", "d", "beta"}), 1e-6);

@@ -292,8 +292,8 @@ TEST(TuningGrading, TheMissionObjectiveAveragesEveryIndexOverTheLegs) {
   EXPECT_EQ(first.values[8], 30.0);  // t_s
   const RunOutcome mission = classify(scenario, two_leg_run(true, true), {}, Objective::kMission);
   EXPECT_EQ(mission.status, "ok");
-  EXPECT_EQ(mission.values[3], 4.0);   // (3 + 5) / 2
-  EXPECT_EQ(mission.values[8], 20.0);  // (30 + 10) / 2
+  EXPECT_EQ(mission.values[3], 4.0);            // (3 + 5) / 2
+  EXPECT_EQ(mission.values[8], 20.0);           // (30 + 10) / 2
   EXPECT_FALSE(mission.values[0].has_value());  // H_par: on no leg
   // A leg that never settles, or a mission not completed, fails the run.
   EXPECT_EQ(classify(scenario, two_leg_run(false, true), {}, Objective::kMission).status,

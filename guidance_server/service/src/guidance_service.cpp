@@ -54,9 +54,9 @@ bool GuidanceService::on_mission(const msg::Mission& mission) {
     const VehicleSession* known = find(mission.vehicle_id);
     const double current =
         known ? known->current_allowance() : std::abs(options_.mpc_defaults.nu_hat);
-    checks::require_flyable_turns("Mission.turn_radius", mission.turn_radius,
-                                  mission.surge_speed + current,
-                                  known ? known->r_max() : options_.mpc_defaults.r_max);
+    path::require_flyable_turns("Mission.turn_radius", mission.turn_radius,
+                                mission.surge_speed + current,
+                                known ? known->r_max() : options_.mpc_defaults.r_max);
   } catch (const InputError& error) {
     reject(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id), error.what());
     return false;
@@ -97,8 +97,8 @@ void GuidanceService::check_turns(const msg::GuidanceConfig& config,
   const std::optional<msg::CurrentEstimate>& estimate = known->current_estimate();
   double current = std::abs(settings.nu_hat);
   if (estimation) current = estimate ? std::hypot(estimate->nu_x, estimate->nu_y) : 0.0;
-  checks::require_flyable_turns("GuidanceConfig.r_max", mission.turn_radius,
-                                mission.surge_speed + current, settings.r_max);
+  path::require_flyable_turns("GuidanceConfig.r_max", mission.turn_radius,
+                              mission.surge_speed + current, settings.r_max);
 }
 
 std::optional<msg::CurrentEstimate> GuidanceService::current_estimate(

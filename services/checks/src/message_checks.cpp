@@ -154,15 +154,6 @@ path::Path mission_path(const msg::Mission& mission) {
       [&] { return path::Path::from_waypoints(points, mission.turn_radius); }, "turn-radius");
 }
 
-void require_flyable_turns(const std::string& field, double turn_radius, double speed,
-                           double r_max) {
-  if (turn_radius <= 0.0 || turn_radius * r_max >= speed) return;
-  throw InputError(field, "a radius of " + std::to_string(turn_radius) + " m needs a yaw rate of " +
-                              std::to_string(speed / turn_radius) + " rad/s at " +
-                              std::to_string(speed) + " m/s over ground; the bound r_max is " +
-                              std::to_string(r_max) + " rad/s");
-}
-
 std::vector<path::Point> mission_waypoints(const msg::Mission& mission) {
   require_id("Mission", mission.vehicle_id);
   require_positive("Mission.surge_speed", mission.surge_speed);

@@ -173,4 +173,13 @@ LineFrame Path::frame_on(std::size_t index, Point position, double heading) cons
   return frame;
 }
 
+void require_flyable_turns(const std::string& field, double turn_radius, double speed,
+                           double r_max) {
+  if (turn_radius <= 0.0 || turn_radius * r_max >= speed) return;
+  throw InputError(field, "a radius of " + std::to_string(turn_radius) + " m needs a yaw rate of " +
+                              std::to_string(rad_to_deg(speed / turn_radius)) + " deg/s at " +
+                              std::to_string(speed) + " m/s over ground; the bound is " +
+                              std::to_string(rad_to_deg(r_max)) + " deg/s");
+}
+
 }  // namespace mpcg::path

@@ -47,16 +47,9 @@ void validate(const Scenario& s) {
   navigation::validate(s.navigation);
   navigation::validate(s.current_estimator);  // also when off: a bad key is refused, not kept
   mpc::validate(effective_mpc(s));
-  // The arcs must be flyable at the yaw-rate bound with the current helping
-  // at worst: a tighter one would have the guidance saturate on every turn.
-  const double fastest = s.U + std::hypot(s.current.x, s.current.y);
-  if (s.turn_radius > 0.0 && s.turn_radius * s.r_max < fastest) {
-    throw InputError("turn-radius",
-                     "a radius of " + std::to_string(s.turn_radius) + " m needs a yaw rate of " +
-                         std::to_string(rad_to_deg(fastest / s.turn_radius)) + " deg/s at " +
-                         std::to_string(fastest) + " m/s over ground; the bound is " +
-                         std::to_string(rad_to_deg(s.r_max)) + " deg/s");
-  }
+  // The arcs must be flyable at the yaw-rate bound with the current helping at worst.
+  path::require_flyable_turns("turn-radius", s.turn_radius,
+                              s.U + std::hypot(s.current.x, s.current.y), s.r_max);
 }
 
 void apply_preset(Scenario& s, Preset preset) {
@@ -87,7 +80,9 @@ Scenario preset_scenario(Preset preset) {
   return s;
 }
 
-const char* to_string(Preset preset) { return preset == Preset::kMission ? "mission" : "paper"; }
+const char* to_string(Preset preset) {
+  return preset == Preset::kMission ? "mission" : "paper";
+}
 
 Preset parse_preset(const std::string& text, const std::string& field) {
   if (text == "mission") return Preset::kMission;

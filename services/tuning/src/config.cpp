@@ -234,8 +234,7 @@ scenarios::Scenario parse_scenario(const YAML::Node& node, const ScenarioLoader&
 
 TuningConfig parse_tuning_config(const YAML::Node& root, const ScenarioLoader& load_scenario) {
   if (!root.IsMap()) throw InputError("config", "expected a mapping with stage1 and/or stage2");
-  require_known_keys(root, "",
-                     {"scenario", "stage1", "stage2", "weights", "limits", "objective"});
+  require_known_keys(root, "", {"scenario", "stage1", "stage2", "weights", "limits", "objective"});
   TuningConfig config;
   config.base = parse_scenario(root["scenario"], load_scenario);
   if (root["stage1"]) config.stage1 = parse_stage1(root["stage1"], config.base, load_scenario);

@@ -48,12 +48,6 @@ std::vector<path::Point> mission_waypoints(const msg::Mission& mission);
 /// or non-finite radius, or one whose arcs do not fit a leg).
 path::Path mission_path(const msg::Mission& mission);
 
-/// Throws mpcg::InputError(field) if arcs of `turn_radius` (m; 0: none) need
-/// more than `r_max` (rad/s) at `speed` (m/s over ground: the surge plus the
-/// current at worst), i.e. turn_radius < speed / r_max.
-void require_flyable_turns(const std::string& field, double turn_radius, double speed,
-                           double r_max);
-
 /// `base` with every field the configuration carries, checked by
 /// mpc::validate (field names prefixed "GuidanceConfig."). `U` is the model
 /// speed, which comes with the mission rather than the configuration.

@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mpcg/path/line.hpp"
@@ -101,5 +102,12 @@ class Path {
   std::vector<PathSegment> segments_;
   double turn_radius_ = 0.0;
 };
+
+/// Throws mpcg::InputError(field) if arcs of `turn_radius` (m; 0: none) need
+/// more than `r_max` (rad/s) at `speed` (m/s over ground: the surge plus the
+/// current at worst), i.e. turn_radius < speed / r_max: a tighter arc would
+/// have the guidance saturate on every turn.
+void require_flyable_turns(const std::string& field, double turn_radius, double speed,
+                           double r_max);
 
 }  // namespace mpcg::path
