@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The main job, in two parts:
+# The main job, in three parts:
 # 1. the DDS system: mission client, guidance_server, low_level_controller,
 #    vehicle_sim and a recorder as separate processes on Cyclone DDS
 #    (loopback), in lock-step simulation time, flying the default 4-leg
-#    lawnmower (4 legs of 20 m, 5 m apart); prints the indices per leg and
+#    lawnmower (4 legs of 20 m, 5 m apart, semicircle turns) with the
+#    defaults (the mission preset); prints the indices per segment and
 #    writes out/system-lawnmower/log.csv and summary.json;
-# 2. the paper's in-process closed-loop simulation (section IV, Fig. 2a/2b)
-#    at Tp = 30 s, Nsteps = 10, for d0 = 0 and 5 m; prints the indices and
-#    writes out/paper-d0-*/.
+# 2. the paper's in-process closed-loop simulation (section IV, Fig. 2a/2b,
+#    --preset paper) at Tp = 30 s, Nsteps = 10, for d0 = 0 and 5 m; prints
+#    the indices and writes out/paper-d0-*/;
+# 3. the survey benchmark (below).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh

@@ -98,15 +98,7 @@ std::string scenario_yaml(const scenarios::Scenario& s, const std::string& comme
       {"max-solve-time", m.ipopt.max_solve_time},
       {"s0", s.s0},
       {"switch-distance", s.switch_distance},
-      {"rk4-substeps", s.rk4_substeps},
-      {"preset", scenarios::to_string(s.preset)},
-      {"current-estimator-fix-sigma", s.current_estimator.fix_sigma},
-      {"current-estimator-current-noise", s.current_estimator.filter.current_noise},
-      {"current-estimator-initial-current-sigma", s.current_estimator.filter.initial_current_sigma},
-      {"current-estimator-gate", s.current_estimator.filter.gate},
-      {"current-estimator-max-gap", s.current_estimator.max_gap},
-      {"current-estimator-min-samples", s.current_estimator.min_samples},
-      {"current-estimator-valid-sigma", s.current_estimator.valid_sigma}};
+      {"rk4-substeps", s.rk4_substeps}};
   for (const auto& [key, value] : details) {
     if (!settings.contains(key)) settings[key] = value;
   }
