@@ -1,9 +1,9 @@
 # The mission tuning that picked the mission preset's horizon and weights
-# (docs/survey.md): every candidate flies the survey lawnmower in four
+# (docs/survey.md): every candidate flies the survey lawnmower in five
 # conditions, and each index is averaged over the mission's legs and arcs.
 #   build/bin/mpcg tune config/mission-tuning.yaml --out runs/mission-tuning
-# Stage 1: 3 horizons x 2 interval counts x 4 missions = 24 runs; stage 2:
-# 18 weight sets x 4 missions = 72 runs at the stage-1 pick.
+# Stage 1: 3 horizons x 2 interval counts x 5 missions = 30 runs; stage 2:
+# 18 weight sets x 5 missions = 90 runs at the stage-1 pick.
 
 objective: mission
 
@@ -32,6 +32,7 @@ stage1:
     - {current-x: 0.1414, current-y: 0.1414, navigation: gps, seed: 7, epsilon: 0.3}
     - {current-x: 0.1414, current-y: 0.1414, vehicle: dynamic}
     - {current-x: 0, current-y: 0.3}                                 # 0.3 m/s across the legs
+    - {current-x: 0, current-y: 0, navigation: gps, seed: 7, epsilon: 0.3}  # still water, GPS
 
 stage2:
   Kd: [0.5, 1, 2]
