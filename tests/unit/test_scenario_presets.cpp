@@ -100,6 +100,7 @@ TEST(Preset, BadPresetsAndEstimatorSettingsAreNamed) {
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"current-estimator-fix-sigma", "0"},
            {"current-estimator-fix-sigma", "1e9"},
+           {"current-estimator-fix-sigma", "1e-200"},
            {"current-estimator-current-noise", "-1"},
            {"current-estimator-initial-current-sigma", "50"},
            {"current-estimator-gate", "0"},

@@ -51,6 +51,8 @@ void validate(const CurrentEstimatorSettings& s) {
   if (s.filter.max_consecutive_rejections > 100000)
     throw InputError(p + "max-consecutive-rejections", "must be <= 100000");
   require_positive(p + "fix-sigma", s.fix_sigma);
+  // Below a millimetre the fix's variance underflows the filter's innovation.
+  if (s.fix_sigma < 1e-3) throw InputError(p + "fix-sigma", "must be >= 0.001 m");
   require_at_most(p + "fix-sigma", s.fix_sigma, 100.0, " m");
   require_positive(p + "max-gap", s.max_gap);
   require_at_most(p + "max-gap", s.max_gap, 3600.0, " s");
