@@ -167,7 +167,11 @@ waypoints = s.get("scenario", {}).get("waypoints", [])
 problems = []
 if s.get("mission_complete") is not True:
     problems.append("mission not complete")
-if not legs or len(legs) != len(waypoints) - 1:
+# One segment per line without arcs; with arcs (turn-radius > 0) also one per
+# arc, less the lines the arcs use up (the lawnmower's cross legs).
+with_arcs = s.get("scenario", {}).get("turn-radius", 0.0) > 0.0
+if not legs or (len(legs) != len(waypoints) - 1 and not with_arcs) \
+        or len(legs) < len(waypoints) - 1:
     problems.append(f"{len(legs)} legs for {len(waypoints)} waypoints")
 if s.get("lines_completed") != len(legs):
     problems.append(f"lines_completed {s.get('lines_completed')} of {len(legs)}")
