@@ -63,10 +63,7 @@ scenarios::Scenario mission_scenario(const MissionOptions& o) {
     scenario = default_lawnmower_scenario();
     scenario.U = o.surge;
   }
-  if (!o.preset.empty()) {
-    scenarios::apply_preset(scenario, scenarios::parse_preset(o.preset, "preset"));
-  }
-  if (!o.config.empty()) scenarios::apply_yaml_file(scenario, o.config, o.preset.empty());
+  scenarios::apply_preset_and_config(scenario, o.preset, o.config);
   if (!o.waypoints.empty()) {
     scenario.waypoints = scenarios::parse_waypoints(o.waypoints);
     // The lawnmower's semicircles are not these waypoints' (a config's radius is).

@@ -80,10 +80,7 @@ std::pair<const char*, const char*> status_and_source(msg::SolverStatus status) 
 class Recorder {
  public:
   explicit Recorder(const RecordOptions& o) : o_(o) {
-    if (!o.preset.empty()) {
-      scenarios::apply_preset(scenario_, scenarios::parse_preset(o.preset, "preset"));
-    }
-    if (!o.config.empty()) scenarios::apply_yaml_file(scenario_, o.config, o.preset.empty());
+    scenarios::apply_preset_and_config(scenario_, o.preset, o.config);
     participant_ = process::make_participant(o.process, "mpcg-record");
     using dds::MessageType;
     navs_ = participant_->create_reader<msg::NavState>(

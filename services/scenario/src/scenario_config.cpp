@@ -232,8 +232,16 @@ void apply_yaml_node(Scenario& scenario, const YAML::Node& settings, const std::
   apply_settings(scenario, settings, source, true);
 }
 
-void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file, bool with_preset) {
-  apply_settings(scenario, load_yaml_file(file), file.string(), with_preset);
+void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file) {
+  apply_yaml_node(scenario, load_yaml_file(file), file.string());
+}
+
+void apply_preset_and_config(Scenario& scenario, const std::string& preset,
+                             const std::string& config_file) {
+  if (!preset.empty()) apply_preset(scenario, parse_preset(preset, kPresetKey));
+  if (!config_file.empty()) {
+    apply_settings(scenario, load_yaml_file(config_file), config_file, preset.empty());
+  }
 }
 
 void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& only) {
@@ -257,11 +265,8 @@ bool ScenarioOptions::given(const std::string& key) const {
 }
 
 Scenario ScenarioOptions::build(Scenario scenario) const {
-  // A --preset flag comes first and overrides the config file's preset; the
-  // file's other keys and then the other flags override the preset.
-  const bool preset_flag = given(kPresetKey);
-  if (preset_flag) apply_preset(scenario, parse_preset(values_.at(kPresetKey), kPresetKey));
-  if (!config_file_.empty()) apply_yaml_file(scenario, config_file_, !preset_flag);
+  // The other flags override the preset and the file.
+  apply_preset_and_config(scenario, given(kPresetKey) ? values_.at(kPresetKey) : "", config_file_);
   for (const SettingSpec& spec : scenario_settings()) {
     if (spec.key == kPresetKey || !given(spec.key)) continue;  // not given: keep default/config
     spec.apply(scenario,

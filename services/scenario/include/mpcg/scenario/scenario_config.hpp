@@ -52,10 +52,14 @@ class ScenarioOptions {
 /// Applies a YAML mapping of settings (keys as on the command line; '_'
 /// may stand for '-'); a `preset` key first, whatever its place. Throws
 /// mpcg::InputError naming the key.
-/// `with_preset` false leaves the file's `preset` key out (a --preset flag
-/// given beside the file overrides it).
-void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file,
-                     bool with_preset = true);
+void apply_yaml_file(Scenario& scenario, const std::filesystem::path& file);
+
+/// A --preset flag's value and a --config file, either of them "" for none,
+/// in the one order every command uses: the flag's preset, then the file's
+/// keys (the file's own preset only without the flag, which overrides it).
+/// Throws mpcg::InputError naming the key ("preset" for a bad flag).
+void apply_preset_and_config(Scenario& scenario, const std::string& preset,
+                             const std::string& config_file);
 
 /// The same for an already parsed mapping (e.g. the `scenario:` part of a
 /// tuning config); `source` names it in messages. A null node changes nothing.
