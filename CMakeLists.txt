@@ -45,6 +45,7 @@ add_subdirectory(services/tuning)      # two-stage MPC tuning: grids, parallel r
 add_subdirectory(idl)                  # the DDS topic types, both vendors' generated code
 add_subdirectory(services/dds)         # messages (no middleware) and the pub/sub layer
 add_subdirectory(services/checks)      # semantic checks of received messages
+add_subdirectory(services/ros2)        # the ROS 2 profile: names, conversions, diagnostics
 add_subdirectory(services/process)     # what the DDS processes share: flags, participant, status
 # The processes: each a service (no middleware) and a thin DDS app.
 add_subdirectory(guidance_server)

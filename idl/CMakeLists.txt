@@ -1,8 +1,8 @@
 # idl/: the topic types, the one contract between the processes. Both
 # vendors' code generators compile the same IDL at build time, into the build
 # tree only (nothing generated is committed):
-#   mpcg_idl_cyclone  - Cyclone DDS idlc, C       (include "mpcg_idl/cyclone/mpcg.h")
-#   mpcg_idl_fastdds  - Fast DDS fastddsgen, C++  (include "mpcg_idl/fastdds/mpcg.h")
+#   mpcg_idl_cyclone  - Cyclone DDS idlc, C       (include "mpcg_idl/cyclone/mpcg.h", ".../ros2.h")
+#   mpcg_idl_fastdds  - Fast DDS fastddsgen, C++  (include "mpcg_idl/fastdds/mpcg.h", ".../ros2.h")
 # Only services/dds uses these; everything else sees the plain mirrors in
 # mpcg/dds/messages.hpp.
 
@@ -14,7 +14,9 @@ find_package(fastrtps 2.9 REQUIRED)
 find_program(MPCG_IDLC idlc REQUIRED)
 find_program(MPCG_FASTDDSGEN fastddsgen REQUIRED)
 
-set(MPCG_IDL_FILES ${CMAKE_CURRENT_SOURCE_DIR}/mpcg.idl)
+# mpcg.idl: the native topics; ros2.idl: the ROS 2 messages of the ROS 2
+# profile (docs/ros2.md).
+set(MPCG_IDL_FILES ${CMAKE_CURRENT_SOURCE_DIR}/mpcg.idl ${CMAKE_CURRENT_SOURCE_DIR}/ros2.idl)
 
 set(gen_include ${CMAKE_CURRENT_BINARY_DIR}/include)
 set(cyclone_dir ${gen_include}/mpcg_idl/cyclone)

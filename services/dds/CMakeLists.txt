@@ -5,7 +5,7 @@
 # The plain message structs and their bound checks, without any middleware:
 # the components that turn messages into work (guidance_server/service, ...)
 # link only this, so their unit tests need no DDS.
-add_library(mpcg_messages src/messages.cpp src/validate.cpp)
+add_library(mpcg_messages src/messages.cpp src/ros2_messages.cpp src/validate.cpp)
 target_include_directories(mpcg_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpcg_messages PUBLIC mpcg_guidance_settings mpcg_common)
 mpcg_set_warnings(mpcg_messages)

@@ -1,6 +1,7 @@
 #include "cyclone_convert.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstring>
 #include <string>
@@ -123,6 +124,48 @@ MPCG_CYCLONE_CONVERT(LawnmowerPattern, MPCG_MSG_LAWNMOWER_PATTERN_FIELDS)
 MPCG_CYCLONE_CONVERT(HorizonPoint, MPCG_MSG_HORIZON_POINT_FIELDS)
 MPCG_CYCLONE_CONVERT(CurrentEstimatorConfig, MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS)
 
+// ---- ROS 2 profile: the members' kinds beyond the native messages' ----
+
+/// Unbounded strings: the C sample points into the plain one's text.
+void to_c(const std::string& in, char*& out, CycloneScratch& /*scratch*/) {
+  out = const_cast<char*>(in.c_str());  // only read while the sample is written
+}
+template <class P>
+std::enable_if_t<std::is_same_v<P, char*>> from_c(const P& in, std::string& out) {
+  out = in != nullptr ? in : "";
+}
+
+template <std::size_t N>
+void to_c(const std::array<double, N>& in, double (&out)[N], CycloneScratch& /*scratch*/) {
+  std::copy(in.begin(), in.end(), out);
+}
+template <std::size_t N>
+void from_c(const double (&in)[N], std::array<double, N>& out) {
+  std::copy(in, in + N, out.begin());
+}
+
+// The top-level ROS 2 converters (the header's) beside the nested ones
+// below, which would hide them: Twist is also TwistWithCovariance's member.
+using ::mpcg::dds::detail::from_c;
+using ::mpcg::dds::detail::to_c;
+
+// The nested ROS 2 structs, declared before the sequence templates that call them.
+#define MPCG_CYCLONE_DECLARE_ROS2(Plain, CType)                               \
+  void to_c(const msg::ros2::Plain& in, CType& out, CycloneScratch& scratch); \
+  void from_c(const CType& in, msg::ros2::Plain& out);
+MPCG_CYCLONE_DECLARE_ROS2(Time, builtin_interfaces_msg_dds__Time_)
+MPCG_CYCLONE_DECLARE_ROS2(Header, std_msgs_msg_dds__Header_)
+MPCG_CYCLONE_DECLARE_ROS2(Point, geometry_msgs_msg_dds__Point_)
+MPCG_CYCLONE_DECLARE_ROS2(Quaternion, geometry_msgs_msg_dds__Quaternion_)
+MPCG_CYCLONE_DECLARE_ROS2(Pose, geometry_msgs_msg_dds__Pose_)
+MPCG_CYCLONE_DECLARE_ROS2(PoseStamped, geometry_msgs_msg_dds__PoseStamped_)
+MPCG_CYCLONE_DECLARE_ROS2(PoseWithCovariance, geometry_msgs_msg_dds__PoseWithCovariance_)
+MPCG_CYCLONE_DECLARE_ROS2(Vector3, geometry_msgs_msg_dds__Vector3_)
+MPCG_CYCLONE_DECLARE_ROS2(TwistWithCovariance, geometry_msgs_msg_dds__TwistWithCovariance_)
+MPCG_CYCLONE_DECLARE_ROS2(KeyValue, diagnostic_msgs_msg_dds__KeyValue_)
+MPCG_CYCLONE_DECLARE_ROS2(DiagnosticStatus, diagnostic_msgs_msg_dds__DiagnosticStatus_)
+#undef MPCG_CYCLONE_DECLARE_ROS2
+
 /// The C sequence points into `buffer` (not owned: _release = false).
 template <class Plain, class CElement, class CSequence>
 void to_c_sequence(const std::vector<Plain>& in, std::vector<CElement>& buffer, CSequence& out,
@@ -160,7 +203,76 @@ void from_c(const dds_sequence_mpcg_HorizonPoint& in, std::vector<msg::HorizonPo
   from_c_sequence(in, out);
 }
 
+/// A ROS 2 sequence in a buffer of its own (a sample can hold many).
+template <class Plain, class CSequence>
+void to_c_ros2_sequence(const std::vector<Plain>& in, CSequence& out, CycloneScratch& scratch) {
+  using CElement = std::remove_pointer_t<decltype(out._buffer)>;
+  to_c_sequence(in, scratch.buffer<CElement>(), out, scratch);
+}
+
+void to_c(const std::vector<msg::ros2::PoseStamped>& in,
+          dds_sequence_geometry_msgs_msg_dds__PoseStamped_& out, CycloneScratch& scratch) {
+  to_c_ros2_sequence(in, out, scratch);
+}
+void from_c(const dds_sequence_geometry_msgs_msg_dds__PoseStamped_& in,
+            std::vector<msg::ros2::PoseStamped>& out) {
+  from_c_sequence(in, out);
+}
+void to_c(const std::vector<msg::ros2::KeyValue>& in,
+          dds_sequence_diagnostic_msgs_msg_dds__KeyValue_& out, CycloneScratch& scratch) {
+  to_c_ros2_sequence(in, out, scratch);
+}
+void from_c(const dds_sequence_diagnostic_msgs_msg_dds__KeyValue_& in,
+            std::vector<msg::ros2::KeyValue>& out) {
+  from_c_sequence(in, out);
+}
+void to_c(const std::vector<msg::ros2::DiagnosticStatus>& in,
+          dds_sequence_diagnostic_msgs_msg_dds__DiagnosticStatus_& out, CycloneScratch& scratch) {
+  to_c_ros2_sequence(in, out, scratch);
+}
+void from_c(const dds_sequence_diagnostic_msgs_msg_dds__DiagnosticStatus_& in,
+            std::vector<msg::ros2::DiagnosticStatus>& out) {
+  from_c_sequence(in, out);
+}
+
+#define MPCG_CYCLONE_CONVERT_ROS2(Plain, CType, FIELDS)                                    \
+  struct Ros2##Plain##Layout {                                                             \
+    using C = CType;                                                                       \
+    static constexpr MemberLayout kMembers[] = {FIELDS(MPCG_CYCLONE_LAYOUT)};              \
+  };                                                                                       \
+  static_assert(fill_struct(Ros2##Plain##Layout::kMembers, sizeof(CType), alignof(CType)), \
+                "the IDL's " #Plain " has a member that " #FIELDS " does not list");       \
+  void to_c(const msg::ros2::Plain& in, CType& out, CycloneScratch& scratch) {             \
+    FIELDS(MPCG_CYCLONE_TO_C)                                                              \
+  }                                                                                        \
+  void from_c(const CType& in, msg::ros2::Plain& out) {                                    \
+    FIELDS(MPCG_CYCLONE_FROM_C)                                                            \
+  }
+
+MPCG_CYCLONE_CONVERT_ROS2(Time, builtin_interfaces_msg_dds__Time_, MPCG_ROS2_TIME_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Header, std_msgs_msg_dds__Header_, MPCG_ROS2_HEADER_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Point, geometry_msgs_msg_dds__Point_, MPCG_ROS2_POINT_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Quaternion, geometry_msgs_msg_dds__Quaternion_,
+                          MPCG_ROS2_QUATERNION_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Pose, geometry_msgs_msg_dds__Pose_, MPCG_ROS2_POSE_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(PoseStamped, geometry_msgs_msg_dds__PoseStamped_,
+                          MPCG_ROS2_POSE_STAMPED_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(PoseWithCovariance, geometry_msgs_msg_dds__PoseWithCovariance_,
+                          MPCG_ROS2_POSE_WITH_COVARIANCE_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Vector3, geometry_msgs_msg_dds__Vector3_, MPCG_ROS2_VECTOR3_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(TwistWithCovariance, geometry_msgs_msg_dds__TwistWithCovariance_,
+                          MPCG_ROS2_TWIST_WITH_COVARIANCE_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(KeyValue, diagnostic_msgs_msg_dds__KeyValue_, MPCG_ROS2_KEY_VALUE_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(DiagnosticStatus, diagnostic_msgs_msg_dds__DiagnosticStatus_,
+                          MPCG_ROS2_DIAGNOSTIC_STATUS_FIELDS)
+
 }  // namespace
+
+MPCG_CYCLONE_CONVERT_ROS2(Odometry, nav_msgs_msg_dds__Odometry_, MPCG_ROS2_ODOMETRY_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Path, nav_msgs_msg_dds__Path_, MPCG_ROS2_PATH_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Twist, geometry_msgs_msg_dds__Twist_, MPCG_ROS2_TWIST_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(DiagnosticArray, diagnostic_msgs_msg_dds__DiagnosticArray_,
+                          MPCG_ROS2_DIAGNOSTIC_ARRAY_FIELDS)
 
 MPCG_CYCLONE_CONVERT(NavState, MPCG_MSG_NAV_STATE_FIELDS)
 MPCG_CYCLONE_CONVERT(Mission, MPCG_MSG_MISSION_FIELDS)

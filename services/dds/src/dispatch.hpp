@@ -25,7 +25,7 @@ auto visit_message_type(MessageType type, F&& f) {
 #define MPCG_DDS_VISIT_CASE(Struct, Enumerator, topic) \
   case MessageType::Enumerator:                        \
     return f(TypeTag<msg::Struct>{});
-    MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_VISIT_CASE)
+    MPCG_DDS_ALL_MESSAGE_TYPES(MPCG_DDS_VISIT_CASE)
 #undef MPCG_DDS_VISIT_CASE
   }
   // Only a value outside the enumerators gets here.

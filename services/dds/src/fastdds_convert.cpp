@@ -1,5 +1,6 @@
 #include "fastdds_convert.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -86,6 +87,45 @@ MPCG_FASTDDS_CONVERT(LawnmowerPattern, MPCG_MSG_LAWNMOWER_PATTERN_FIELDS)
 MPCG_FASTDDS_CONVERT(HorizonPoint, MPCG_MSG_HORIZON_POINT_FIELDS)
 MPCG_FASTDDS_CONVERT(CurrentEstimatorConfig, MPCG_MSG_CURRENT_ESTIMATOR_CONFIG_FIELDS)
 
+// ---- ROS 2 profile: unbounded strings, arrays and the nested structs ----
+
+void to_fast(const std::string& in, std::string& out) {
+  out = in;
+}
+void from_fast(const std::string& in, std::string& out) {
+  out = in;
+}
+template <std::size_t N>
+void to_fast(const std::array<double, N>& in, std::array<double, N>& out) {
+  out = in;
+}
+template <std::size_t N>
+void from_fast(const std::array<double, N>& in, std::array<double, N>& out) {
+  out = in;
+}
+
+// The top-level ROS 2 converters (the header's) beside the nested ones
+// below, which would hide them: Twist is also TwistWithCovariance's member.
+using ::mpcg::dds::detail::from_fast;
+using ::mpcg::dds::detail::to_fast;
+
+// Declared before the sequence templates that call them.
+#define MPCG_FASTDDS_DECLARE_ROS2(Plain, Package)                                \
+  void to_fast(const msg::ros2::Plain& in, ::Package::msg::dds_::Plain##_& out); \
+  void from_fast(const ::Package::msg::dds_::Plain##_& in, msg::ros2::Plain& out);
+MPCG_FASTDDS_DECLARE_ROS2(Time, builtin_interfaces)
+MPCG_FASTDDS_DECLARE_ROS2(Header, std_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(Point, geometry_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(Quaternion, geometry_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(Pose, geometry_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(PoseStamped, geometry_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(PoseWithCovariance, geometry_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(Vector3, geometry_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(TwistWithCovariance, geometry_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(KeyValue, diagnostic_msgs)
+MPCG_FASTDDS_DECLARE_ROS2(DiagnosticStatus, diagnostic_msgs)
+#undef MPCG_FASTDDS_DECLARE_ROS2
+
 // After the element converters, which the calls inside must see.
 template <class Plain, class Generated>
 void to_fast(const std::vector<Plain>& in, std::vector<Generated>& out) {
@@ -100,7 +140,32 @@ void from_fast(const std::vector<Generated>& in, std::vector<Plain>& out) {
   for (std::size_t i = 0; i < in.size(); ++i) from_fast(in[i], out[i]);
 }
 
+#define MPCG_FASTDDS_CONVERT_ROS2(Plain, Package, FIELDS)                           \
+  void to_fast(const msg::ros2::Plain& in, ::Package::msg::dds_::Plain##_& out) {   \
+    FIELDS(MPCG_FASTDDS_TO_FAST)                                                    \
+  }                                                                                 \
+  void from_fast(const ::Package::msg::dds_::Plain##_& in, msg::ros2::Plain& out) { \
+    FIELDS(MPCG_FASTDDS_FROM_FAST)                                                  \
+  }
+MPCG_FASTDDS_CONVERT_ROS2(Time, builtin_interfaces, MPCG_ROS2_TIME_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(Header, std_msgs, MPCG_ROS2_HEADER_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(Point, geometry_msgs, MPCG_ROS2_POINT_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(Quaternion, geometry_msgs, MPCG_ROS2_QUATERNION_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(Pose, geometry_msgs, MPCG_ROS2_POSE_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(PoseStamped, geometry_msgs, MPCG_ROS2_POSE_STAMPED_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(PoseWithCovariance, geometry_msgs, MPCG_ROS2_POSE_WITH_COVARIANCE_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(Vector3, geometry_msgs, MPCG_ROS2_VECTOR3_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(TwistWithCovariance, geometry_msgs,
+                          MPCG_ROS2_TWIST_WITH_COVARIANCE_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(KeyValue, diagnostic_msgs, MPCG_ROS2_KEY_VALUE_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(DiagnosticStatus, diagnostic_msgs, MPCG_ROS2_DIAGNOSTIC_STATUS_FIELDS)
+
 }  // namespace
+
+MPCG_FASTDDS_CONVERT_ROS2(Odometry, nav_msgs, MPCG_ROS2_ODOMETRY_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(Path, nav_msgs, MPCG_ROS2_PATH_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(Twist, geometry_msgs, MPCG_ROS2_TWIST_FIELDS)
+MPCG_FASTDDS_CONVERT_ROS2(DiagnosticArray, diagnostic_msgs, MPCG_ROS2_DIAGNOSTIC_ARRAY_FIELDS)
 
 MPCG_FASTDDS_CONVERT(NavState, MPCG_MSG_NAV_STATE_FIELDS)
 MPCG_FASTDDS_CONVERT(Mission, MPCG_MSG_MISSION_FIELDS)

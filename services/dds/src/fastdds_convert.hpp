@@ -2,9 +2,12 @@
 #pragma once
 
 #include "mpcg/dds/messages.hpp"
+#include "mpcg/dds/ros2_messages.hpp"
 #include "mpcg/dds/topics.hpp"
 #include "mpcg_idl/fastdds/mpcg.h"
 #include "mpcg_idl/fastdds/mpcgPubSubTypes.h"
+#include "mpcg_idl/fastdds/ros2.h"
+#include "mpcg_idl/fastdds/ros2PubSubTypes.h"
 
 namespace mpcg::dds::detail {
 
@@ -23,5 +26,21 @@ struct FastDdsType;
   void from_fast(const ::mpcg::Struct& in, msg::Struct& out);
 MPCG_DDS_MESSAGE_TYPES(MPCG_FASTDDS_TYPE)
 #undef MPCG_FASTDDS_TYPE
+
+// The ROS 2 profile's types (MPCG_DDS_ROS2_MESSAGE_TYPES), in the rosidl
+// modules of idl/ros2.idl.
+#define MPCG_FASTDDS_ROS2_TYPE(Plain, Package)                                   \
+  template <>                                                                    \
+  struct FastDdsType<msg::ros2::Plain> {                                         \
+    using Generated = ::Package::msg::dds_::Plain##_;                            \
+    using PubSub = ::Package::msg::dds_::Plain##_PubSubType;                     \
+  };                                                                             \
+  void to_fast(const msg::ros2::Plain& in, ::Package::msg::dds_::Plain##_& out); \
+  void from_fast(const ::Package::msg::dds_::Plain##_& in, msg::ros2::Plain& out);
+MPCG_FASTDDS_ROS2_TYPE(Odometry, nav_msgs)
+MPCG_FASTDDS_ROS2_TYPE(Path, nav_msgs)
+MPCG_FASTDDS_ROS2_TYPE(Twist, geometry_msgs)
+MPCG_FASTDDS_ROS2_TYPE(DiagnosticArray, diagnostic_msgs)
+#undef MPCG_FASTDDS_ROS2_TYPE
 
 }  // namespace mpcg::dds::detail

@@ -11,7 +11,7 @@ const char* default_topic(MessageType type) {
 #define MPCG_DDS_TOPIC_CASE(Struct, Enumerator, topic) \
   case MessageType::Enumerator:                        \
     return topic;
-    MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_TOPIC_CASE)
+    MPCG_DDS_ALL_MESSAGE_TYPES(MPCG_DDS_TOPIC_CASE)
 #undef MPCG_DDS_TOPIC_CASE
   }
   return "";
@@ -24,8 +24,27 @@ const char* type_name(MessageType type) {
     return "mpcg::" #Struct;
     MPCG_DDS_MESSAGE_TYPES(MPCG_DDS_TYPE_NAME_CASE)
 #undef MPCG_DDS_TYPE_NAME_CASE
+    case MessageType::kRos2Odometry:
+      return "nav_msgs::msg::dds_::Odometry_";
+    case MessageType::kRos2Path:
+      return "nav_msgs::msg::dds_::Path_";
+    case MessageType::kRos2Twist:
+      return "geometry_msgs::msg::dds_::Twist_";
+    case MessageType::kRos2DiagnosticArray:
+      return "diagnostic_msgs::msg::dds_::DiagnosticArray_";
   }
   return "";
+}
+
+bool is_ros2_type(MessageType type) {
+  switch (type) {
+#define MPCG_DDS_ROS2_CASE(Struct, Enumerator, topic) case MessageType::Enumerator:
+    MPCG_DDS_ROS2_MESSAGE_TYPES(MPCG_DDS_ROS2_CASE)
+#undef MPCG_DDS_ROS2_CASE
+    return true;
+    default:
+      return false;
+  }
 }
 
 void validate(const QosTiming& timing) {
@@ -82,6 +101,17 @@ QosProfile default_qos(MessageType type, const QosTiming& timing) {
       qos.durability = Durability::kVolatile;
       qos.deadline = 0.0;
       qos.liveliness_lease = timing.liveliness_lease;
+      break;
+    case MessageType::kRos2Odometry:
+    case MessageType::kRos2Path:
+    case MessageType::kRos2Twist:
+    case MessageType::kRos2DiagnosticArray:
+      // ROS 2's default profile; the ROS 2 profile's processes set their
+      // own per topic (mpcg::ros2::qos_for).
+      qos.durability = Durability::kVolatile;
+      qos.history_depth = 10;
+      qos.deadline = 0.0;
+      qos.liveliness_lease = 0.0;
       break;
   }
   return qos;

@@ -90,4 +90,52 @@ void validate_bounds(const msg::Status& s) {
   check_string("Status.text", s.text, msg::kStatusTextMax);
 }
 
+namespace {
+
+void check_header(const std::string& field, const msg::ros2::Header& header) {
+  if (header.stamp.nanosec > 999999999u) {
+    throw InputError(field + ".stamp.nanosec",
+                     "must be < 1e9, got " + std::to_string(header.stamp.nanosec));
+  }
+  check_string(field + ".frame_id", header.frame_id, msg::ros2::kMaxStringLength);
+}
+
+}  // namespace
+
+void validate_bounds(const msg::ros2::Odometry& s) {
+  check_header("Odometry.header", s.header);
+  check_string("Odometry.child_frame_id", s.child_frame_id, msg::ros2::kMaxStringLength);
+}
+
+void validate_bounds(const msg::ros2::Path& s) {
+  check_header("Path.header", s.header);
+  check_sequence("Path.poses", s.poses, msg::ros2::kMaxPathPoses);
+  for (std::size_t i = 0; i < s.poses.size(); ++i) {
+    check_header("Path.poses[" + std::to_string(i) + "].header", s.poses[i].header);
+  }
+}
+
+void validate_bounds(const msg::ros2::Twist& /*sample*/) {}
+
+void validate_bounds(const msg::ros2::DiagnosticArray& s) {
+  using msg::ros2::kMaxStringLength;
+  check_header("DiagnosticArray.header", s.header);
+  check_sequence("DiagnosticArray.status", s.status, msg::ros2::kMaxDiagnosticStatuses);
+  for (std::size_t i = 0; i < s.status.size(); ++i) {
+    const msg::ros2::DiagnosticStatus& status = s.status[i];
+    const std::string field = "DiagnosticArray.status[" + std::to_string(i) + "]";
+    check_enum(field + ".level", static_cast<msg::ros2::DiagnosticLevel>(status.level),
+               msg::ros2::DiagnosticLevel::kStale);
+    check_string(field + ".name", status.name, kMaxStringLength);
+    check_string(field + ".message", status.message, kMaxStringLength);
+    check_string(field + ".hardware_id", status.hardware_id, kMaxStringLength);
+    check_sequence(field + ".values", status.values, msg::ros2::kMaxDiagnosticValues);
+    for (std::size_t j = 0; j < status.values.size(); ++j) {
+      const std::string value = field + ".values[" + std::to_string(j) + "]";
+      check_string(value + ".key", status.values[j].key, kMaxStringLength);
+      check_string(value + ".value", status.values[j].value, kMaxStringLength);
+    }
+  }
+}
+
 }  // namespace mpcg::dds

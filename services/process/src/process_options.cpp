@@ -5,13 +5,16 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "mpcg/common/input_error.hpp"
+
 namespace mpcg::process {
 
 void add_process_flags(CLI::App& app, ProcessOptions& options) {
   app.add_option("--dds", options.dds, "DDS vendor: cyclone | fastdds (default $MPCG_DDS_VENDOR)")
       ->capture_default_str();
   app.add_option("--domain", options.domain, "DDS domain 0-232 (default $MPCG_DDS_DOMAIN or 0)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([&options](const std::string&) { options.domain_given = true; });
   app.add_flag("--lockstep", options.lockstep,
                "simulated time: each sample waits for the answer to the previous one");
   app.add_option("--log-level", options.log_level, "trace|debug|info|warn|error|off")
@@ -22,6 +25,34 @@ void add_process_flags(CLI::App& app, ProcessOptions& options) {
                  "(default $MPCG_DDS_SECURITY; docs/security.md)");
   app.add_option("--secure-identity", options.secure_identity,
                  "identity in the --secure directory (default: this process's name)");
+}
+
+void add_ros2_flag(CLI::App& app, ProcessOptions& options) {
+  app.add_flag("--ros2", options.ros2,
+               "speak the ROS 2 profile (rt/NS/odom, cmd_vel, ...; docs/ros2.md) instead of the "
+               "native topics; honours ROS_DOMAIN_ID and ROS_LOCALHOST_ONLY");
+}
+
+Ros2Environment ros2_environment() {
+  Ros2Environment env;
+  const char* domain = std::getenv("ROS_DOMAIN_ID");
+  if (domain != nullptr && *domain != '\0') env.domain = dds::parse_domain(domain, "ROS_DOMAIN_ID");
+  const char* localhost = std::getenv("ROS_LOCALHOST_ONLY");
+  if (localhost != nullptr && *localhost != '\0') {
+    const std::string value = localhost;
+    if (value != "0" && value != "1") {
+      throw InputError("ROS_LOCALHOST_ONLY", "must be 0 or 1, got '" + value + "'");
+    }
+    env.localhost_only = value == "1";
+  }
+  return env;
+}
+
+int effective_domain(const ProcessOptions& options) {
+  if (options.domain_given || !options.ros2) return options.domain;
+  const char* native = std::getenv("MPCG_DDS_DOMAIN");
+  if (native != nullptr && *native != '\0') return options.domain;
+  return ros2_environment().domain.value_or(options.domain);
 }
 
 std::string ProcessOptions::default_security_dir() {
@@ -42,8 +73,14 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
   if (options.domain < 0 || options.domain > dds::kMaxDomainId) {
     dds::parse_domain(std::to_string(options.domain));  // throws InputError("domain")
   }
+  const int domain = effective_domain(options);
   dds::ParticipantOptions participant = dds::ParticipantOptions::from_environment();
   participant.name = name;
+  const char* native_network = std::getenv("MPCG_DDS_NETWORK");
+  if (options.ros2 && (native_network == nullptr || *native_network == '\0')) {
+    participant.network =
+        ros2_environment().localhost_only ? dds::Network::kLoopback : dds::Network::kVendorDefault;
+  }
   if (options.lockstep) participant.timing.deadline_periods = 0.0;
   if (!options.secure.empty()) {
     const std::string identity =
@@ -51,7 +88,7 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
     participant.security =
         dds::SecurityFiles::from_directory(options.secure, identity, vendor, "secure");
   }
-  return dds::make_participant(vendor, options.domain, participant);
+  return dds::make_participant(vendor, domain, participant);
 }
 
 dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType type,

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "mpcg/dds/messages.hpp"
+#include "mpcg/dds/ros2_messages.hpp"
 
 namespace mpcg::dds {
 
@@ -19,5 +20,13 @@ void validate_bounds(const msg::YawRateReference& sample);
 void validate_bounds(const msg::ActuatorCommand& sample);
 void validate_bounds(const msg::Status& sample);
 void validate_bounds(const msg::CurrentEstimate& sample);
+
+/// The ROS 2 profile's: every string and sequence within the limits of
+/// ros2_messages.hpp ("Path.poses", "Odometry.header.frame_id", ...),
+/// nanosec < 1e9, a DiagnosticStatus level 0..3.
+void validate_bounds(const msg::ros2::Odometry& sample);
+void validate_bounds(const msg::ros2::Path& sample);
+void validate_bounds(const msg::ros2::Twist& sample);
+void validate_bounds(const msg::ros2::DiagnosticArray& sample);
 
 }  // namespace mpcg::dds

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "mpcg/dds/participant.hpp"
@@ -26,6 +27,11 @@ struct ProcessOptions {
   /// The identity in `secure` (its certificate, key, permissions); empty:
   /// the process's own (identity_name()).
   std::string secure_identity;
+  /// The ROS 2 profile (docs/ros2.md) instead of the native topics: the
+  /// domain then defaults to $ROS_DOMAIN_ID and the network to loopback
+  /// under ROS_LOCALHOST_ONLY=1, else the vendor's own configuration.
+  bool ros2 = false;
+  bool domain_given = false;  ///< --domain was on the command line
 
   static std::string default_security_dir();
 };
@@ -33,6 +39,22 @@ struct ProcessOptions {
 /// Registers --dds, --domain, --lockstep, --log-level, --secure and
 /// --secure-identity on `app`.
 void add_process_flags(CLI::App& app, ProcessOptions& options);
+
+/// Registers --ros2 (for the processes and clients that speak the ROS 2
+/// profile).
+void add_ros2_flag(CLI::App& app, ProcessOptions& options);
+
+/// The ROS 2 environment as rmw reads it.
+struct Ros2Environment {
+  std::optional<int> domain;    ///< ROS_DOMAIN_ID (0..232); empty when unset or empty
+  bool localhost_only = false;  ///< ROS_LOCALHOST_ONLY=1
+};
+/// Throws InputError naming the variable for a bad value.
+Ros2Environment ros2_environment();
+
+/// The domain the options mean: --domain, else $MPCG_DDS_DOMAIN, else (with
+/// --ros2) $ROS_DOMAIN_ID, else 0.
+int effective_domain(const ProcessOptions& options);
 
 /// The security identity of a participant name: "mpcg-mission" -> "mission",
 /// "guidance_server" -> "guidance_server".

@@ -1,0 +1,42 @@
+// The guidance's health on /diagnostics (diagnostic_msgs/DiagnosticArray),
+// the ROS 2 profile's Status: one DiagnosticStatus for the process and one
+// per vehicle, with the key/values of docs/ros2.md. Written by the
+// guidance_server's ROS 2 adapter, read back by `mpcg record --ros2` and the
+// tests (value_of).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "mpcg/dds/messages.hpp"
+#include "mpcg/dds/ros2_messages.hpp"
+#include "mpcg/service/counters.hpp"
+
+namespace mpcg::ros2 {
+
+/// The DiagnosticStatus.name of the process-wide entry; a vehicle's is
+/// "guidance_server: NS".
+inline constexpr const char* kGuidanceDiagnosticName = "guidance_server";
+std::string vehicle_diagnostic_name(const std::string& vehicle_id);
+
+/// What one vehicle's entry reports.
+struct VehicleHealth {
+  std::string vehicle_id;
+  service::Counters counters;
+  std::uint32_t mission_id = 0;                    ///< 0: no mission yet
+  std::optional<msg::YawRateReference> reference;  ///< the last one published
+  std::optional<msg::CurrentEstimate> estimate;    ///< while estimating
+};
+
+/// Level: ERROR for a failed solve (SolverStatus kFailed), WARN for a
+/// fallback or stale odometry, else OK; the message says what the vehicle
+/// does ("line 3", "mission complete", "no mission", or the fault).
+msg::ros2::DiagnosticStatus vehicle_status(const VehicleHealth& health);
+/// The process's entry: the totals, level WARN while `degraded`.
+msg::ros2::DiagnosticStatus process_status(const service::Counters& total, bool degraded);
+
+/// The value of `key` in `status`, if present.
+std::optional<std::string> value_of(const msg::ros2::DiagnosticStatus& status,
+                                    const std::string& key);
+
+}  // namespace mpcg::ros2

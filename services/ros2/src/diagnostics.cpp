@@ -1,0 +1,109 @@
+#include "mpcg/ros2/diagnostics.hpp"
+
+#include <cstdio>
+
+namespace mpcg::ros2 {
+
+namespace {
+
+using msg::ros2::DiagnosticLevel;
+using msg::ros2::DiagnosticStatus;
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  return text;
+}
+
+void add(DiagnosticStatus& status, const std::string& key, const std::string& value) {
+  status.values.push_back({key, value.substr(0, msg::ros2::kMaxStringLength)});
+}
+
+void add_counters(DiagnosticStatus& status, const service::Counters& counters) {
+  add(status, "deadline_misses", std::to_string(counters.deadline_misses));
+  add(status, "rejected_messages", std::to_string(counters.rejected));
+  add(status, "solver_failures", std::to_string(counters.solver_failures));
+  add(status, "published", std::to_string(counters.published));
+  add(status, "received", std::to_string(counters.received));
+  add(status, "last_problem", counters.last_problem);
+}
+
+DiagnosticLevel level_of(msg::SolverStatus status) {
+  switch (status) {
+    case msg::SolverStatus::kOk:
+    case msg::SolverStatus::kAcceptable:
+    case msg::SolverStatus::kNotUsed:
+    case msg::SolverStatus::kIdle:
+      return DiagnosticLevel::kOk;
+    case msg::SolverStatus::kFallbackShifted:
+    case msg::SolverStatus::kFallbackSaturated:
+    case msg::SolverStatus::kStaleNav:
+      return DiagnosticLevel::kWarn;
+    case msg::SolverStatus::kFailed:
+      return DiagnosticLevel::kError;
+  }
+  return DiagnosticLevel::kError;
+}
+
+std::string activity(const VehicleHealth& health) {
+  if (!health.reference) return health.mission_id == 0 ? "no mission" : "waiting for odometry";
+  const msg::YawRateReference& ref = *health.reference;
+  if (ref.mission_complete) return "mission complete";
+  if (ref.solver_status == msg::SolverStatus::kStaleNav) return "odometry stale: safe reference";
+  if (ref.solver_status == msg::SolverStatus::kFailed) return "guidance failed: safe reference";
+  if (ref.solver_status == msg::SolverStatus::kIdle) return "idle";
+  return "following segment " + std::to_string(ref.active_line);
+}
+
+}  // namespace
+
+std::string vehicle_diagnostic_name(const std::string& vehicle_id) {
+  return std::string(kGuidanceDiagnosticName) + ": " + vehicle_id;
+}
+
+DiagnosticStatus vehicle_status(const VehicleHealth& health) {
+  DiagnosticStatus status;
+  status.name = vehicle_diagnostic_name(health.vehicle_id);
+  status.hardware_id = health.vehicle_id;
+  status.level = static_cast<std::uint8_t>(
+      health.reference ? level_of(health.reference->solver_status) : DiagnosticLevel::kOk);
+  status.message = activity(health);
+  add(status, "mission_id", std::to_string(health.mission_id));
+  const msg::YawRateReference* ref = health.reference ? &*health.reference : nullptr;
+  add(status, "active_line", std::to_string(ref != nullptr ? ref->active_line : -1));
+  add(status, "mission_complete", ref != nullptr && ref->mission_complete ? "true" : "false");
+  add(status, "solver_status", ref != nullptr ? msg::to_string(ref->solver_status) : "none");
+  add(status, "solve_time_ms", number(ref != nullptr ? ref->solve_time * 1e3 : 0.0));
+  add(status, "iterations", std::to_string(ref != nullptr ? ref->iterations : 0));
+  add(status, "last_stamp", number(ref != nullptr ? ref->stamp.seconds() : 0.0));
+  add_counters(status, health.counters);
+  if (health.estimate) {
+    const msg::CurrentEstimate& e = *health.estimate;
+    add(status, "current_x", number(e.nu_x));
+    add(status, "current_y", number(e.nu_y));
+    add(status, "current_sigma_x", number(e.sigma_x));
+    add(status, "current_sigma_y", number(e.sigma_y));
+    add(status, "current_valid", e.valid ? "true" : "false");
+  }
+  return status;
+}
+
+DiagnosticStatus process_status(const service::Counters& total, bool degraded) {
+  DiagnosticStatus status;
+  status.name = kGuidanceDiagnosticName;
+  status.hardware_id = kGuidanceDiagnosticName;
+  status.level =
+      static_cast<std::uint8_t>(degraded ? DiagnosticLevel::kWarn : DiagnosticLevel::kOk);
+  status.message = degraded ? "a vehicle is on a fallback" : "running";
+  add_counters(status, total);
+  return status;
+}
+
+std::optional<std::string> value_of(const DiagnosticStatus& status, const std::string& key) {
+  for (const msg::ros2::KeyValue& entry : status.values) {
+    if (entry.key == key) return entry.value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace mpcg::ros2
