@@ -4,18 +4,26 @@
 // Waits for the recorder to finish the mission (or, with --duration, to have
 // recorded that much of the run), stops every child (also on error or
 // Ctrl-C), and prints the indices per leg from summary.json.
+//
+// --ros2: the loop in the ROS 2 profile (docs/ros2.md): mission --ros2,
+// guidance_server --ros2 (the mission's settings as its parameters: the same
+// scenario file), vehicle_sim --ros2 (which runs the low-level controller
+// itself) and record --ros2; no low_level_controller process.
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/process/child_process.hpp"
 #include "mpcg/process/process_options.hpp"
+#include "mpcg/ros2/profile.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {
@@ -34,6 +42,7 @@ struct LaunchOptions {
   std::string out = "runs/launch";
   double timeout = 900.0;  // s of wall time
   double duration = -1.0;  // s of the run to record; < 0: until the mission is complete
+  std::string ros2_namespace = "asv1";  // --ros2: the vehicle's namespace and id
 };
 
 fs::path bin_dir() {
@@ -67,27 +76,11 @@ class Launch {
     }
     check_security();
     config_ = o_.config.empty() ? write_default_scenario(o_.out) : o_.config;
-    const std::string mpcg = (bin_dir() / "mpcg").string();
-    std::vector<std::string> mission{mpcg, "mission", "--config", config_, "--vehicle", o_.vehicle};
-    with_preset(mission);
-    start("mission", mission, o_.dds_mission);
-    start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
-    start("low_level_controller",
-          {(bin_dir() / "low_level_controller").string(), "--config", config_}, o_.dds_controller);
-    std::vector<std::string> record{
-        mpcg,       "record", "--config", config_,     "--vehicle",
-        o_.vehicle, "--out",  o_.out,     "--timeout", std::to_string(o_.timeout)};
-    with_preset(record);
-    if (o_.duration > 0) {
-      record.insert(record.end(), {"--duration", std::to_string(o_.duration)});
+    if (o_.process.ros2) {
+      start_ros2();
     } else {
-      record.insert(record.end(), {"--until-complete", "--duration", "1e9"});
+      start_native();
     }
-    start("recorder", record, o_.dds_recorder);
-    start("vehicle_sim",
-          {(bin_dir() / "vehicle_sim").string(), "--config", config_, "--vehicle", o_.vehicle,
-           "--wait-readers", "3"},
-          o_.dds_vehicle);
     const int status = wait_for_recorder();
     stop_all();
     if (status != 0) return status;
@@ -95,6 +88,66 @@ class Launch {
   }
 
  private:
+  void start_native() {
+    const std::string mpcg = (bin_dir() / "mpcg").string();
+    std::vector<std::string> mission{mpcg, "mission", "--config", config_, "--vehicle", o_.vehicle};
+    with_preset(mission);
+    start("mission", mission, o_.dds_mission);
+    start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
+    start("low_level_controller",
+          {(bin_dir() / "low_level_controller").string(), "--config", config_}, o_.dds_controller);
+    start("recorder", record_argv({"--vehicle", o_.vehicle}), o_.dds_recorder);
+    start("vehicle_sim",
+          {(bin_dir() / "vehicle_sim").string(), "--config", config_, "--vehicle", o_.vehicle,
+           "--wait-readers", "3"},
+          o_.dds_vehicle);
+  }
+
+  // The same scenario file gives guidance_server what natively comes with
+  // the Mission and the GuidanceConfig (a Path carries only the waypoints).
+  void start_ros2() {
+    const std::vector<std::string> ns{"--namespace", o_.ros2_namespace};
+    std::vector<std::string> mission{(bin_dir() / "mpcg").string(), "mission", "--config", config_};
+    mission.insert(mission.end(), ns.begin(), ns.end());
+    with_preset(mission);
+    start("mission", mission, o_.dds_mission);
+    std::vector<std::string> server{(bin_dir() / "guidance_server").string(), "--config", config_};
+    server.insert(server.end(), ns.begin(), ns.end());
+    if (o_.config.empty()) {
+      // The default lawnmower's surge and semicircles, as natively.
+      const scenarios::Scenario lawnmower = default_lawnmower_scenario();
+      server.insert(server.end(), {"--U", number(lawnmower.U), "--turn-radius",
+                                   number(default_lawnmower_turn_radius())});
+    }
+    with_preset(server);
+    start("guidance_server", server, o_.dds_guidance);
+    start("recorder", record_argv(ns), o_.dds_recorder);
+    std::vector<std::string> vehicle{(bin_dir() / "vehicle_sim").string(), "--config", config_,
+                                     "--wait-readers", "2"};  // guidance_server and the recorder
+    vehicle.insert(vehicle.end(), ns.begin(), ns.end());
+    start("vehicle_sim", vehicle, o_.dds_vehicle);
+  }
+
+  static std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return text;
+  }
+
+  std::vector<std::string> record_argv(const std::vector<std::string>& who) const {
+    std::vector<std::string> record{
+        (bin_dir() / "mpcg").string(), "record", "--config", config_, "--out", o_.out, "--timeout",
+        std::to_string(o_.timeout)};
+    record.insert(record.end(), who.begin(), who.end());
+    with_preset(record);
+    if (o_.duration > 0) {
+      record.insert(record.end(), {"--duration", std::to_string(o_.duration)});
+    } else {
+      record.insert(record.end(), {"--until-complete", "--duration", "1e9"});
+    }
+    return record;
+  }
+
   /// The guidance settings' preset, where one was asked for.
   void with_preset(std::vector<std::string>& argv) const {
     if (o_.preset.empty()) return;
@@ -104,9 +157,11 @@ class Launch {
 
   void start(const std::string& name, std::vector<std::string> argv, const std::string& dds) {
     const std::string vendor = dds.empty() ? o_.process.dds : dds;
-    argv.insert(argv.end(), {"--dds", vendor, "--domain", std::to_string(o_.process.domain),
-                             "--log-level", o_.process.log_level});
+    argv.insert(argv.end(),
+                {"--dds", vendor, "--domain", std::to_string(process::effective_domain(o_.process)),
+                 "--log-level", o_.process.log_level});
     if (o_.process.lockstep) argv.push_back("--lockstep");
+    if (o_.process.ros2) argv.push_back("--ros2");
     // Each child finds its own identity in the directory (its process name).
     if (!o_.process.secure.empty()) {
       argv.insert(argv.end(), {"--secure", fs::absolute(o_.process.secure).string()});
@@ -126,6 +181,7 @@ class Launch {
         {"record", &o_.dds_recorder},
         {"vehicle_sim", &o_.dds_vehicle}};
     for (const auto& [identity, dds] : children) {
+      if (o_.process.ros2 && std::string(identity) == "low_level_controller") continue;
       const std::string vendor = dds->empty() ? o_.process.dds : *dds;
       dds::SecurityFiles::from_directory(o_.process.secure, identity,
                                          dds::parse_vendor(vendor, "dds"), "secure");
@@ -197,6 +253,27 @@ class Launch {
   std::vector<process::ChildProcess> children_;
 };
 
+// Refused before any process starts (InputError naming the flag, exit 2).
+void check_profile_flags(const CLI::App& command, LaunchOptions& o) {
+  if (!o.process.ros2) {
+    if (command.count("--namespace") > 0) throw InputError("namespace", "needs --ros2");
+    return;
+  }
+  if (command.count("--vehicle") > 0) {
+    throw InputError("vehicle", "with --ros2 the vehicle id is the --namespace");
+  }
+  if (command.count("--dds-controller") > 0) {
+    throw InputError("dds-controller", "with --ros2 vehicle_sim runs the low-level controller");
+  }
+  o.ros2_namespace = ros2::normalize_namespace(o.ros2_namespace);
+  // On loopback as natively, unless the environment says otherwise
+  // (ROS_LOCALHOST_ONLY=0 for peers elsewhere, or MPCG_DDS_NETWORK).
+  if (std::getenv("ROS_LOCALHOST_ONLY") == nullptr && std::getenv("MPCG_DDS_NETWORK") == nullptr) {
+    setenv("ROS_LOCALHOST_ONLY", "1", 0);
+  }
+  process::ros2_environment();  // a bad ROS_DOMAIN_ID or ROS_LOCALHOST_ONLY, before any process
+}
+
 }  // namespace
 
 CommandRunner add_launch_command(CLI::App& app) {
@@ -204,6 +281,11 @@ CommandRunner add_launch_command(CLI::App& app) {
       "launch", "Run mission, guidance_server, low_level_controller, vehicle_sim and a recorder");
   auto o = std::make_shared<LaunchOptions>();
   process::add_process_flags(*command, o->process);
+  process::add_ros2_flag(*command, o->process);
+  command
+      ->add_option("--namespace", o->ros2_namespace,
+                   "--ros2: the vehicle's ROS 2 namespace (rt/NS/odom, ...), also its id")
+      ->capture_default_str();
   command->add_option("--dds-mission", o->dds_mission, "vendor of the mission client");
   command->add_option("--dds-guidance", o->dds_guidance, "vendor of guidance_server");
   command->add_option("--dds-controller", o->dds_controller, "vendor of low_level_controller");
@@ -227,6 +309,7 @@ CommandRunner add_launch_command(CLI::App& app) {
   return [command, o]() {
     if (!command->parsed()) return -1;
     if (!o->preset.empty()) scenarios::parse_preset(o->preset, "preset");  // before any process
+    check_profile_flags(*command, *o);
     process::install_stop_handlers();
     Launch launch(*o);
     return launch.run();

@@ -1,6 +1,12 @@
 // mpcg mission: publishes a Mission (and with --config, the GuidanceConfig
 // of that scenario) on the transient-local topics, then stays up so that a
 // guidance_server started or restarted later still gets them.
+//
+// --ros2: the scenario's waypoints as a nav_msgs/Path on rt/NS/mission
+// (latched: transient local, keep last 1). A Path carries only the
+// waypoints; the surge, turn radius, switch distance and guidance settings
+// are guidance_server's parameters in that profile (docs/ros2.md), so the
+// command prints the flags that give the server the same mission.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -11,6 +17,7 @@
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/process/process_options.hpp"
+#include "mpcg/ros2/profile.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "system_commands.hpp"
 
@@ -27,10 +34,12 @@ struct MissionOptions {
   std::string waypoints;
   double surge = 0.5;
   std::uint32_t mission_id = 1;
-  double exit_after = -1.0;  // s; < 0: until SIGINT/SIGTERM
-  std::string guidance;      // overrides the config's; "" keeps it (default mpc)
-  std::string turn_radius;   // overrides the config's (and the lawnmower's); "" keeps it
-  std::string preset;        // overrides the config's; "" keeps it (default mission)
+  double exit_after = -1.0;             // s; < 0: until SIGINT/SIGTERM
+  std::string guidance;                 // overrides the config's; "" keeps it (default mpc)
+  std::string turn_radius;              // overrides the config's (and the lawnmower's); "" keeps it
+  std::string preset;                   // overrides the config's; "" keeps it (default mission)
+  std::string ros2_namespace = "asv1";  // --ros2: the vehicle's namespace and id
+  std::string frame_id = ros2::kDefaultMapFrame;
 };
 
 msg::Mission waypoint_mission(const MissionOptions& o, const std::vector<path::Point>& points,
@@ -74,6 +83,71 @@ scenarios::Scenario mission_scenario(const MissionOptions& o) {
   return scenario;
 }
 
+/// Stays up until a stop signal or --exit-after: transient-local samples
+/// live in their writer, and late joiners still get them.
+void stay_up(const MissionOptions& o) {
+  const double start = process::monotonic_seconds();
+  while (!process::stop_requested() &&
+         (o.exit_after < 0 || process::monotonic_seconds() - start < o.exit_after)) {
+    std::this_thread::sleep_for(50ms);
+  }
+}
+
+/// The flags with which guidance_server --ros2 flies the mission this
+/// command would publish natively.
+std::string server_flags(const MissionOptions& o, const scenarios::Scenario& scenario) {
+  if (!o.config.empty()) return "--config " + o.config;
+  char text[96];
+  std::snprintf(text, sizeof text, "--U %g --turn-radius %g", scenario.U, scenario.turn_radius);
+  return text;
+}
+
+/// --ros2: what the profile cannot carry is refused by name (exit 2).
+void check_ros2_flags(const CLI::App& command, MissionOptions& o) {
+  if (command.count("--vehicle") > 0) {
+    throw InputError("vehicle", "with --ros2 the vehicle id is the --namespace");
+  }
+  if (!o.guidance.empty() && guidance::parse_law(o.guidance) != msg::GuidanceLaw::kMpc) {
+    throw InputError("guidance", "only yaw-rate laws (mpc) fly in the ROS 2 profile");
+  }
+  if (command.count("--mission-id") > 0) {
+    throw InputError("mission-id", "a Path has no id in the ROS 2 profile (the server numbers)");
+  }
+  if (o.frame_id.empty()) throw InputError("frame-id", "must not be empty");
+  o.ros2_namespace = ros2::normalize_namespace(o.ros2_namespace);
+}
+
+int run_ros2_mission(const MissionOptions& o) {
+  const scenarios::Scenario scenario = mission_scenario(o);
+  if (scenario.guidance != msg::GuidanceLaw::kMpc) {
+    throw InputError("guidance", "only yaw-rate laws (mpc) fly in the ROS 2 profile");
+  }
+  std::vector<msg::Point2> waypoints;
+  for (const path::Point& p : scenario.waypoints) waypoints.push_back({p.x, p.y});
+  const msg::ros2::Path path = ros2::to_path(waypoints, process::wall_time(), o.frame_id);
+  // Refuse to publish what the server would reject (naming the Path's field).
+  ros2::to_mission(path, {scenario.U, scenario.switch_distance, scenario.turn_radius},
+                   o.ros2_namespace, 1, o.frame_id);
+  const ros2::VehicleTopics topics = ros2::vehicle_topics(o.ros2_namespace);
+  dds::QosProfile latched;
+  latched.reliability = dds::Reliability::kReliable;
+  latched.durability = dds::Durability::kTransientLocal;
+  latched.history_depth = 1;
+  latched.max_instances = 1;  // keyless
+  auto participant = process::make_participant(o.process, "mpcg-mission");
+  auto missions = participant->create_writer<msg::ros2::Path>(topics.mission, latched);
+  missions.write(path);
+  std::printf(
+      "mpcg mission: ROS 2 namespace '%s': nav_msgs/Path of %zu waypoints on %s, on %s domain "
+      "%d; guidance_server --ros2 --namespace %s %s flies it as natively\n",
+      o.ros2_namespace.c_str(), path.poses.size(), topics.mission.c_str(), o.process.dds.c_str(),
+      process::effective_domain(o.process), o.ros2_namespace.c_str(),
+      server_flags(o, scenario).c_str());
+  std::fflush(stdout);
+  stay_up(o);
+  return 0;
+}
+
 int run_mission(const MissionOptions& o) {
   const scenarios::Scenario scenario = mission_scenario(o);
   std::optional<msg::GuidanceConfig> config;
@@ -115,12 +189,7 @@ int run_mission(const MissionOptions& o) {
              : "",
       o.process.dds.c_str(), o.process.domain);
   std::fflush(stdout);
-  // Transient-local samples live in this writer: stay up for late joiners.
-  const double start = process::monotonic_seconds();
-  while (!process::stop_requested() &&
-         (o.exit_after < 0 || process::monotonic_seconds() - start < o.exit_after)) {
-    std::this_thread::sleep_for(50ms);
-  }
+  stay_up(o);
   return 0;
 }
 
@@ -164,7 +233,14 @@ CommandRunner add_mission_command(CLI::App& app) {
       "mission", "Publish a mission (default: the 4-leg lawnmower) and stay up for late joiners");
   auto o = std::make_shared<MissionOptions>();
   process::add_process_flags(*command, o->process);
+  process::add_ros2_flag(*command, o->process);
   command->add_option("--vehicle", o->vehicle, "vehicle id")->capture_default_str();
+  command
+      ->add_option("--namespace", o->ros2_namespace,
+                   "--ros2: the vehicle's ROS 2 namespace (rt/NS/mission), also its id")
+      ->capture_default_str();
+  command->add_option("--frame-id", o->frame_id, "--ros2: the map frame of the Path")
+      ->capture_default_str();
   command
       ->add_option("--config", o->config,
                    "scenario YAML: its waypoints, U, switch-distance, turn-radius, MPC and "
@@ -187,7 +263,14 @@ CommandRunner add_mission_command(CLI::App& app) {
   return [command, o]() {
     if (!command->parsed()) return -1;
     process::install_stop_handlers();
-    return run_mission(*o);
+    if (!o->process.ros2) {
+      for (const std::string name : {"namespace", "frame-id"}) {
+        if (command->count("--" + name) > 0) throw InputError(name, "needs --ros2");
+      }
+      return run_mission(*o);
+    }
+    check_ros2_flags(*command, *o);
+    return run_ros2_mission(*o);
   };
 }
 

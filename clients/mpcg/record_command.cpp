@@ -6,6 +6,8 @@
 // summary.json also gets "processes": the last Status heard from each
 // process (its deadline misses, rejections, solver failures), and their sum
 // "deadline_misses_total", so a run's health is in one file.
+//
+// --ros2: the ROS 2 profile's topics instead (ros2_record.cpp).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -22,6 +24,7 @@
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "record_options.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {
@@ -31,17 +34,6 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr double kEstimateGrace = 2.0;  // s
-
-struct RecordOptions {
-  process::ProcessOptions process;
-  std::string vehicle = "asv-1";
-  std::string config;
-  std::string preset;  // overrides the config's; "" keeps it (default mission)
-  std::string out = "runs/record";
-  double duration = 120.0;  // s of the run's own time
-  bool until_complete = false;
-  double timeout = 900.0;  // s of wall time, whatever happens
-};
 
 // What the topics said about one seq.
 struct Entry {
@@ -340,7 +332,14 @@ CommandRunner add_record_command(CLI::App& app) {
       app.add_subcommand("record", "Record a vehicle's topics into log.csv and summary.json");
   auto o = std::make_shared<RecordOptions>();
   process::add_process_flags(*command, o->process);
+  process::add_ros2_flag(*command, o->process);
   command->add_option("--vehicle", o->vehicle, "vehicle id")->capture_default_str();
+  command
+      ->add_option("--namespace", o->ros2_namespace,
+                   "--ros2: the vehicle's ROS 2 namespace (rt/NS/odom, ...), also its id")
+      ->capture_default_str();
+  command->add_option("--frame-id", o->frame_id, "--ros2: the map frame of odometry and Path")
+      ->capture_default_str();
   command->add_option("--duration", o->duration, "s of run time to record (simulated in lock-step)")
       ->capture_default_str();
   command->add_option("--out", o->out, "output directory")->capture_default_str();
@@ -358,6 +357,17 @@ CommandRunner add_record_command(CLI::App& app) {
   return [command, o]() {
     if (!command->parsed()) return -1;
     process::install_stop_handlers();
+    if (o->process.ros2) {
+      if (command->count("--vehicle") > 0) {
+        throw InputError("vehicle", "with --ros2 the vehicle id is the --namespace");
+      }
+      o->ros2_namespace = ros2::normalize_namespace(o->ros2_namespace);
+      if (o->frame_id.empty()) throw InputError("frame-id", "must not be empty");
+      return run_ros2_record(*o);
+    }
+    for (const std::string name : {"namespace", "frame-id"}) {
+      if (command->count("--" + name) > 0) throw InputError(name, "needs --ros2");
+    }
     Recorder recorder(*o);
     return recorder.run();
   };

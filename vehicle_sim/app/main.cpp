@@ -9,6 +9,9 @@
 // (--config; the noise keys also as flags). Commands going stale get the
 // safe command (VehicleSimulator); --state-file lets a restarted vehicle_sim
 // resume where the vehicle was.
+//
+// --ros2: the ROS 2 profile instead (ros2_vehicle_sim.hpp): Odometry out,
+// Twist in, the low-level controller in-process.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +24,8 @@
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/vehicle_service/vehicle_simulator.hpp"
+#include "ros2_vehicle_sim.hpp"
+#include "sim_options.hpp"
 
 namespace {
 
@@ -31,15 +36,7 @@ using namespace std::chrono_literals;
 // safe hold comes first when a reference is late.
 constexpr double kLockstepCommandTimeout = 2.0;
 
-struct SimOptions {
-  process::ProcessOptions process;
-  std::string vehicle = "asv-1";
-  unsigned wait_readers = 2;  // guidance_server and low_level_controller
-  double republish_ms = 5.0;
-  double start_timeout = 30.0;
-  double command_timeout = 1.0;  // real time; lock-step: kLockstepCommandTimeout
-  std::string state_file;
-};
+using vehicle_app::SimOptions;
 
 // The sensor settings vehicle_sim takes as flags too (docs/integration.md).
 const std::vector<std::string> kNoiseKeys = {"navigation",         "seed",
@@ -188,12 +185,36 @@ class VehicleSim {
   std::uint64_t published_ = 0;
 };
 
+// What the flags mean together: --ros2 names the vehicle by its namespace
+// (checked here, before any participant, so a bad one exits 2 at once).
+void check_profile_flags(const CLI::App& app, SimOptions& options) {
+  if (!options.process.ros2) {
+    for (const std::string name : {"namespace", "frame-id"}) {
+      if (app.count("--" + name) > 0) throw InputError(name, "needs --ros2");
+    }
+    return;
+  }
+  if (app.count("--vehicle") > 0) {
+    throw InputError("vehicle", "with --ros2 the vehicle id is the --namespace");
+  }
+  options.ros2_namespace = ros2::normalize_namespace(options.ros2_namespace);
+  if (options.frame_id.empty()) throw InputError("frame-id", "must not be empty");
+  // Only guidance_server reads odom in this profile (the recorder too, under launch).
+  if (app.count("--wait-readers") == 0) options.wait_readers = 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"vehicle_sim: a simulated vehicle publishing NavState over DDS"};
   SimOptions options;
   process::add_process_flags(app, options.process);
+  process::add_ros2_flag(app, options.process);
+  app.add_option("--namespace", options.ros2_namespace,
+                 "--ros2: the vehicle's ROS 2 namespace (rt/NS/odom, rt/NS/cmd_vel), also its id")
+      ->capture_default_str();
+  app.add_option("--frame-id", options.frame_id, "--ros2: the map frame of the odometry")
+      ->capture_default_str();
   app.add_option("--vehicle", options.vehicle, "vehicle id (the DDS key)")->capture_default_str();
   // --config: the scenario YAML (the keys of mpcg simulate: waypoints, d0,
   // beta0, U, current-x, vehicle, Ts, duration, navigation, ...).
@@ -216,7 +237,9 @@ int main(int argc, char** argv) {
   }
   process::install_stop_handlers();
   try {
+    check_profile_flags(app, options);
     const scenarios::Scenario scenario = scenario_options.build();
+    if (options.process.ros2) return vehicle_app::run_ros2_vehicle_sim(options, scenario);
     VehicleSim sim(options, scenario);
     return sim.run();
   } catch (const InputError& error) {
