@@ -101,6 +101,38 @@ dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType
   return qos;
 }
 
+dds::QosProfile ros2_qos(Ros2Topic topic, bool keep_every_sample) {
+  dds::QosProfile qos;
+  qos.reliability = dds::Reliability::kReliable;
+  qos.durability = dds::Durability::kVolatile;
+  qos.history_depth = 10;
+  qos.deadline = 0.0;
+  qos.liveliness_lease = 0.0;
+  qos.max_instances = 1;  // keyless
+  switch (topic) {
+    case Ros2Topic::kOdometryIn:
+      qos.reliability = dds::Reliability::kBestEffort;
+      qos.history_depth = 5;
+      break;
+    case Ros2Topic::kMission:
+      qos.durability = dds::Durability::kTransientLocal;
+      qos.history_depth = 1;
+      return qos;
+    case Ros2Topic::kOdometryOut:
+    case Ros2Topic::kCommand:
+    case Ros2Topic::kPredictedPath:
+    case Ros2Topic::kDiagnostics:
+      break;
+  }
+  const bool stream = topic == Ros2Topic::kOdometryIn || topic == Ros2Topic::kOdometryOut ||
+                      topic == Ros2Topic::kCommand;
+  if (keep_every_sample && stream) {
+    qos.reliability = dds::Reliability::kReliable;
+    qos.history_depth = 256;
+  }
+  return qos;
+}
+
 void warn_topic_unavailable(const std::string& topic, const std::exception& error) {
   spdlog::warn("{}: not available, carrying on without it: {}", topic, error.what());
 }

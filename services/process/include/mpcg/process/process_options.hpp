@@ -56,6 +56,22 @@ Ros2Environment ros2_environment();
 /// --ros2) $ROS_DOMAIN_ID, else 0.
 int effective_domain(const ProcessOptions& options);
 
+/// The ROS 2 profile's topics, for their QoS (docs/ros2.md).
+enum class Ros2Topic {
+  kOdometryIn,     ///< best-effort reader, keep last 5: matches any publisher
+  kOdometryOut,    ///< reliable writer, keep last 10
+  kMission,        ///< reliable, transient local, keep last 1 (latched)
+  kCommand,        ///< cmd_vel: reliable, volatile, keep last 10 (ROS 2's default)
+  kPredictedPath,  ///< reliable, volatile, keep last 10
+  kDiagnostics,    ///< reliable, volatile, keep last 10
+};
+/// The QoS of `topic`: no deadline, automatic liveliness with an infinite
+/// lease (ROS 2's defaults). Lock-step, and `keep_every_sample` (the
+/// recorder), make the streams (odometry, cmd_vel) reliable with keep last
+/// 256, as stream_qos does for the native ones, so a lock-step run loses
+/// nothing to a slower subscriber.
+dds::QosProfile ros2_qos(Ros2Topic topic, bool keep_every_sample);
+
 /// The security identity of a participant name: "mpcg-mission" -> "mission",
 /// "guidance_server" -> "guidance_server".
 std::string identity_name(const std::string& participant_name);
