@@ -1,0 +1,140 @@
+// guidance_server's native adapter: subscribes Mission, GuidanceConfig
+// (transient-local) and NavState; answers each NavState with the
+// YawRateReference of the same seq; sends safe references for vehicles whose
+// NavState went stale (wall clock, also in lock-step, where the vehicle
+// republishes an unanswered NavState every few ms); Status about once a
+// second (process-wide under vehicle_id "", and per vehicle); the
+// CurrentEstimate of each vehicle that estimates the current, after each of
+// its references.
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+#include "mpcg/process/wakeup.hpp"
+#include "server_options.hpp"
+
+namespace mpcg::guidance_server {
+
+namespace {
+
+using namespace std::chrono_literals;
+
+class GuidanceServer {
+ public:
+  explicit GuidanceServer(const ServerOptions& options)
+      : options_(options),
+        participant_(process::make_participant(options.process, "guidance_server")),
+        service_(service_options(options)),
+        missions_(participant_->create_reader<msg::Mission>()),
+        configs_(participant_->create_reader<msg::GuidanceConfig>()),
+        navs_(participant_->create_reader<msg::NavState>()),
+        references_(participant_->create_writer<msg::YawRateReference>(process::stream_qos(
+            *participant_, dds::MessageType::kYawRateReference, options.process.lockstep))),
+        estimates_(process::optional_entity(
+            dds::kTopicCurrentEstimate,
+            [&] {
+              return participant_->create_writer<msg::CurrentEstimate>(process::stream_qos(
+                  *participant_, dds::MessageType::kCurrentEstimate, options.process.lockstep));
+            })),
+        status_(*participant_, "guidance_server") {
+    missions_.set_on_data([this] { wakeup_.notify(); });
+    configs_.set_on_data([this] { wakeup_.notify(); });
+    navs_.set_on_data([this] { wakeup_.notify(); });
+  }
+
+  void run() {
+    spdlog::info("guidance_server: {} on domain {}, {}", options_.process.dds,
+                 options_.process.domain, options_.process.lockstep ? "lock-step" : "real time");
+    double next_tick = process::monotonic_seconds() + options_.ts;
+    while (!process::stop_requested()) {
+      wakeup_.wait(10ms);
+      // Staleness is judged at the time before this round's solves: a long
+      // solve must not make its own vehicle look silent.
+      const double round_start = process::monotonic_seconds();
+      for (const msg::Mission& m : missions_.take()) {
+        if (serves(m.vehicle_id)) service_.on_mission(m);
+      }
+      for (const msg::GuidanceConfig& c : configs_.take()) {
+        if (serves(c.vehicle_id)) service_.on_config(c);
+      }
+      for (const msg::NavState& nav : navs_.take()) {
+        if (!serves(nav.vehicle_id)) continue;
+        if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
+          write_estimate(nav.vehicle_id);
+          write(*ref);
+        }
+      }
+      const double now = process::monotonic_seconds();
+      if (now >= next_tick) {
+        next_tick += options_.ts * std::ceil((now - next_tick) / options_.ts + 1e-9);
+        for (const msg::YawRateReference& ref : service_.stale_references(round_start)) {
+          write(ref);
+        }
+      }
+      publish_status(false);
+    }
+    publish_status(true);
+  }
+
+ private:
+  bool serves(const std::string& vehicle) const {
+    return options_.vehicle.empty() || vehicle == options_.vehicle;
+  }
+
+  void write(const msg::YawRateReference& ref) {
+    try {
+      references_.write(ref);
+    } catch (const std::exception& error) {
+      spdlog::error("guidance_server: reference not published: {}", error.what());
+    }
+  }
+
+  // Before its reference: a recorder that stops at the reference completing
+  // the mission then mostly has the estimate of that sample already.
+  void write_estimate(const std::string& vehicle_id) {
+    const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
+    if (!estimate || !estimates_) return;
+    try {
+      estimates_.write(*estimate);
+    } catch (const std::exception& error) {
+      spdlog::error("guidance_server: current estimate not published: {}", error.what());
+    }
+  }
+
+  void publish_status(bool force) {
+    if (!force && !status_.due()) return;
+    service::Counters total = service_.counters();
+    const dds::ReaderStatus nav = navs_.status();
+    total.rejected += nav.invalid_samples + missions_.status().invalid_samples +
+                      configs_.status().invalid_samples;
+    total.deadline_misses += nav.deadline_missed;
+    const msg::ProcessState state =
+        service_.degraded() ? msg::ProcessState::kDegraded : msg::ProcessState::kRunning;
+    status_.publish("", total, force ? msg::ProcessState::kStopping : state, true);
+    for (const std::string& id : service_.vehicle_ids()) {
+      status_.publish(id, service_.vehicle_counters(id), state, true);
+    }
+    status_.mark_published();
+  }
+
+  ServerOptions options_;
+  std::shared_ptr<dds::Participant> participant_;
+  guidance_service::GuidanceService service_;
+  dds::Reader<msg::Mission> missions_;
+  dds::Reader<msg::GuidanceConfig> configs_;
+  dds::Reader<msg::NavState> navs_;
+  dds::Writer<msg::YawRateReference> references_;
+  dds::Writer<msg::CurrentEstimate> estimates_;
+  process::StatusPublisher status_;
+  process::Wakeup wakeup_;
+};
+
+}  // namespace
+
+int run_native_server(const ServerOptions& options) {
+  GuidanceServer server(options);
+  server.run();
+  return 0;
+}
+
+}  // namespace mpcg::guidance_server

@@ -1,0 +1,34 @@
+#include "server_options.hpp"
+
+namespace mpcg::guidance_server {
+
+namespace {
+
+// Real time: 4 Ts. Lock-step: longer, so a loaded machine never takes a
+// slow sample for a dead vehicle (that would restart the solver and the run
+// would no longer repeat `mpcg simulate`).
+constexpr double kStaleAfterRealTime = 0.5;
+constexpr double kStaleAfterLockstep = 2.0;
+
+}  // namespace
+
+guidance_service::GuidanceServiceOptions service_options(const ServerOptions& o) {
+  guidance_service::GuidanceServiceOptions s;
+  // Without a GuidanceConfig a vehicle flies the preset, as `mpcg simulate`
+  // does. Simulated time keeps the simulator's solve budget, so a lock-step
+  // run solves exactly what `mpcg simulate` solves however loaded the
+  // machine; real time gets the real-time budget.
+  const scenarios::Scenario preset =
+      scenarios::preset_scenario(scenarios::parse_preset(o.preset, "preset"));
+  s.mpc_defaults = preset.mpc;
+  if (!o.process.lockstep)
+    s.mpc_defaults.ipopt.max_solve_time = mpc::IpoptSettings{}.max_solve_time;
+  if (preset.current_estimation) s.estimator_defaults = preset.current_estimator;
+  s.detect_stale = true;
+  s.stale_after = o.stale_after >= 0.0
+                      ? o.stale_after
+                      : (o.process.lockstep ? kStaleAfterLockstep : kStaleAfterRealTime);
+  return s;
+}
+
+}  // namespace mpcg::guidance_server

@@ -1,0 +1,42 @@
+// What the guidance_server's two adapters share: the options of the
+// process and the guidance service they make of them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mpcg/guidance_service/guidance_service.hpp"
+#include "mpcg/process/process_options.hpp"
+#include "mpcg/scenario/scenario.hpp"
+
+namespace mpcg::guidance_server {
+
+struct ServerOptions {
+  process::ProcessOptions process;
+  std::string vehicle;        ///< native: empty serves every vehicle
+  double stale_after = -1.0;  ///< < 0: the mode's default (real time 0.5 s, lock-step 2 s)
+  double ts = 0.125;
+  std::string preset = "mission";  ///< the guidance settings of vehicles without a GuidanceConfig
+
+  // The ROS 2 profile (--ros2, docs/ros2.md).
+  std::vector<std::string> namespaces;  ///< the vehicles served, normalized
+  std::string frame_id = "map";         ///< the map frame of odometry and paths
+  std::string params_file;              ///< ROS 2 parameters, applied per namespace
+  /// The scenario the settings come from (--preset, --config, --U, ...).
+  scenarios::Scenario scenario;
+  /// A GuidanceConfig is made of `scenario` only when the command line asked
+  /// for guidance settings (--preset, --config, --params-file); otherwise
+  /// the service's defaults rule, as for a native vehicle without one.
+  bool guidance_settings_given = false;
+};
+
+/// The service's options: defaults of the preset, the mode's solve budget
+/// and staleness.
+guidance_service::GuidanceServiceOptions service_options(const ServerOptions& options);
+
+/// The native topics (docs/dds.md) until SIGINT/SIGTERM; the exit status.
+int run_native_server(const ServerOptions& options);
+/// The ROS 2 profile's topics (docs/ros2.md) until SIGINT/SIGTERM.
+int run_ros2_server(const ServerOptions& options);
+
+}  // namespace mpcg::guidance_server
