@@ -54,6 +54,7 @@ mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp 
 mpcg_add_unit_test(test_low_level_service SOURCES unit/test_low_level_service.cpp LIBS mpcg_low_level_service)
 mpcg_add_unit_test(test_message_checks SOURCES unit/test_message_checks.cpp LIBS mpcg_checks)
 mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cpp LIBS mpcg_vehicle_service)
+mpcg_add_unit_test(test_ros2_profile SOURCES unit/test_ros2_profile.cpp LIBS mpcg_ros2)
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
 add_subdirectory(dds)
 

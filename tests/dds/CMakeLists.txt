@@ -5,7 +5,8 @@ add_executable(test_dds
   test_dds_basics.cpp
   test_dds_roundtrip.cpp
   test_dds_cross_vendor.cpp
-  test_dds_events.cpp)
+  test_dds_events.cpp
+  test_dds_ros2.cpp)
 target_link_libraries(test_dds PRIVATE mpcg_dds GTest::gtest_main)
 mpcg_set_warnings(test_dds)
 set_target_properties(test_dds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

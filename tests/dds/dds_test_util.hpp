@@ -32,6 +32,17 @@ inline const char* vendor_label(Vendor vendor) {
   return vendor == Vendor::kCyclone ? "Cyclone" : "FastDds";
 }
 
+/// Runs `f`, expects an InputError naming `field`.
+template <class F>
+void expect_input_error(const std::string& field, F f) {
+  try {
+    f();
+    ADD_FAILURE() << "expected InputError for " << field;
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.field(), field) << error.what();
+  }
+}
+
 /// The vendor of the writing and of the reading side, and the pair's index
 /// within its suite (part of the domain id).
 struct VendorPair {

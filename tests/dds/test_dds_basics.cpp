@@ -13,17 +13,6 @@
 namespace mpcg::dds::test {
 namespace {
 
-/// Runs `f`, expects an InputError naming `field`.
-template <class F>
-void expect_input_error(const std::string& field, F f) {
-  try {
-    f();
-    ADD_FAILURE() << "expected InputError for " << field;
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.field(), field) << error.what();
-  }
-}
-
 TEST(DdsSelection, ParsesVendorNames) {
   EXPECT_EQ(parse_vendor("cyclone"), Vendor::kCyclone);
   EXPECT_EQ(parse_vendor("CycloneDDS"), Vendor::kCyclone);

@@ -21,9 +21,10 @@ namespace mpcg::ros2 {
 
 /// Applies the blocks of `file` that name `node` to `scenario`, in the order
 /// "/**", "node" (or "/node"), "/ns/node" for a non-empty `ns` (so the most
-/// specific wins). Throws InputError naming the file and key for a bad
-/// value, a block without ros__parameters, or a file that is not a mapping;
-/// "params-file" for a file that cannot be read.
+/// specific wins). Throws InputError naming the key for a bad or unknown
+/// setting (as a --config file does), the file and block for a block without
+/// ros__parameters, and "params-file" for a file that cannot be read or is
+/// not a mapping.
 void apply_parameters_file(scenarios::Scenario& scenario, const std::filesystem::path& file,
                            const std::string& node, const std::string& ns = "");
 
