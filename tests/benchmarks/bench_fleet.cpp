@@ -36,7 +36,7 @@ using namespace std::chrono_literals;
 constexpr double kTs = 0.125;
 constexpr std::size_t kTicksPerSecond = 8;
 static_assert(kTicksPerSecond * kTs == 1.0, "the per-second CPU samples assume Ts = 1/8 s");
-constexpr double kWarmup = 3.0;             // s before the measured window (first solves, matching)
+constexpr double kWarmup = 3.0;  // s before the measured window (first solves, matching)
 
 struct StepResult {
   int vehicles = 0;

@@ -59,7 +59,8 @@ inline bool have_taskset() {
 /// server's) if `cpu` >= 0 and taskset exists.
 inline process::ChildProcess start_server(const std::string& vendor, int domain,
                                           const fs::path& log, int cpu = -1,
-                                          const std::string& secure = "") {
+                                          const std::string& secure = "",
+                                          const std::vector<std::string>& extra = {}) {
   std::vector<std::string> argv;
   if (cpu >= 0 && have_taskset()) argv = {"/usr/bin/taskset", "-c", std::to_string(cpu)};
   for (const std::string& arg :
@@ -68,6 +69,7 @@ inline process::ChildProcess start_server(const std::string& vendor, int domain,
     argv.push_back(arg);
   }
   if (!secure.empty()) argv.insert(argv.end(), {"--secure", secure});
+  argv.insert(argv.end(), extra.begin(), extra.end());
   return process::ChildProcess("guidance_server", argv, log.string());
 }
 
