@@ -2,7 +2,8 @@
 // Status and CurrentEstimate topics: active line, d, beta, r_ref, solve
 // time, deadline misses, and the current estimate while there is one.
 // --json prints the same as one JSON object per line (SI units), for scripts
-// and tests; --duration ends it.
+// and tests; --duration ends it. With --ros2 it reads /diagnostics instead
+// (docs/ros2.md): a line a second per vehicle from its DiagnosticStatus.
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -14,6 +15,8 @@
 
 #include "mpcg/common/angles.hpp"
 #include "mpcg/process/process_options.hpp"
+#include "mpcg/ros2/diagnostics.hpp"
+#include "mpcg/ros2/profile.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {
@@ -81,7 +84,73 @@ void print_json(double t, const VehicleView& v) {
   std::printf("%s\n", line.dump().c_str());
 }
 
+const char* level_name(std::uint8_t level) {
+  switch (static_cast<msg::ros2::DiagnosticLevel>(level)) {
+    case msg::ros2::DiagnosticLevel::kOk:
+      return "ok";
+    case msg::ros2::DiagnosticLevel::kWarn:
+      return "warn";
+    case msg::ros2::DiagnosticLevel::kError:
+      return "error";
+    case msg::ros2::DiagnosticLevel::kStale:
+      return "stale";
+  }
+  return "unknown";
+}
+
+void print_diagnostic(double t, const msg::ros2::DiagnosticStatus& status, bool json) {
+  if (json) {
+    nlohmann::json line = {{"t", t},
+                           {"name", status.name},
+                           {"vehicle", status.hardware_id},
+                           {"level", level_name(status.level)},
+                           {"message", status.message}};
+    for (const msg::ros2::KeyValue& entry : status.values) line[entry.key] = entry.value;
+    std::printf("%s\n", line.dump().c_str());
+    return;
+  }
+  const auto value = [&](const char* key) { return ros2::value_of(status, key).value_or("n/a"); };
+  std::printf(
+      "%8.1f s  %-12s %-5s %-28s line %3s  %-16s solve %7s ms  deadline misses %s  "
+      "rejected %s",
+      t, status.hardware_id.c_str(), level_name(status.level), status.message.c_str(),
+      value("active_line").c_str(), value("solver_status").c_str(), value("solve_time_ms").c_str(),
+      value("deadline_misses").c_str(), value("rejected_messages").c_str());
+  if (ros2::value_of(status, "current_x")) {
+    std::printf("  current (%s, %s) m/s %s", value("current_x").c_str(), value("current_y").c_str(),
+                value("current_valid") == "true" ? "valid" : "converging");
+  }
+  std::printf("\n");
+}
+
+/// --ros2: the guidance's /diagnostics, one line a second per vehicle.
+int run_ros2_monitor(const MonitorOptions& o) {
+  if (o.json) spdlog::set_default_logger(spdlog::stderr_color_mt("mpcg-monitor"));
+  auto participant = process::make_participant(o.process, "mpcg-monitor");
+  auto diagnostics = participant->create_reader<msg::ros2::DiagnosticArray>(
+      ros2::kDiagnosticsTopic, process::ros2_qos(process::Ros2Topic::kDiagnostics, false));
+  std::map<std::string, msg::ros2::DiagnosticStatus> latest;
+  const double start = process::monotonic_seconds();
+  double next = start + 1.0;
+  while (!process::stop_requested() &&
+         (o.duration < 0 || process::monotonic_seconds() - start < o.duration)) {
+    diagnostics.wait_for_data(50ms);
+    for (const msg::ros2::DiagnosticArray& array : diagnostics.take()) {
+      for (const msg::ros2::DiagnosticStatus& status : array.status) {
+        if (status.name != ros2::kGuidanceDiagnosticName) latest[status.name] = status;
+      }
+    }
+    if (process::monotonic_seconds() < next) continue;
+    next += 1.0;
+    const double t = process::monotonic_seconds() - start;
+    for (const auto& [name, status] : latest) print_diagnostic(t, status, o.json);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int run_monitor(const MonitorOptions& o) {
+  if (o.process.ros2) return run_ros2_monitor(o);
   // Keep stdout to the JSON lines: the log goes to stderr.
   if (o.json) spdlog::set_default_logger(spdlog::stderr_color_mt("mpcg-monitor"));
   auto participant = process::make_participant(o.process, "mpcg-monitor");
@@ -130,6 +199,7 @@ CommandRunner add_monitor_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("monitor", "A live line a second per vehicle");
   auto o = std::make_shared<MonitorOptions>();
   process::add_process_flags(*command, o->process);
+  process::add_ros2_flag(*command, o->process);
   command->add_option("--duration", o->duration, "exit after this many s (default: never)");
   command->add_flag("--json", o->json,
                     "one JSON object per line: t, vehicle, seq, line, d, beta, r_ref, u_ref, "

@@ -210,6 +210,8 @@ TEST(Ros2Diagnostics, AVehicleReportsItsStateAndCounters) {
   EXPECT_EQ(value_of(status, "iterations"), "9");
   EXPECT_EQ(value_of(status, "rejected_messages"), "5");
   EXPECT_EQ(value_of(status, "last_stamp"), "40.125");
+  health.reference->stamp = {1766300000, 5};
+  EXPECT_EQ(value_of(vehicle_status(health), "last_stamp"), "1766300000.000000005");
   EXPECT_FALSE(value_of(status, "current_x").has_value());  // not estimating
   health.reference->solver_status = msg::SolverStatus::kFailed;
   EXPECT_EQ(vehicle_status(health).level,

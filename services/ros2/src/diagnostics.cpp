@@ -11,8 +11,19 @@ using msg::ros2::DiagnosticStatus;
 
 std::string number(double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.9g", value);
+  std::snprintf(text, sizeof text, "%.6g", value);
   return text;
+}
+
+/// Seconds to the nanosecond, without trailing zeros (epoch stamps have ten
+/// digits before the point).
+std::string seconds(const msg::Time& time) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%lld.%09u", static_cast<long long>(time.sec), time.nanosec);
+  std::string out = text;
+  while (out.back() == '0') out.pop_back();
+  if (out.back() == '.') out.pop_back();
+  return out;
 }
 
 void add(DiagnosticStatus& status, const std::string& key, const std::string& value) {
@@ -75,7 +86,7 @@ DiagnosticStatus vehicle_status(const VehicleHealth& health) {
   add(status, "solver_status", ref != nullptr ? msg::to_string(ref->solver_status) : "none");
   add(status, "solve_time_ms", number(ref != nullptr ? ref->solve_time * 1e3 : 0.0));
   add(status, "iterations", std::to_string(ref != nullptr ? ref->iterations : 0));
-  add(status, "last_stamp", number(ref != nullptr ? ref->stamp.seconds() : 0.0));
+  add(status, "last_stamp", ref != nullptr ? seconds(ref->stamp) : "0");
   add_counters(status, health.counters);
   if (health.estimate) {
     const msg::CurrentEstimate& e = *health.estimate;
