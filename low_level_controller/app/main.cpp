@@ -1,6 +1,7 @@
 // low_level_controller: the DDS adapter around LowLevelService. Subscribes
 // YawRateReference and NavState, publishes ActuatorCommand (one per
-// reference seq; a safe hold when references stop), Status once a second.
+// reference seq; a safe hold when references stop), Status once a second;
+// with --ros2, cmd_vel and odometry in and a Wrench out (ros2_controller.cpp).
 // The vehicle kind, gains and Ts come from the same scenario keys as
 // `mpcg simulate` (--config FILE, --vehicle-model ...).
 #include <spdlog/spdlog.h>
@@ -9,42 +10,20 @@
 #include <cmath>
 #include <cstdio>
 
+#include "controller_options.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/low_level/low_level_service.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
+#include "mpcg/ros2/profile.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 
 namespace {
 
 using namespace mpcg;
 using namespace std::chrono_literals;
-
-struct ControllerOptions {
-  process::ProcessOptions process;
-  std::string vehicle;  // empty: every vehicle
-  double stale_after = 0.5;
-  // Lock-step: a hold here breaks the run's repeatability, so it waits long
-  // enough for a slow solve on a busy machine (0.25 s did not, once in a
-  // loaded CI run); vehicle_sim's command timeout (2 s) stays above it.
-  double reference_timeout = 1.0;
-};
-
-low_level::LowLevelServiceOptions service_options(const ControllerOptions& o,
-                                                  const scenarios::Scenario& scenario) {
-  low_level::LowLevelServiceOptions s;
-  s.actuation = scenario.vehicle == scenarios::VehicleKind::kDynamic
-                    ? vehicle::ActuationKind::kForceAndTorque
-                    : vehicle::ActuationKind::kSpeedAndYawRate;
-  s.gains = scenario.low_level;
-  s.model = scenario.dynamics;
-  s.ts = scenario.Ts;
-  s.stale_after = o.stale_after;
-  s.lockstep = o.process.lockstep;
-  s.reference_timeout = o.reference_timeout;
-  s.r_max = scenario.r_max;
-  return s;
-}
+using low_level_controller::ControllerOptions;
+using low_level_controller::service_options;
 
 class Controller {
  public:
@@ -137,6 +116,10 @@ int main(int argc, char** argv) {
   app.add_option("--reference-timeout", options.reference_timeout,
                  "s of wall time a NavState waits for its reference before a safe hold (lock-step)")
       ->capture_default_str();
+  process::add_ros2_flag(app, options.process);
+  app.add_option("--namespace", options.namespaces,
+                 "--ros2: a vehicle namespace to serve (repeatable): rt/NS/cmd_vel and "
+                 "rt/NS/odom in, rt/NS/cmd_wrench out");
   app.add_option("--config", config,
                  "scenario YAML (the keys of mpcg simulate: vehicle, Ts, rmax-deg, ...)")
       ->check(CLI::ExistingFile);
@@ -146,6 +129,8 @@ int main(int argc, char** argv) {
     scenarios::Scenario scenario;
     if (!config.empty()) scenarios::apply_yaml_file(scenario, config);
     scenarios::validate(scenario);
+    if (options.process.ros2) return low_level_controller::run_ros2_controller(options, scenario);
+    if (!options.namespaces.empty()) throw InputError("namespace", "is for --ros2 only");
     Controller controller(options, scenario);
     controller.run();
   } catch (const InputError& error) {

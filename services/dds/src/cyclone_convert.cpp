@@ -271,6 +271,7 @@ MPCG_CYCLONE_CONVERT_ROS2(DiagnosticStatus, diagnostic_msgs_msg_dds__DiagnosticS
 MPCG_CYCLONE_CONVERT_ROS2(Odometry, nav_msgs_msg_dds__Odometry_, MPCG_ROS2_ODOMETRY_FIELDS)
 MPCG_CYCLONE_CONVERT_ROS2(Path, nav_msgs_msg_dds__Path_, MPCG_ROS2_PATH_FIELDS)
 MPCG_CYCLONE_CONVERT_ROS2(Twist, geometry_msgs_msg_dds__Twist_, MPCG_ROS2_TWIST_FIELDS)
+MPCG_CYCLONE_CONVERT_ROS2(Wrench, geometry_msgs_msg_dds__Wrench_, MPCG_ROS2_WRENCH_FIELDS)
 MPCG_CYCLONE_CONVERT_ROS2(DiagnosticArray, diagnostic_msgs_msg_dds__DiagnosticArray_,
                           MPCG_ROS2_DIAGNOSTIC_ARRAY_FIELDS)
 

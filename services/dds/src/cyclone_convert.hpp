@@ -57,6 +57,7 @@ MPCG_DDS_MESSAGE_TYPES(MPCG_CYCLONE_TYPE)
 MPCG_CYCLONE_ROS2_TYPE(Odometry, nav_msgs_msg_dds__Odometry_)
 MPCG_CYCLONE_ROS2_TYPE(Path, nav_msgs_msg_dds__Path_)
 MPCG_CYCLONE_ROS2_TYPE(Twist, geometry_msgs_msg_dds__Twist_)
+MPCG_CYCLONE_ROS2_TYPE(Wrench, geometry_msgs_msg_dds__Wrench_)
 MPCG_CYCLONE_ROS2_TYPE(DiagnosticArray, diagnostic_msgs_msg_dds__DiagnosticArray_)
 #undef MPCG_CYCLONE_ROS2_TYPE
 

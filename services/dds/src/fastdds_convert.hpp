@@ -40,6 +40,7 @@ MPCG_DDS_MESSAGE_TYPES(MPCG_FASTDDS_TYPE)
 MPCG_FASTDDS_ROS2_TYPE(Odometry, nav_msgs)
 MPCG_FASTDDS_ROS2_TYPE(Path, nav_msgs)
 MPCG_FASTDDS_ROS2_TYPE(Twist, geometry_msgs)
+MPCG_FASTDDS_ROS2_TYPE(Wrench, geometry_msgs)
 MPCG_FASTDDS_ROS2_TYPE(DiagnosticArray, diagnostic_msgs)
 #undef MPCG_FASTDDS_ROS2_TYPE
 

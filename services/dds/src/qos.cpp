@@ -30,6 +30,8 @@ const char* type_name(MessageType type) {
       return "nav_msgs::msg::dds_::Path_";
     case MessageType::kRos2Twist:
       return "geometry_msgs::msg::dds_::Twist_";
+    case MessageType::kRos2Wrench:
+      return "geometry_msgs::msg::dds_::Wrench_";
     case MessageType::kRos2DiagnosticArray:
       return "diagnostic_msgs::msg::dds_::DiagnosticArray_";
   }
@@ -105,6 +107,7 @@ QosProfile default_qos(MessageType type, const QosTiming& timing) {
     case MessageType::kRos2Odometry:
     case MessageType::kRos2Path:
     case MessageType::kRos2Twist:
+    case MessageType::kRos2Wrench:
     case MessageType::kRos2DiagnosticArray:
       // ROS 2's default profile; the ROS 2 profile's processes set their
       // own per topic (mpcg::ros2::qos_for).

@@ -117,6 +117,8 @@ void validate_bounds(const msg::ros2::Path& s) {
 
 void validate_bounds(const msg::ros2::Twist& /*sample*/) {}
 
+void validate_bounds(const msg::ros2::Wrench& /*sample*/) {}
+
 void validate_bounds(const msg::ros2::DiagnosticArray& s) {
   using msg::ros2::kMaxStringLength;
   check_header("DiagnosticArray.header", s.header);

@@ -62,7 +62,8 @@ std::string normalize_namespace(const std::string& ns, const std::string& field)
 
 VehicleTopics vehicle_topics(const std::string& ns) {
   const std::string prefix = "rt/" + ns + "/";
-  return {prefix + "odom", prefix + "mission", prefix + "cmd_vel", prefix + "mpc/predicted_path"};
+  return {prefix + "odom", prefix + "mission", prefix + "cmd_vel", prefix + "mpc/predicted_path",
+          prefix + "cmd_wrench"};
 }
 
 msg::Time from_ros(const msg::ros2::Time& time) {
@@ -196,6 +197,28 @@ msg::ros2::Twist to_cmd_vel(const msg::YawRateReference& reference) {
   twist.linear.x = reference.u_ref;
   twist.angular.z = reference.r_ref;
   return twist;
+}
+
+msg::ros2::Wrench to_wrench(const msg::ActuatorCommand& command) {
+  msg::ros2::Wrench wrench;
+  wrench.force.x = command.surge_force;
+  wrench.torque.z = command.yaw_torque;
+  return wrench;
+}
+
+msg::YawRateReference to_reference(const msg::ros2::Twist& twist, const std::string& vehicle_id,
+                                   const msg::Time& stamp, std::uint64_t seq) {
+  require_finite("Twist.linear.x", twist.linear.x);
+  require_finite("Twist.angular.z", twist.angular.z);
+  msg::YawRateReference ref;
+  ref.vehicle_id = vehicle_id;
+  ref.stamp = stamp;
+  ref.seq = seq;
+  ref.guidance_law = msg::GuidanceLaw::kMpc;
+  ref.r_ref = twist.angular.z;
+  ref.u_ref = twist.linear.x;
+  ref.solver_status = msg::SolverStatus::kOk;
+  return ref;
 }
 
 msg::ros2::Path predicted_path(const msg::YawRateReference& reference, const msg::NavState& nav,

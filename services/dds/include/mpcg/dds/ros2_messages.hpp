@@ -125,6 +125,16 @@ struct Twist {
 // clang-format on
 MPCG_MSG_CHECK_FIELDS(Twist, MPCG_ROS2_TWIST_FIELDS);
 
+/// geometry_msgs/msg/Wrench: the actuator command of low_level_controller --ros2.
+struct Wrench {
+  Vector3 force;   ///< N, body frame; force.x surge
+  Vector3 torque;  ///< N m, body frame; torque.z yaw
+};
+// clang-format off
+#define MPCG_ROS2_WRENCH_FIELDS(X) X(force) X(torque)
+// clang-format on
+MPCG_MSG_CHECK_FIELDS(Wrench, MPCG_ROS2_WRENCH_FIELDS);
+
 /// geometry_msgs/msg/TwistWithCovariance.
 struct TwistWithCovariance {
   Twist twist;
@@ -208,6 +218,7 @@ MPCG_ROS2_DECLARE_EQUALITY(PoseStamped)
 MPCG_ROS2_DECLARE_EQUALITY(PoseWithCovariance)
 MPCG_ROS2_DECLARE_EQUALITY(Vector3)
 MPCG_ROS2_DECLARE_EQUALITY(Twist)
+MPCG_ROS2_DECLARE_EQUALITY(Wrench)
 MPCG_ROS2_DECLARE_EQUALITY(TwistWithCovariance)
 MPCG_ROS2_DECLARE_EQUALITY(Odometry)
 MPCG_ROS2_DECLARE_EQUALITY(Path)

@@ -31,11 +31,12 @@ inline constexpr const char* kTopicCurrentEstimate = "mpcg/current_estimate";
 /// The ROS 2 messages of the ROS 2 profile (docs/ros2.md), the top-level
 /// ones: X(Struct in msg::, Enumerator, default topic). Their topics are per
 /// vehicle namespace ("rt/NS/odom"), so a process names them; the default is
-/// the topic without a namespace. The ROS 2 type names are ros2_type_name's.
-#define MPCG_DDS_ROS2_MESSAGE_TYPES(X)        \
-  X(ros2::Odometry, kRos2Odometry, "rt/odom") \
-  X(ros2::Path, kRos2Path, "rt/path")         \
-  X(ros2::Twist, kRos2Twist, "rt/cmd_vel")    \
+/// the topic without a namespace; type_name() gives their ROS 2 type names.
+#define MPCG_DDS_ROS2_MESSAGE_TYPES(X)          \
+  X(ros2::Odometry, kRos2Odometry, "rt/odom")   \
+  X(ros2::Path, kRos2Path, "rt/path")           \
+  X(ros2::Twist, kRos2Twist, "rt/cmd_vel")      \
+  X(ros2::Wrench, kRos2Wrench, "rt/cmd_wrench") \
   X(ros2::DiagnosticArray, kRos2DiagnosticArray, "rt/diagnostics")
 
 /// Both lists, for what every topic type has alike (enumerator, traits,

@@ -27,6 +27,7 @@ void validate_bounds(const msg::CurrentEstimate& sample);
 void validate_bounds(const msg::ros2::Odometry& sample);
 void validate_bounds(const msg::ros2::Path& sample);
 void validate_bounds(const msg::ros2::Twist& sample);
+void validate_bounds(const msg::ros2::Wrench& sample);
 void validate_bounds(const msg::ros2::DiagnosticArray& sample);
 
 }  // namespace mpcg::dds

@@ -30,6 +30,7 @@ struct VehicleTopics {
   std::string mission;         ///< rt/NS/mission, nav_msgs/Path (in)
   std::string cmd_vel;         ///< rt/NS/cmd_vel, geometry_msgs/Twist (out)
   std::string predicted_path;  ///< rt/NS/mpc/predicted_path, nav_msgs/Path (out)
+  std::string cmd_wrench;      ///< rt/NS/cmd_wrench, geometry_msgs/Wrench (low-level out)
 };
 /// `ns` as normalize_namespace returns it.
 VehicleTopics vehicle_topics(const std::string& ns);
@@ -107,6 +108,17 @@ msg::ros2::Path to_path(const std::vector<msg::Point2>& waypoints, const msg::Ti
 
 /// cmd_vel: linear.x = u_ref, angular.z = r_ref, every other field 0.
 msg::ros2::Twist to_cmd_vel(const msg::YawRateReference& reference);
+
+/// The actuator command as a body-frame Wrench: force.x = surge force (N),
+/// torque.z = yaw torque (N m), every other field 0.
+msg::ros2::Wrench to_wrench(const msg::ActuatorCommand& command);
+
+/// The yaw-rate reference a cmd_vel asks for, for the low-level controller:
+/// the MPC's kind of reference (yaw rate, not heading), r_ref =
+/// angular.z, u_ref = linear.x, stamped and numbered as the caller says.
+/// Throws InputError for a non-finite field ("Twist.angular.z").
+msg::YawRateReference to_reference(const msg::ros2::Twist& twist, const std::string& vehicle_id,
+                                   const msg::Time& stamp, std::uint64_t seq);
 
 /// The MPC's predicted positions over its horizon, from the pose the
 /// reference answers: the horizon's yaw rates integrated at the surge
