@@ -19,8 +19,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -54,6 +56,11 @@ enum class Vendor { kCyclone, kFastDds };
 
 const char* name_of(Vendor v) {
   return v == Vendor::kCyclone ? "cyclone" : "fastdds";
+}
+
+// What gtest (and so ctest's test names) shows of a parameter.
+void PrintTo(Vendor v, std::ostream* out) {
+  *out << name_of(v);
 }
 
 std::unique_ptr<Node> make_node(Vendor v, int domain, const NodeOptions& options) {
@@ -143,14 +150,17 @@ struct DiagRecord {
 };
 
 struct Flight {
-  std::vector<double> x, y;        // state k (k = 0 the start)
+  std::vector<double> x, y, psi;   // state k (k = 0 the start)
   std::vector<double> answered_x;  // x of the odometry each cmd answered
   std::vector<TwistMsg> cmds;      // cmds[k]: the answer to odometry k, flown over [k, k+1]
   std::vector<DiagRecord> diagnostics;
   int discovery_odoms = 0;  // odometry 0 repeats until the first cmd_vel
   int drained = 0;          // cmd_vel answers to those repeats
   int resent = 0;           // odometry samples sent again for want of an answer
-  int extra = 0;            // cmd_vel beyond one per odometry
+  int extra = 0;            // cmd_vel beyond one per odometry, none sent again
+  int repeat_answers = 0;   // cmd_vel answering an odometry sent again
+  double max_wait = 0.0;    // s, the longest wait for an answer
+  long max_wait_k = 0;      // at odometry sample
   double wall = 0.0;        // s of the whole flight
   bool failed = false;      // a wait timed out (reported with ADD_FAILURE)
 };
@@ -164,7 +174,6 @@ void collect_diagnostics(Node& node, Flight& flight, Clock::time_point start) {
   }
 }
 
-struct Flight;
 /// Called before odometry k (k >= 1) is published, with the flight so far;
 /// may write bad input.
 using Hook = std::function<void(long k, Node& node, const Boat& boat, const Flight& flight)>;
@@ -206,6 +215,7 @@ Flight fly(Node& node, Server& server, Boat boat, int steps, const Hook& hook = 
   f.drained = static_cast<int>(got.size()) - 1;
   f.x.push_back(boat.x);
   f.y.push_back(boat.y);
+  f.psi.push_back(boat.psi);
   f.answered_x.push_back(boat.x);
   f.cmds.push_back(got.back());
 
@@ -215,6 +225,7 @@ Flight fly(Node& node, Server& server, Boat boat, int steps, const Hook& hook = 
     boat.step(kTs);
     f.x.push_back(boat.x);
     f.y.push_back(boat.y);
+    f.psi.push_back(boat.psi);
     if (boat.x >= kLineEnd) break;  // the end of the line: the mission is flown
     if (hook) hook(k, node, boat, f);
     const OdomMsg odom = odom_of(boat, k);
@@ -237,18 +248,39 @@ Flight fly(Node& node, Server& server, Boat boat, int steps, const Hook& hook = 
         resent = true;
       }
     }
-    if (resent) {
-      // The repeat may be answered too, with the same reference.
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      for (const TwistMsg& t : node.take_cmd_vel()) answer.push_back(t);
+    if (seconds_since(sent) > f.max_wait) {
+      f.max_wait = seconds_since(sent);
+      f.max_wait_k = k;
     }
-    f.extra += static_cast<int>(answer.size()) - 1;
+    if (resent) {
+      // The repeat is answered too (the same reference, docs/ros2.md): take
+      // that answer now, not for the next sample's. 0.2 s, below the
+      // staleness counted from the repeat.
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      for (const TwistMsg& t : node.take_cmd_vel()) answer.push_back(t);
+      f.repeat_answers += static_cast<int>(answer.size()) - 1;
+    } else {
+      f.extra += static_cast<int>(answer.size()) - 1;
+    }
     f.cmds.push_back(answer.back());
     f.answered_x.push_back(boat.x);
     collect_diagnostics(node, f, start);
   }
   f.wall = seconds_since(start);
   return f;
+}
+
+/// The flight as CSV (t, x, y, psi, and the cmd_vel flown from there), next
+/// to the server's log, for a look at a failed run.
+void write_csv(const Flight& f, const fs::path& file) {
+  std::ofstream out(file);
+  out << "k,t,x,y,psi,linear_x,angular_z\n";
+  for (std::size_t k = 0; k < f.y.size(); ++k) {
+    out << k << ',' << static_cast<double>(k) * kTs << ',' << f.x[k] << ',' << f.y[k] << ','
+        << f.psi[k];
+    if (k < f.cmds.size()) out << ',' << f.cmds[k].lx << ',' << f.cmds[k].az;
+    out << '\n';
+  }
 }
 
 /// What the flight's numbers say, for the assertions and the report.
@@ -284,11 +316,12 @@ void expect_flown(const Flight& f, const Judgement& j, const std::string& label)
   std::printf(
       "[ros2] %s: %zu samples (%.1f s simulated) in %.1f s wall; settled |y| <= %.1f m at "
       "%.3f s; max |y| after %.3f m; final y %.4f m, x %.2f m; max |angular.z| %.3f deg/s; "
-      "max |linear.x - U| %.2e; discovery odoms %d, drained %d, resent %d, extra %d\n",
+      "max |linear.x - U| %.2e; discovery odoms %d, drained %d, resent %d (answered again %d), "
+      "extra %d, longest wait for cmd_vel %.0f ms (sample %ld)\n",
       label.c_str(), f.y.size() - 1, static_cast<double>(f.y.size() - 1) * kTs, f.wall, kOnLine,
       j.settled ? static_cast<double>(*j.settled) * kTs : -1.0, j.max_y_after, j.final_y,
       f.x.empty() ? 0.0 : f.x.back(), j.max_r * 180.0 / kPi, j.max_u_error, f.discovery_odoms,
-      f.drained, f.resent, f.extra);
+      f.drained, f.resent, f.repeat_answers, f.extra, f.max_wait * 1e3, f.max_wait_k);
   ASSERT_FALSE(f.failed);
   ASSERT_TRUE(j.settled.has_value()) << "never within " << kOnLine << " m of the line";
   EXPECT_LE(*j.settled, static_cast<std::size_t>(kSettleSteps));
@@ -319,6 +352,10 @@ struct Pair {
   double cy;  // the current across the line
 };
 
+void PrintTo(const Pair& p, std::ostream* out) {
+  *out << name_of(p.client) << " client, " << name_of(p.server) << " server";
+}
+
 std::string pair_name(const testing::TestParamInfo<Pair>& info) {
   return std::string(name_of(info.param.client)) + "_client_" + name_of(info.param.server) +
          "_server";
@@ -344,6 +381,7 @@ TEST_P(Ros2NodeFlight, FliesTheBoatOntoTheLineInACrossCurrent) {
   Boat boat;
   boat.cy = p.cy;
   const Flight f = fly(*node, server, boat, 1200);
+  write_csv(f, dir / "flight.csv");
   const Judgement j = judge(f);
   expect_flown(f, j,
                pair_name({p, 0}) + (p.odom_reliable ? " (reliable odom" : " (best-effort odom") +
@@ -406,17 +444,34 @@ TEST_P(Ros2NodeBadInput, RefusesEachNamingTheFieldAndKeepsTheMission) {
   node->publish_path(line_path(), 0);
   ASSERT_TRUE(matched(*node, 20.0)) << test::file_text(server.log);
 
-  // One bad message every 16 samples from sample 40 on; a bad Path only
-  // once the one before is acknowledged, so the server's keep-last-1 reader
-  // cannot replace one unseen by the next.
+  // The bad messages from sample 40 on, once the server's first status is
+  // in (the baseline of its counter), at least 16 samples and 0.3 s of wall
+  // time apart, and a bad Path only once the one before is acknowledged, so
+  // that the server's keep-last-1 Path reader cannot replace one unseen by
+  // the next. Lock-step runs at about 1 ms a sample: while a condition is
+  // not met the hook slows the flight down (20 ms a sample) rather than
+  // let the boat reach the end of the line first.
   enum Bad { kNanPosition, kNonUnitQuaternion, kEmptyPath, kHugePath, kOdomFramePath, kDone };
   int next = kNanPosition;
   long next_at = 40;
+  Clock::time_point last_sent;
   long baseline = 0;  // rejected_messages in the last status before the first
   int answers_to_bad_odometry = 0;
+  double huge_path_ack_wait = 0.0;  // s until the 100000-pose Path was acknowledged
   const Hook hook = [&](long k, Node& n, const Boat& boat, const Flight& so_far) {
     if (next == kDone || k < next_at) return;
-    if ((next == kHugePath || next == kOdomFramePath) && !n.path_acknowledged(1)) return;
+    const bool path_pending = next == kHugePath || next == kOdomFramePath;
+    const bool acked = !path_pending || n.path_acknowledged(1);
+    if (next == kOdomFramePath) huge_path_ack_wait = seconds_since(last_sent);
+    // Given up on after 15 s (then reported as a failure below).
+    const bool ack_given_up = next == kOdomFramePath && seconds_since(last_sent) > 15.0;
+    const bool ready = next == kNanPosition
+                           ? !so_far.diagnostics.empty()
+                           : seconds_since(last_sent) >= 0.3 && (acked || ack_given_up);
+    if (!ready) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      return;
+    }
     if (next == kNanPosition) {
       const std::string value = last_value(so_far.diagnostics, "rejected_messages");
       baseline = value.empty() ? 0 : std::stol(value);
@@ -448,15 +503,21 @@ TEST_P(Ros2NodeBadInput, RefusesEachNamingTheFieldAndKeepsTheMission) {
       if (next == kOdomFramePath) bad.frame_id = "odom";
       n.publish_path(bad, 1);
     }
+    static const char* const kNames[] = {"NaN position", "non-unit quaternion", "empty Path",
+                                         "100000-pose Path", "Path in frame odom"};
+    std::printf("[ros2] bad input: %s before odometry %ld\n", kNames[next], k);
     ++next;
     next_at = k + 16;
+    last_sent = Clock::now();
   };
   Boat boat;
   boat.cy = -kCurrent;
-  Flight f = fly(*node, server, boat, 560, hook);
+  Flight f = fly(*node, server, boat, 1200, hook);
+  write_csv(f, dir / "flight.csv");
   ASSERT_FALSE(f.failed);
   EXPECT_EQ(next, kDone) << "not every bad message was sent";
   EXPECT_EQ(answers_to_bad_odometry, 0);
+  EXPECT_LT(huge_path_ack_wait, 15.0) << "the 100000-pose Path was never acknowledged";
 
   // Statuses from after the last sample (about one a second): without
   // odometry the vehicle goes stale, which changes its level, not its
