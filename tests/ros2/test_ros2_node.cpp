@@ -154,15 +154,16 @@ struct Flight {
   std::vector<double> answered_x;  // x of the odometry each cmd answered
   std::vector<TwistMsg> cmds;      // cmds[k]: the answer to odometry k, flown over [k, k+1]
   std::vector<DiagRecord> diagnostics;
-  int discovery_odoms = 0;  // odometry 0 repeats until the first cmd_vel
-  int drained = 0;          // cmd_vel answers to those repeats
-  int resent = 0;           // odometry samples sent again for want of an answer
-  int extra = 0;            // cmd_vel beyond one per odometry, none sent again
-  int repeat_answers = 0;   // cmd_vel answering an odometry sent again
-  double max_wait = 0.0;    // s, the longest wait for an answer
-  long max_wait_k = 0;      // at odometry sample
-  double wall = 0.0;        // s of the whole flight
-  bool failed = false;      // a wait timed out (reported with ADD_FAILURE)
+  int discovery_odoms = 0;           // odometry 0 repeats until the first cmd_vel
+  int drained = 0;                   // cmd_vel answers to those repeats
+  int resent = 0;                    // odometry samples sent again for want of an answer
+  int extra = 0;                     // cmd_vel beyond one per odometry, none sent again
+  int repeat_answers = 0;            // cmd_vel answering an odometry sent again
+  double max_wait = 0.0;             // s, the longest wait for an answer
+  long max_wait_k = 0;               // at odometry sample
+  double wall = 0.0;                 // s of the whole flight
+  bool failed = false;               // a wait timed out (reported with ADD_FAILURE)
+  std::optional<TwistMsg> past_end;  // the answer to the first odometry past the line's end
 };
 
 /// Takes /diagnostics into `flight` (only the vehicle's status).
@@ -226,7 +227,16 @@ Flight fly(Node& node, Server& server, Boat boat, int steps, const Hook& hook = 
     f.x.push_back(boat.x);
     f.y.push_back(boat.y);
     f.psi.push_back(boat.psi);
-    if (boat.x >= kLineEnd) break;  // the end of the line: the mission is flown
+    if (boat.x >= kLineEnd) {
+      // The mission is flown: what the server says to a vehicle past its end
+      // is reported, not judged (docs/ros2.md leaves it open).
+      node.publish_odom(odom_of(boat, k));
+      if (node.wait_cmd_vel(1.0)) {
+        const std::vector<TwistMsg> last = node.take_cmd_vel();
+        if (!last.empty()) f.past_end = last.back();
+      }
+      break;
+    }
     if (hook) hook(k, node, boat, f);
     const OdomMsg odom = odom_of(boat, k);
     node.publish_odom(odom);
@@ -322,6 +332,10 @@ void expect_flown(const Flight& f, const Judgement& j, const std::string& label)
       j.settled ? static_cast<double>(*j.settled) * kTs : -1.0, j.max_y_after, j.final_y,
       f.x.empty() ? 0.0 : f.x.back(), j.max_r * 180.0 / kPi, j.max_u_error, f.discovery_odoms,
       f.drained, f.resent, f.repeat_answers, f.extra, f.max_wait * 1e3, f.max_wait_k);
+  if (f.past_end) {
+    std::printf("[ros2] %s: past the end of the line cmd_vel linear.x %.3f, angular.z %.4f\n",
+                label.c_str(), f.past_end->lx, f.past_end->az);
+  }
   ASSERT_FALSE(f.failed);
   ASSERT_TRUE(j.settled.has_value()) << "never within " << kOnLine << " m of the line";
   EXPECT_LE(*j.settled, static_cast<std::size_t>(kSettleSteps));
