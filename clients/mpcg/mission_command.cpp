@@ -129,13 +129,9 @@ int run_ros2_mission(const MissionOptions& o) {
   ros2::to_mission(path, {scenario.U, scenario.switch_distance, scenario.turn_radius},
                    o.ros2_namespace, 1, o.frame_id);
   const ros2::VehicleTopics topics = ros2::vehicle_topics(o.ros2_namespace);
-  dds::QosProfile latched;
-  latched.reliability = dds::Reliability::kReliable;
-  latched.durability = dds::Durability::kTransientLocal;
-  latched.history_depth = 1;
-  latched.max_instances = 1;  // keyless
   auto participant = process::make_participant(o.process, "mpcg-mission");
-  auto missions = participant->create_writer<msg::ros2::Path>(topics.mission, latched);
+  auto missions = participant->create_writer<msg::ros2::Path>(
+      topics.mission, process::ros2_qos(process::Ros2Topic::kMission, false));
   missions.write(path);
   std::printf(
       "mpcg mission: ROS 2 namespace '%s': nav_msgs/Path of %zu waypoints on %s, on %s domain "

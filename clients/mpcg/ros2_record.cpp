@@ -4,14 +4,15 @@
 // distinct odometry stamp.
 //
 // What the profile's messages do not carry is rebuilt the way the guidance
-// has it: a Twist has no stamp, so each cmd_vel answers the oldest
-// odometry not yet answered among the newest one seen before this drain
-// and those new in it (cmd_vels are taken before odometry, so the sample a
-// cmd_vel answers is already in hand; a cmd_vel finding them all answered
-// repeats an answer, as the guidance does for a repeated stamp). The
-// active line is the same leg switching (path::PathFollower) run over the
-// recorded positions; the completion and the solver's figures come from
-// /diagnostics (mission_complete, last_stamp, solver_status, ...).
+// has it: a Twist has no stamp, so a cmd_vel is paired by order. cmd_vels
+// are taken before odometry, so the sample a cmd_vel answers is in hand;
+// in lock-step each answers the sample after the one answered last (the
+// vehicle takes them so, one per sample), in real time the newest sample
+// seen before the drain (or the first new in it) not yet answered; one
+// finding none repeats an answer, as the guidance does for a repeated
+// stamp. The active line is the same leg switching (path::PathFollower)
+// run over the recorded positions; the completion and the solver's figures
+// come from /diagnostics (mission_complete, last_stamp, solver_status, ...).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -60,12 +61,14 @@ std::int64_t nanoseconds(const msg::Time& time) {
 // above, the wall clock's stamps, they do not.
 constexpr double kResolvableStamp = 1e6;  // s
 
-dds::QosProfile qos(dds::Durability durability, int depth) {
-  dds::QosProfile q;
-  q.reliability = dds::Reliability::kReliable;
-  q.durability = durability;
-  q.history_depth = depth;
-  q.max_instances = 1;  // keyless topics
+using process::Ros2Topic;
+
+// The profile's QoS (process::ros2_qos), keeping every sample.
+dds::QosProfile qos(Ros2Topic topic) {
+  dds::QosProfile q = process::ros2_qos(topic, true);
+  // Several arrays a second while lines switch fast in lock-step; the
+  // reader's depth does not take part in matching.
+  if (topic == Ros2Topic::kDiagnostics) q.history_depth = 256;
   return q;
 }
 
@@ -113,15 +116,14 @@ class Ros2Recorder {
       : o_(o), topics_(ros2::vehicle_topics(o.ros2_namespace)) {
     scenarios::apply_preset_and_config(scenario_, o.preset, o.config);
     participant_ = process::make_participant(o.process, "mpcg-record");
-    odom_ = participant_->create_reader<msg::ros2::Odometry>(topics_.odom,
-                                                             qos(dds::Durability::kVolatile, 256));
-    cmd_vel_ = participant_->create_reader<msg::ros2::Twist>(topics_.cmd_vel,
-                                                             qos(dds::Durability::kVolatile, 256));
-    mission_ = participant_->create_reader<msg::ros2::Path>(
-        topics_.mission, qos(dds::Durability::kTransientLocal, 1));
-    // Several arrays a second while lines switch fast in lock-step.
+    odom_ =
+        participant_->create_reader<msg::ros2::Odometry>(topics_.odom, qos(Ros2Topic::kOdometryIn));
+    cmd_vel_ =
+        participant_->create_reader<msg::ros2::Twist>(topics_.cmd_vel, qos(Ros2Topic::kCommand));
+    mission_ =
+        participant_->create_reader<msg::ros2::Path>(topics_.mission, qos(Ros2Topic::kMission));
     diagnostics_ = participant_->create_reader<msg::ros2::DiagnosticArray>(
-        ros2::kDiagnosticsTopic, qos(dds::Durability::kVolatile, 256));
+        ros2::kDiagnosticsTopic, qos(Ros2Topic::kDiagnostics));
     odom_.set_on_data([this] { wakeup_.notify(); });
     cmd_vel_.set_on_data([this] { wakeup_.notify(); });
     diagnostics_.set_on_data([this] { wakeup_.notify(); });
@@ -148,10 +150,17 @@ class Ros2Recorder {
     const std::vector<msg::ros2::Twist> cmd_vels = cmd_vel_.take();
     const std::size_t before = entries_.size();
     for (const msg::ros2::Odometry& odometry : odom_.take()) add_odometry(odometry);
-    std::size_t next = before == 0 ? 0 : before - 1;
+    // Lock-step: the answers come in order, one per sample (the vehicle
+    // waits for each), so a cmd_vel answers the sample after the one
+    // answered last, even when it came in after the next sample's odometry
+    // between the two takes. Real time: samples may go unanswered, so it
+    // answers the newest one seen before this drain, or one new in it.
+    std::size_t next = o_.process.lockstep ? answered_ : (before == 0 ? 0 : before - 1);
     for (const msg::ros2::Twist& cmd_vel : cmd_vels) {
       while (next < entries_.size() && entries_[next].cmd_vel) ++next;
-      if (next < entries_.size()) entries_[next].cmd_vel = cmd_vel;
+      if (next == entries_.size()) continue;  // the answer to a repeat
+      entries_[next].cmd_vel = cmd_vel;
+      answered_ = next + 1;
     }
     std::vector<msg::ros2::DiagnosticStatus> statuses;
     for (msg::ros2::DiagnosticArray& array : diagnostics_.take()) {
@@ -370,6 +379,7 @@ class Ros2Recorder {
   std::vector<Entry> entries_;  // by stamp, each newer than the one before
   std::optional<msg::ros2::Path> path_;
   std::optional<std::size_t> complete_;  // the row the mission completed at
+  std::size_t answered_ = 0;             // entries before it have their cmd_vel
   std::map<std::string, msg::ros2::DiagnosticStatus> last_status_;
   std::vector<msg::ros2::DiagnosticStatus> waiting_;  // for odometry still on the way
   static constexpr std::size_t kMaxWaiting = 64;

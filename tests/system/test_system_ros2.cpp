@@ -72,7 +72,7 @@ TEST(Ros2Loop, LockstepLawnmowerEqualsTheNativeLoop) {
 
 // Bad input is refused before any participant, exit 2, naming the flag.
 TEST(Ros2Loop, BadFlagsAreRefusedNamingThem) {
-  const fs::path dir = scratch("ros2-flags");
+  const fs::path dir = scratch("ros2-loop-flags");
   struct Case {
     std::vector<std::string> argv;
     std::string flag;

@@ -6,10 +6,11 @@
 // guidance may match late, or get its mission late); the guidance answers
 // each repeat with the same cmd_vel, so the vehicle then waits until none
 // has come for kQuiet and steps with the latest. From then on each sample
-// goes out once (reliable, matched both ways) and exactly one cmd_vel
-// answers it. A sample left unanswered for kReferenceTimeout gets the safe
-// hold, as natively from low_level_controller, and the next sample is
-// synchronised as the first one was (its late answer may still come).
+// goes out once (reliable, matched both ways; keep last 256 in lock-step,
+// process::ros2_qos) and exactly one cmd_vel answers it. A sample left
+// unanswered for kReferenceTimeout gets the safe hold, as natively from
+// low_level_controller, and the next sample is synchronised as the first
+// one was (its late answer may still come).
 //
 // Real time: as natively, one sample per Ts of wall clock; each cmd_vel is
 // tracked as it comes from the latest sample, and the hold follows once
@@ -44,17 +45,7 @@ constexpr double kStaleAfter = 0.5;        // s, real time
 // backstop it is natively.
 constexpr double kLockstepCommandTimeout = 2.0;
 
-// The profile's QoS (docs/ros2.md): reliable, volatile, ROS 2's keep last
-// 10; in lock-step 256, as process::stream_qos keeps for native streams, so
-// a slow subscriber loses nothing.
-dds::QosProfile stream_qos(bool lockstep) {
-  dds::QosProfile qos;
-  qos.reliability = dds::Reliability::kReliable;
-  qos.durability = dds::Durability::kVolatile;
-  qos.history_depth = lockstep ? 256 : 10;
-  qos.max_instances = 1;  // keyless topics
-  return qos;
-}
+using process::Ros2Topic;
 
 class Ros2VehicleSim {
  public:
@@ -69,9 +60,9 @@ class Ros2VehicleSim {
                                       : options.command_timeout),
         tracker_(scenario),
         odom_(participant_->create_writer<msg::ros2::Odometry>(
-            topics_.odom, stream_qos(options.process.lockstep))),
+            topics_.odom, process::ros2_qos(Ros2Topic::kOdometryOut, options.process.lockstep))),
         cmd_vel_(participant_->create_reader<msg::ros2::Twist>(
-            topics_.cmd_vel, stream_qos(options.process.lockstep))) {
+            topics_.cmd_vel, process::ros2_qos(Ros2Topic::kCommand, options.process.lockstep))) {
     cmd_vel_.set_on_data([this] { wakeup_.notify(); });
   }
 
