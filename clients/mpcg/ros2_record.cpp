@@ -4,20 +4,20 @@
 // distinct odometry stamp.
 //
 // What the profile's messages do not carry is rebuilt the way the guidance
-// has it: a Twist has no stamp, so a cmd_vel is paired by order. cmd_vels
-// are taken before odometry, so the sample a cmd_vel answers is in hand;
-// in lock-step each answers the sample after the one answered last (the
-// vehicle takes them so, one per sample), in real time the newest sample
-// seen before the drain (or the first new in it) not yet answered; one
-// finding none repeats an answer, as the guidance does for a repeated
-// stamp. The active line is the same leg switching (path::PathFollower)
-// run over the recorded positions; the completion and the solver's figures
-// come from /diagnostics (mission_complete, last_stamp, solver_status, ...).
+// has it: a Twist has no stamp, so a cmd_vel is paired by order (cmd_vels
+// are taken before odometry, so the sample a cmd_vel answers is usually in
+// hand; pair_in_order and pair_with_newest say how, in lock-step and in
+// real time); one finding no sample to answer repeats an answer, as the
+// guidance does for a repeated stamp. The active line is the same leg
+// switching (path::PathFollower) run over the recorded positions; the
+// completion and the solver's figures come from /diagnostics
+// (mission_complete, last_stamp, solver_status, ...).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -60,6 +60,10 @@ std::int64_t nanoseconds(const msg::Time& time) {
 // Below this a last_stamp's 9 digits resolve a sample (simulation time);
 // above, the wall clock's stamps, they do not.
 constexpr double kResolvableStamp = 1e6;  // s
+
+// Lock-step: how long a cmd_vel waits for the odometry it answers; well
+// below vehicle_sim's 0.3 s of quiet after the repeats of a sample.
+constexpr double kEarlyGrace = 0.15;  // s
 
 using process::Ros2Topic;
 
@@ -150,17 +154,12 @@ class Ros2Recorder {
     const std::vector<msg::ros2::Twist> cmd_vels = cmd_vel_.take();
     const std::size_t before = entries_.size();
     for (const msg::ros2::Odometry& odometry : odom_.take()) add_odometry(odometry);
-    // Lock-step: the answers come in order, one per sample (the vehicle
-    // waits for each), so a cmd_vel answers the sample after the one
-    // answered last, even when it came in after the next sample's odometry
-    // between the two takes. Real time: samples may go unanswered, so it
-    // answers the newest one seen before this drain, or one new in it.
-    std::size_t next = o_.process.lockstep ? answered_ : (before == 0 ? 0 : before - 1);
-    for (const msg::ros2::Twist& cmd_vel : cmd_vels) {
-      while (next < entries_.size() && entries_[next].cmd_vel) ++next;
-      if (next == entries_.size()) continue;  // the answer to a repeat
-      entries_[next].cmd_vel = cmd_vel;
-      answered_ = next + 1;
+    if (o_.process.lockstep) {
+      const double now = process::monotonic_seconds();
+      for (const msg::ros2::Twist& cmd_vel : cmd_vels) unpaired_.push_back({cmd_vel, now});
+      pair_in_order(now);
+    } else {
+      pair_with_newest(cmd_vels, before);
     }
     std::vector<msg::ros2::DiagnosticStatus> statuses;
     for (msg::ros2::DiagnosticArray& array : diagnostics_.take()) {
@@ -168,6 +167,36 @@ class Ros2Recorder {
         statuses.push_back(std::move(status));
     }
     on_statuses(statuses);
+  }
+
+  // Lock-step: the answers come in order, one per sample (the vehicle
+  // waits for each), so a cmd_vel answers the sample after the one answered
+  // last, even when it came in after the next sample's odometry between the
+  // two takes. One that finds every sample answered may have outrun the
+  // odometry it answers (another vendor's transport): it waits kEarlyGrace
+  // for it, and is the answer to a repeat after that (the repeats of a
+  // sample stop kQuiet before the vehicle's next sample).
+  void pair_in_order(double now) {
+    while (!unpaired_.empty()) {
+      while (answered_ < entries_.size() && entries_[answered_].cmd_vel) ++answered_;
+      if (answered_ < entries_.size()) {
+        entries_[answered_++].cmd_vel = unpaired_.front().cmd_vel;
+      } else if (now - unpaired_.front().arrived <= kEarlyGrace) {
+        return;
+      }
+      unpaired_.pop_front();
+    }
+  }
+
+  // Real time: samples may go unanswered, so a cmd_vel answers the newest
+  // sample seen before this drain, or else the first new in it, not yet
+  // answered; none: the answer to a repeat.
+  void pair_with_newest(const std::vector<msg::ros2::Twist>& cmd_vels, std::size_t before) {
+    std::size_t next = before == 0 ? 0 : before - 1;
+    for (const msg::ros2::Twist& cmd_vel : cmd_vels) {
+      while (next < entries_.size() && entries_[next].cmd_vel) ++next;
+      if (next < entries_.size()) entries_[next].cmd_vel = cmd_vel;
+    }
   }
 
   void add_odometry(const msg::ros2::Odometry& odometry) {
@@ -379,7 +408,12 @@ class Ros2Recorder {
   std::vector<Entry> entries_;  // by stamp, each newer than the one before
   std::optional<msg::ros2::Path> path_;
   std::optional<std::size_t> complete_;  // the row the mission completed at
-  std::size_t answered_ = 0;             // entries before it have their cmd_vel
+  std::size_t answered_ = 0;             // lock-step: entries before it have their cmd_vel
+  struct Unpaired {
+    msg::ros2::Twist cmd_vel;
+    double arrived;  // monotonic s
+  };
+  std::deque<Unpaired> unpaired_;  // lock-step: cmd_vels waiting for their odometry
   std::map<std::string, msg::ros2::DiagnosticStatus> last_status_;
   std::vector<msg::ros2::DiagnosticStatus> waiting_;  // for odometry still on the way
   static constexpr std::size_t kMaxWaiting = 64;

@@ -6,7 +6,7 @@
 # test_system_vehicle_faults.cpp uses the fixed domains 172..176.
 # test_system_fault_proxy.cpp uses 215..216 (tests/faults).
 # test_system_arcs.cpp uses the fixed domains 177..179.
-# test_system_ros2.cpp uses the fixed domains 206..207.
+# test_system_ros2.cpp uses the fixed domains 206..208.
 add_executable(test_system test_system_lockstep.cpp test_system_faults.cpp
                            test_system_vehicle_faults.cpp test_system_fault_proxy.cpp
                            test_system_arcs.cpp test_system_ros2.cpp)

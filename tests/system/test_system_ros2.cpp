@@ -2,7 +2,7 @@
 // --lockstep` (mission, guidance_server, vehicle_sim with its in-process
 // low-level controller, recorder, all --ros2) flies the default lawnmower
 // as the native `mpcg launch --lockstep` does, row by row; and vehicle_sim
-// refuses a bad namespace naming the flag. Fixed domains 206..207, loopback
+// refuses a bad namespace naming the flag. Fixed domains 206..208, loopback
 // only (ROS_LOCALHOST_ONLY=1).
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +14,7 @@ namespace {
 
 constexpr int kNativeDomain = 206;
 constexpr int kRos2Domain = 207;
+constexpr int kMixedDomain = 208;
 
 // ROS_LOCALHOST_ONLY=1 for the children of one test, as ROS 2 takes it.
 class LocalhostOnly {
@@ -37,36 +38,66 @@ class LocalhostOnly {
   std::optional<std::string> old_;
 };
 
+// The largest differences between two logs, over their common rows.
+struct Differences {
+  double x = 0.0, y = 0.0, psi = 0.0, r_ref = 0.0;
+};
+
+Differences compare(const std::vector<Row>& a, const std::vector<Row>& b) {
+  Differences worst;
+  auto widen = [](double& worst_so_far, const Row& p, const Row& q, const char* key) {
+    worst_so_far = std::max(worst_so_far, std::abs(number(p, key) - number(q, key)));
+  };
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    EXPECT_EQ(number(a[i], "t"), number(b[i], "t")) << "row " << i;
+    widen(worst.x, a[i], b[i], "x");
+    widen(worst.y, a[i], b[i], "y");
+    widen(worst.psi, a[i], b[i], "psi");
+    // The recorder's pairing of cmd_vels (no stamp) with the odometry.
+    widen(worst.r_ref, a[i], b[i], "r_ref");
+    // Its leg switching over the positions is the guidance's.
+    EXPECT_EQ(a[i].at("line"), b[i].at("line")) << "row " << i;
+  }
+  return worst;
+}
+
+// The ROS 2 loop on `domain` with `flags` against the native `native` run.
+void expect_same_as_native(const fs::path& dir, const std::vector<Row>& native, int domain,
+                           std::vector<std::string> flags) {
+  flags.insert(flags.begin(), "--ros2");
+  {
+    LocalhostOnly localhost;
+    ASSERT_EQ(test::launch_lockstep(dir, domain, flags, dir.string() + ".out"), 0)
+        << file_text(dir.string() + ".out") << file_text(dir / "vehicle_sim.log");
+  }
+  test::expect_lawnmower_summary(dir);
+  const std::vector<Row> ros2 = read_log(dir / "log.csv");
+  // Both logs end at the row whose sample completed the mission.
+  EXPECT_EQ(ros2.size(), native.size());
+  ASSERT_GT(ros2.size(), 1000u);
+  const Differences worst = compare(native, ros2);
+  std::printf(
+      "%s: ROS 2 vs native %zu / %zu rows, max |dx| %.3g m, |dy| %.3g m, |dpsi| %.3g rad, "
+      "|dr_ref| %.3g rad/s\n",
+      dir.filename().c_str(), ros2.size(), native.size(), worst.x, worst.y, worst.psi, worst.r_ref);
+  EXPECT_LE(worst.x, 1e-6);
+  EXPECT_LE(worst.y, 1e-6);
+  EXPECT_LE(worst.psi, 1e-6);
+  EXPECT_LE(worst.r_ref, 1e-6);
+}
+
 TEST(Ros2Loop, LockstepLawnmowerEqualsTheNativeLoop) {
   const fs::path dir = scratch("ros2-loop");
   ASSERT_EQ(test::launch_lockstep(dir / "native", kNativeDomain, {}, dir / "native.out"), 0)
       << file_text(dir / "native.out");
-  {
-    LocalhostOnly localhost;
-    ASSERT_EQ(test::launch_lockstep(dir / "ros2", kRos2Domain, {"--ros2"}, dir / "ros2.out"), 0)
-        << file_text(dir / "ros2.out") << file_text(dir / "ros2" / "vehicle_sim.log");
-  }
   test::expect_lawnmower_summary(dir / "native");
-  test::expect_lawnmower_summary(dir / "ros2");
   const std::vector<Row> native = read_log(dir / "native" / "log.csv");
-  const std::vector<Row> ros2 = read_log(dir / "ros2" / "log.csv");
-  // Both logs end at the row whose sample completed the mission.
-  EXPECT_EQ(ros2.size(), native.size());
-  ASSERT_GT(std::min(ros2.size(), native.size()), 1000u);
-  double worst_x = 0.0, worst_y = 0.0, worst_psi = 0.0;
-  for (std::size_t i = 0; i < std::min(ros2.size(), native.size()); ++i) {
-    ASSERT_EQ(number(ros2[i], "t"), number(native[i], "t")) << "row " << i;
-    worst_x = std::max(worst_x, std::abs(number(ros2[i], "x") - number(native[i], "x")));
-    worst_y = std::max(worst_y, std::abs(number(ros2[i], "y") - number(native[i], "y")));
-    worst_psi = std::max(worst_psi, std::abs(number(ros2[i], "psi") - number(native[i], "psi")));
-    // The recorder's leg switching over the positions is the guidance's.
-    EXPECT_EQ(ros2[i].at("line"), native[i].at("line")) << "row " << i;
-  }
-  std::printf("ROS 2 vs native: %zu / %zu rows, max |dx| %.3g m, |dy| %.3g m, |dpsi| %.3g rad\n",
-              ros2.size(), native.size(), worst_x, worst_y, worst_psi);
-  EXPECT_LE(worst_x, 1e-6);
-  EXPECT_LE(worst_y, 1e-6);
-  EXPECT_LE(worst_psi, 1e-6);
+  expect_same_as_native(dir / "cyclone", native, kRos2Domain, {"--dds", "cyclone"});
+  // The guidance's cmd_vel reaches the recorder through another vendor's
+  // transport than the vehicle's odometry (and may outrun it).
+  expect_same_as_native(
+      dir / "mixed", native, kMixedDomain,
+      {"--dds", "cyclone", "--dds-guidance", "fastdds", "--dds-recorder", "fastdds"});
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
