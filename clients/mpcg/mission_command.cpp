@@ -97,9 +97,14 @@ void stay_up(const MissionOptions& o) {
 /// command would publish natively.
 std::string server_flags(const MissionOptions& o, const scenarios::Scenario& scenario) {
   if (!o.config.empty()) return "--config " + o.config;
-  char text[96];
+  char text[128];
   std::snprintf(text, sizeof text, "--U %g --turn-radius %g", scenario.U, scenario.turn_radius);
-  return text;
+  std::string flags = text;
+  if (scenario.switch_distance > 0.0) {
+    std::snprintf(text, sizeof text, " --switch-distance %g", scenario.switch_distance);
+    flags += text;
+  }
+  return flags;
 }
 
 /// --ros2: what the profile cannot carry is refused by name (exit 2).
