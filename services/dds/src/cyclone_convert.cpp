@@ -275,6 +275,14 @@ MPCG_CYCLONE_CONVERT_ROS2(Wrench, geometry_msgs_msg_dds__Wrench_, MPCG_ROS2_WREN
 MPCG_CYCLONE_CONVERT_ROS2(DiagnosticArray, diagnostic_msgs_msg_dds__DiagnosticArray_,
                           MPCG_ROS2_DIAGNOSTIC_ARRAY_FIELDS)
 
+const char* oversized(const nav_msgs_msg_dds__Path_& sample) {
+  return sample.poses._length > msg::ros2::kMaxPathPoses ? path_too_long_reason() : nullptr;
+}
+const char* oversized(const diagnostic_msgs_msg_dds__DiagnosticArray_& sample) {
+  return sample.status._length > msg::ros2::kMaxDiagnosticStatuses ? diagnostics_too_long_reason()
+                                                                   : nullptr;
+}
+
 MPCG_CYCLONE_CONVERT(NavState, MPCG_MSG_NAV_STATE_FIELDS)
 MPCG_CYCLONE_CONVERT(Mission, MPCG_MSG_MISSION_FIELDS)
 MPCG_CYCLONE_CONVERT(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS)

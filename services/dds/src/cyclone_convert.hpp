@@ -61,4 +61,13 @@ MPCG_CYCLONE_ROS2_TYPE(Wrench, geometry_msgs_msg_dds__Wrench_)
 MPCG_CYCLONE_ROS2_TYPE(DiagnosticArray, diagnostic_msgs_msg_dds__DiagnosticArray_)
 #undef MPCG_CYCLONE_ROS2_TYPE
 
+/// Why a received C sample is refused before conversion, or nullptr: the
+/// ROS 2 messages' unbounded sequences beyond their limits.
+template <class C>
+const char* oversized(const C& /*sample*/) {
+  return nullptr;
+}
+const char* oversized(const nav_msgs_msg_dds__Path_& sample);
+const char* oversized(const diagnostic_msgs_msg_dds__DiagnosticArray_& sample);
+
 }  // namespace mpcg::dds::detail

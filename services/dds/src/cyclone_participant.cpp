@@ -293,8 +293,13 @@ class CycloneReader final : public ReaderBackend {
       if (n < 0) fail((take ? "take on '" : "read on '") + topic() + "' failed", n);
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+        const C& received = *static_cast<const C*>(buffer[static_cast<std::size_t>(i)]);
+        if (const char* reason = oversized(received)) {
+          refuse(reason);
+          continue;
+        }
         Sample<Msg> sample;
-        from_c(*static_cast<const C*>(buffer[static_cast<std::size_t>(i)]), sample.data);
+        from_c(received, sample.data);
         if (!admit(sample.data)) continue;
         const dds_sample_info_t& info = infos[static_cast<std::size_t>(i)];
         sample.info.source_timestamp_ns = info.source_timestamp;

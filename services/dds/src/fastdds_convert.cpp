@@ -168,6 +168,14 @@ MPCG_FASTDDS_CONVERT_ROS2(Twist, geometry_msgs, MPCG_ROS2_TWIST_FIELDS)
 MPCG_FASTDDS_CONVERT_ROS2(Wrench, geometry_msgs, MPCG_ROS2_WRENCH_FIELDS)
 MPCG_FASTDDS_CONVERT_ROS2(DiagnosticArray, diagnostic_msgs, MPCG_ROS2_DIAGNOSTIC_ARRAY_FIELDS)
 
+const char* oversized(const ::nav_msgs::msg::dds_::Path_& sample) {
+  return sample.poses().size() > msg::ros2::kMaxPathPoses ? path_too_long_reason() : nullptr;
+}
+const char* oversized(const ::diagnostic_msgs::msg::dds_::DiagnosticArray_& sample) {
+  return sample.status().size() > msg::ros2::kMaxDiagnosticStatuses ? diagnostics_too_long_reason()
+                                                                    : nullptr;
+}
+
 MPCG_FASTDDS_CONVERT(NavState, MPCG_MSG_NAV_STATE_FIELDS)
 MPCG_FASTDDS_CONVERT(Mission, MPCG_MSG_MISSION_FIELDS)
 MPCG_FASTDDS_CONVERT(GuidanceConfig, MPCG_MSG_GUIDANCE_CONFIG_FIELDS)

@@ -44,4 +44,13 @@ MPCG_FASTDDS_ROS2_TYPE(Wrench, geometry_msgs)
 MPCG_FASTDDS_ROS2_TYPE(DiagnosticArray, diagnostic_msgs)
 #undef MPCG_FASTDDS_ROS2_TYPE
 
+/// Why a received sample is refused before conversion, or nullptr: the ROS 2
+/// messages' unbounded sequences beyond their limits.
+template <class Generated>
+const char* oversized(const Generated& /*sample*/) {
+  return nullptr;
+}
+const char* oversized(const ::nav_msgs::msg::dds_::Path_& sample);
+const char* oversized(const ::diagnostic_msgs::msg::dds_::DiagnosticArray_& sample);
+
 }  // namespace mpcg::dds::detail

@@ -368,6 +368,10 @@ class FastDdsReader final : public ReaderBackend {
         const auto index = static_cast<fdds::LoanableCollection::size_type>(i);
         const fdds::SampleInfo& info = infos[index];
         if (!info.valid_data) continue;
+        if (const char* reason = oversized(data[index])) {
+          refuse(reason);
+          continue;
+        }
         Sample<Msg> sample;
         from_fast(data[index], sample.data);
         if (!admit(sample.data)) continue;

@@ -102,6 +102,18 @@ void check_header(const std::string& field, const msg::ros2::Header& header) {
 
 }  // namespace
 
+const char* path_too_long_reason() {
+  static const std::string reason =
+      "Path.poses: more than " + std::to_string(msg::ros2::kMaxPathPoses) + " poses";
+  return reason.c_str();
+}
+
+const char* diagnostics_too_long_reason() {
+  static const std::string reason = "DiagnosticArray.status: more than " +
+                                    std::to_string(msg::ros2::kMaxDiagnosticStatuses) + " entries";
+  return reason.c_str();
+}
+
 void validate_bounds(const msg::ros2::Odometry& s) {
   check_header("Odometry.header", s.header);
   check_string("Odometry.child_frame_id", s.child_frame_id, msg::ros2::kMaxStringLength);

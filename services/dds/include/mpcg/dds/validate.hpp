@@ -25,6 +25,10 @@ void validate_bounds(const msg::CurrentEstimate& sample);
 /// ros2_messages.hpp ("Path.poses", "Odometry.header.frame_id", ...),
 /// nanosec < 1e9, a DiagnosticStatus level 0..3.
 void validate_bounds(const msg::ros2::Odometry& sample);
+/// The reasons of the samples the readers refuse before converting them
+/// (static text, naming the field and the limit).
+const char* path_too_long_reason();
+const char* diagnostics_too_long_reason();
 void validate_bounds(const msg::ros2::Path& sample);
 void validate_bounds(const msg::ros2::Twist& sample);
 void validate_bounds(const msg::ros2::Wrench& sample);

@@ -78,6 +78,10 @@ class ReaderBackend {
     return true;
   }
 
+  /// Counts a sample refused before its conversion (an oversized sequence,
+  /// which would cost the conversion's time and memory first).
+  void refuse(const char* reason) { count_invalid(reason); }
+
  private:
   void count_invalid(const char* reason);
 
