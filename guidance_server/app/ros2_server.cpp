@@ -3,8 +3,9 @@
 // geometry_msgs/Twist on rt/NS/cmd_vel and the MPC's nav_msgs/Path on
 // rt/NS/mpc/predicted_path out, one DiagnosticArray on rt/diagnostics about
 // once a second and at once when a vehicle's segment, completion or health
-// changes. The same GuidanceService as the native adapter does the work:
-// this file only turns ROS 2 messages into the service's and back.
+// changes. In lock-step only answers go out on cmd_vel (no safe reference
+// for stale odometry: a Twist names no sample). The same GuidanceService as the native adapter does
+// the work: this file only turns ROS 2 messages into the service's and back.
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -87,20 +88,19 @@ class Ros2GuidanceServer {
     while (!process::stop_requested()) {
       wakeup_.wait(10ms);
       const double round_start = process::monotonic_seconds();
-      bool changed = false;
       for (Vehicle& v : vehicles_) {
         take_missions(v);
-        changed |= take_odometry(v);
+        take_odometry(v);
         note_reader_rejections(v);
       }
       const double now = process::monotonic_seconds();
       if (now >= next_tick) {
         next_tick += options_.ts * std::ceil((now - next_tick) / options_.ts + 1e-9);
         for (const msg::YawRateReference& ref : service_.stale_references(round_start)) {
-          if (Vehicle* v = find(ref.vehicle_id)) changed |= publish(*v, ref, std::nullopt);
+          if (Vehicle* v = find(ref.vehicle_id)) publish(*v, ref, std::nullopt);
         }
       }
-      publish_diagnostics(changed);
+      publish_diagnostics(false);
     }
     publish_diagnostics(true);
   }
@@ -174,8 +174,7 @@ class Ros2GuidanceServer {
     }
   }
 
-  bool take_odometry(Vehicle& v) {
-    bool changed = false;
+  void take_odometry(Vehicle& v) {
     for (const msg::ros2::Odometry& odometry : v.odometry.take()) {
       msg::NavState nav;
       try {
@@ -187,10 +186,9 @@ class Ros2GuidanceServer {
       }
       if (std::optional<msg::YawRateReference> ref =
               service_.on_nav_state(nav, process::monotonic_seconds())) {
-        changed |= publish(v, *ref, nav);
+        publish(v, *ref, nav);
       }
     }
-    return changed;
   }
 
   /// A sample refused by the readers' bound checks (a 100000-pose Path):
@@ -208,9 +206,10 @@ class Ros2GuidanceServer {
                  v.rejected.last_problem, invalid);
   }
 
-  /// cmd_vel, and with the pose it answers the predicted path before it.
-  /// True if the vehicle's segment, completion or health changed.
-  bool publish(Vehicle& v, const msg::YawRateReference& ref,
+  /// cmd_vel, and with the pose it answers the predicted path before it;
+  /// /diagnostics at once when the vehicle's segment, completion or health
+  /// changes with this sample (so it names the sample of the change).
+  void publish(Vehicle& v, const msg::YawRateReference& ref,
                const std::optional<msg::NavState>& nav) {
     try {
       if (nav) {
@@ -219,13 +218,18 @@ class Ros2GuidanceServer {
         const double cy = estimate ? estimate->nu_y : 0.0;
         v.predicted.write(ros2::predicted_path(ref, *nav, cx, cy, options_.frame_id));
       }
-      v.cmd_vel.write(ros2::to_cmd_vel(ref));
+      // A lock-step vehicle takes each cmd_vel as the answer to its latest
+      // odometry (a Twist names no sample), so a safe reference that answers
+      // none is not sent; the vehicle holds by itself while it waits.
+      if (nav || !options_.process.lockstep) v.cmd_vel.write(ros2::to_cmd_vel(ref));
     } catch (const std::exception& error) {
       spdlog::error("guidance_server: /{}: cmd_vel not published: {}", v.id, error.what());
     }
     v.reference = ref;
-    return ref.active_line != v.reported_line || ref.mission_complete != v.reported_complete ||
-           ref.solver_status != v.reported_status;
+    if (ref.active_line != v.reported_line || ref.mission_complete != v.reported_complete ||
+        ros2::level_of(ref.solver_status) != ros2::level_of(v.reported_status)) {
+      publish_diagnostics(true);
+    }
   }
 
   service::Counters vehicle_counters(const Vehicle& v) const {

@@ -110,6 +110,9 @@ TEST(Ros2Odometry, SamplesAreNumberedByTheirStamps) {
   EXPECT_EQ(numbering.number({10, 250000000}), 2u);
   EXPECT_EQ(numbering.number({10, 125000000}), 1u);  // late: behind the newest
   EXPECT_EQ(numbering.number({11, 0}), 3u);
+  // A source started afresh: its stamps are far behind, the numbering restarts.
+  EXPECT_EQ(numbering.number({0, 0}), 0u);
+  EXPECT_EQ(numbering.number({0, 125000000}), 1u);
 }
 
 TEST(Ros2Mission, APathIsAWaypointMission) {

@@ -39,7 +39,19 @@ void add_counters(DiagnosticStatus& status, const service::Counters& counters) {
   add(status, "last_problem", counters.last_problem);
 }
 
-DiagnosticLevel level_of(msg::SolverStatus status) {
+std::string activity(const VehicleHealth& health) {
+  if (!health.reference) return health.mission_id == 0 ? "no mission" : "waiting for odometry";
+  const msg::YawRateReference& ref = *health.reference;
+  if (ref.mission_complete) return "mission complete";
+  if (ref.solver_status == msg::SolverStatus::kStaleNav) return "odometry stale: safe reference";
+  if (ref.solver_status == msg::SolverStatus::kFailed) return "guidance failed: safe reference";
+  if (ref.solver_status == msg::SolverStatus::kIdle) return "idle";
+  return "following segment " + std::to_string(ref.active_line);
+}
+
+}  // namespace
+
+msg::ros2::DiagnosticLevel level_of(msg::SolverStatus status) {
   switch (status) {
     case msg::SolverStatus::kOk:
     case msg::SolverStatus::kAcceptable:
@@ -55,18 +67,6 @@ DiagnosticLevel level_of(msg::SolverStatus status) {
   }
   return DiagnosticLevel::kError;
 }
-
-std::string activity(const VehicleHealth& health) {
-  if (!health.reference) return health.mission_id == 0 ? "no mission" : "waiting for odometry";
-  const msg::YawRateReference& ref = *health.reference;
-  if (ref.mission_complete) return "mission complete";
-  if (ref.solver_status == msg::SolverStatus::kStaleNav) return "odometry stale: safe reference";
-  if (ref.solver_status == msg::SolverStatus::kFailed) return "guidance failed: safe reference";
-  if (ref.solver_status == msg::SolverStatus::kIdle) return "idle";
-  return "following segment " + std::to_string(ref.active_line);
-}
-
-}  // namespace
 
 std::string vehicle_diagnostic_name(const std::string& vehicle_id) {
   return std::string(kGuidanceDiagnosticName) + ": " + vehicle_id;

@@ -136,6 +136,11 @@ std::uint64_t SampleNumbering::number(const msg::Time& stamp) {
     return seq_;
   }
   if (stamp == *newest_) return seq_;
+  if (stamp.seconds() < newest_->seconds() - kRestartAfter) {
+    newest_ = stamp;
+    seq_ = 0;
+    return seq_;
+  }
   if (stamp.seconds() < newest_->seconds()) return seq_ == 0 ? 0 : seq_ - 1;
   newest_ = stamp;
   return ++seq_;

@@ -28,6 +28,10 @@ struct VehicleHealth {
   std::optional<msg::CurrentEstimate> estimate;    ///< while estimating
 };
 
+/// The level a reference's status gives a vehicle: ERROR for kFailed, WARN
+/// for a fallback or stale odometry, else OK.
+msg::ros2::DiagnosticLevel level_of(msg::SolverStatus status);
+
 /// Level: ERROR for a failed solve (SolverStatus kFailed), WARN for a
 /// fallback or stale odometry, else OK; the message says what the vehicle
 /// does ("line 3", "mission complete", "no mission", or the fault).

@@ -70,9 +70,13 @@ msg::ros2::Odometry to_odometry(const msg::NavState& nav,
 
 /// Odometry carries no sequence number: numbers the samples of one vehicle
 /// by their stamps, so that a repeat keeps its number and a late sample gets
-/// one behind the newest (which the guidance then drops as late).
+/// one behind the newest (which the guidance then drops as late). A stamp
+/// more than kRestartAfter s older than the newest is a restarted source (a
+/// simulator started afresh): the numbering starts again at 0, which the
+/// guidance takes for a restart as it does a native NavState's seq going back.
 class SampleNumbering {
  public:
+  static constexpr double kRestartAfter = 1.0;  ///< s
   std::uint64_t number(const msg::Time& stamp);
 
  private:
