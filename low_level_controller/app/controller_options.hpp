@@ -25,9 +25,7 @@ struct ControllerOptions {
 inline low_level::LowLevelServiceOptions service_options(const ControllerOptions& o,
                                                          const scenarios::Scenario& scenario) {
   low_level::LowLevelServiceOptions s;
-  s.actuation = scenario.vehicle == scenarios::VehicleKind::kDynamic
-                    ? vehicle::ActuationKind::kForceAndTorque
-                    : vehicle::ActuationKind::kSpeedAndYawRate;
+  s.actuation = scenarios::actuation_of(scenario.vehicle);
   s.gains = scenario.low_level;
   s.model = scenario.dynamics;
   s.ts = scenario.Ts;

@@ -74,11 +74,20 @@ class DdsRos2RoundTrip : public ::testing::TestWithParam<VendorPair> {
         make_link<T>(pair.writer, pair.reader, kDomainBase + 4 * type_index + pair.index);
     ASSERT_TRUE(link.writer.wait_for_readers(1, kMatchTimeout)) << "no reader matched";
     ASSERT_TRUE(link.reader.wait_for_writers(1, kMatchTimeout)) << "no writer matched";
-    link.writer.write(sent);
-    ASSERT_TRUE(link.reader.wait_for_data(kDataTimeout)) << "nothing arrived";
-    const std::vector<T> received = link.reader.take();
-    ASSERT_EQ(received.size(), 1u);
-    EXPECT_TRUE(received[0] == sent) << "fields differ after the trip";
+    // Matched is not yet seen on a volatile topic (docs/dds.md): a sample
+    // written at once can miss the reader, so write again until one arrives
+    // (the fragments of a 4096-pose Path made that happen now and then).
+    std::vector<T> received;
+    for (int attempt = 0; attempt < 10 && received.empty(); ++attempt) {
+      link.writer.write(sent);
+      if (link.reader.wait_for_data(std::chrono::milliseconds(500))) received = link.reader.take();
+    }
+    ASSERT_FALSE(received.empty())
+        << "nothing arrived; invalid samples " << link.reader.status().invalid_samples << " ("
+        << link.reader.status().last_invalid_reason << "), lost "
+        << link.reader.status().samples_lost << ", rejected "
+        << link.reader.status().samples_rejected;
+    for (const T& sample : received) EXPECT_TRUE(sample == sent) << "fields differ after the trip";
     EXPECT_EQ(link.reader.status().invalid_samples, 0u);
   }
 };

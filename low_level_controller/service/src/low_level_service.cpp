@@ -27,8 +27,7 @@ void LowLevelService::reject(const std::string& what, const std::string& reason)
 }
 
 vehicle::VehicleState LowLevelService::measured(const Vehicle& v) {
-  if (!v.nav) return {};
-  return {v.nav->x, v.nav->y, v.nav->psi, v.nav->u, v.nav->r};
+  return v.nav ? checks::vehicle_state(*v.nav) : vehicle::VehicleState{};
 }
 
 std::optional<msg::ActuatorCommand> LowLevelService::on_nav_state(const msg::NavState& nav,
@@ -129,14 +128,7 @@ msg::ActuatorCommand LowLevelService::hold(Vehicle& v, const std::string& id, do
   }
   v.holding = true;
   const double surge = v.reference ? v.reference->u_ref : 0.0;
-  vehicle::ActuatorCommand command;
-  try {
-    command = v.controller.hold(surge, measured(v), options_.ts);
-  } catch (const InputError&) {
-    // The held surge is beyond what the surge loop can compute: hold without
-    // it. u_ref = 0 needs no feed-forward, so this one cannot fail.
-    command = v.controller.hold(0.0, measured(v), options_.ts);
-  }
+  const vehicle::ActuatorCommand command = v.controller.safe_hold(surge, measured(v), options_.ts);
   msg::ActuatorCommand out;
   out.vehicle_id = id;
   out.stamp = v.nav ? v.nav->stamp : msg::Time{};

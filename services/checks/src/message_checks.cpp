@@ -271,4 +271,8 @@ void check(const msg::ActuatorCommand& command) {
   require_finite("ActuatorCommand.yaw_torque", command.yaw_torque);
 }
 
+vehicle::VehicleState vehicle_state(const msg::NavState& nav) {
+  return {nav.x, nav.y, nav.psi, nav.u, nav.r};
+}
+
 }  // namespace mpcg::checks

@@ -122,6 +122,16 @@ ActuatorCommand LowLevelController::hold(double surge_speed, const VehicleState&
   return command;
 }
 
+ActuatorCommand LowLevelController::safe_hold(double surge_speed, const VehicleState& measured,
+                                              double dt) {
+  try {
+    return hold(surge_speed, measured, dt);
+  } catch (const InputError&) {
+    // A bad measurement or dt fails again here, and propagates.
+    return hold(0.0, measured, dt);
+  }
+}
+
 void LowLevelController::reset() {
   yaw_rate_pid_.reset();
   heading_pid_.reset();

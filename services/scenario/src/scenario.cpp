@@ -94,6 +94,11 @@ path::Path mission_path(const Scenario& scenario) {
   return path::Path::from_waypoints(scenario.waypoints, scenario.turn_radius);
 }
 
+vehicle::ActuationKind actuation_of(VehicleKind kind) {
+  return kind == VehicleKind::kDynamic ? vehicle::ActuationKind::kForceAndTorque
+                                       : vehicle::ActuationKind::kSpeedAndYawRate;
+}
+
 const char* to_string(VehicleKind kind) {
   return kind == VehicleKind::kKinematic ? "kinematic" : "dynamic";
 }

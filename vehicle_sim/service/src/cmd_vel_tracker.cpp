@@ -2,26 +2,15 @@
 
 #include <cmath>
 
+#include "mpcg/checks/message_checks.hpp"
 #include "mpcg/common/input_error.hpp"
 
 namespace mpcg::vehicle_service {
 
-namespace {
-
-vehicle::ActuationKind actuation_of(const scenarios::Scenario& scenario) {
-  return scenario.vehicle == scenarios::VehicleKind::kDynamic
-             ? vehicle::ActuationKind::kForceAndTorque
-             : vehicle::ActuationKind::kSpeedAndYawRate;
-}
-
-vehicle::VehicleState measured_state(const msg::NavState& nav) {
-  return {nav.x, nav.y, nav.psi, nav.u, nav.r};
-}
-
-}  // namespace
+using checks::vehicle_state;
 
 CmdVelTracker::CmdVelTracker(const scenarios::Scenario& scenario)
-    : controller_(actuation_of(scenario), scenario.low_level, scenario.dynamics),
+    : controller_(scenarios::actuation_of(scenario.vehicle), scenario.low_level, scenario.dynamics),
       ts_(scenario.Ts),
       r_max_(scenario.r_max) {}
 
@@ -36,7 +25,7 @@ msg::ActuatorCommand CmdVelTracker::track(const msg::ros2::Twist& cmd_vel,
   }
   if (cmd_vel.linear.x == 0.0 && cmd_vel.angular.z == 0.0) {
     // Idle (mission complete or none): the native chain holds, surge 0.
-    const vehicle::ActuatorCommand command = controller_.hold(0.0, measured_state(measured), ts_);
+    const vehicle::ActuatorCommand command = controller_.hold(0.0, vehicle_state(measured), ts_);
     last_surge_ = 0.0;
     return command_for(command, measured, msg::ActuatorMode::kIdle);
   }
@@ -44,21 +33,14 @@ msg::ActuatorCommand CmdVelTracker::track(const msg::ros2::Twist& cmd_vel,
   reference.surge_speed = cmd_vel.linear.x;
   reference.yaw_rate = cmd_vel.angular.z;
   const vehicle::ActuatorCommand command =
-      controller_.step(reference, control::YawMode::kYawRate, measured_state(measured), ts_);
+      controller_.step(reference, control::YawMode::kYawRate, vehicle_state(measured), ts_);
   last_surge_ = cmd_vel.linear.x;
   return command_for(command, measured, msg::ActuatorMode::kTracking);
 }
 
 msg::ActuatorCommand CmdVelTracker::hold(const msg::NavState& measured) {
-  const double surge = last_surge_.value_or(0.0);
-  vehicle::ActuatorCommand command;
-  try {
-    command = controller_.hold(surge, measured_state(measured), ts_);
-  } catch (const InputError&) {
-    // As the native controller: a surge beyond the loop's reach is dropped;
-    // u_ref = 0 needs no feed-forward, so this one cannot fail.
-    command = controller_.hold(0.0, measured_state(measured), ts_);
-  }
+  const vehicle::ActuatorCommand command =
+      controller_.safe_hold(last_surge_.value_or(0.0), vehicle_state(measured), ts_);
   return command_for(command, measured, msg::ActuatorMode::kSafeHold);
 }
 

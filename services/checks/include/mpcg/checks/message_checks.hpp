@@ -16,6 +16,7 @@
 #include "mpcg/navigation/current_estimator.hpp"
 #include "mpcg/path/line.hpp"
 #include "mpcg/path/path.hpp"
+#include "mpcg/vehicle/vehicle.hpp"
 
 namespace mpcg::checks {
 
@@ -70,5 +71,9 @@ void check(const msg::YawRateReference& reference, double r_max = 0.0);
 
 /// Finite fields.
 void check(const msg::ActuatorCommand& command);
+
+/// The vehicle state a NavState measures (x, y, psi, u, r), as the
+/// low-level controllers take it.
+vehicle::VehicleState vehicle_state(const msg::NavState& nav);
 
 }  // namespace mpcg::checks

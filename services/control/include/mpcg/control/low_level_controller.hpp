@@ -58,6 +58,12 @@ class LowLevelController {
   /// command is available even when the position estimate is bad.
   vehicle::ActuatorCommand hold(double surge_speed, const vehicle::VehicleState& measured,
                                 double dt);
+  /// The command a vehicle gets when its references stop: hold() at
+  /// `surge_speed`, or at surge 0 when the surge loop cannot compute that one
+  /// (a surge so far beyond the model that its feed-forward overflows);
+  /// u = 0 needs no feed-forward. Throws only for a bad measurement or dt.
+  vehicle::ActuatorCommand safe_hold(double surge_speed, const vehicle::VehicleState& measured,
+                                     double dt);
   void reset();
 
  private:

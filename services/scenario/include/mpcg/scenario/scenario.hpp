@@ -100,6 +100,9 @@ mpc::MpcSettings effective_mpc(const Scenario& scenario);
 void validate(const Scenario& scenario);
 
 const char* to_string(VehicleKind kind);
+/// What a vehicle of `kind` is commanded with: speed and yaw rate
+/// (kinematic) or force and torque (dynamic).
+vehicle::ActuationKind actuation_of(VehicleKind kind);
 VehicleKind parse_vehicle(const std::string& text, const std::string& field = "vehicle");
 
 /// The mission's path: the waypoints' lines joined by arcs of turn_radius.
