@@ -12,7 +12,11 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   openssl libssl-dev
   python3 python3-matplotlib python3-numpy
+  libcpp-httplib-dev chromium
 )
+# mpcg view's page is built with npm: Debian's, unless a node that ships
+# its own npm is there already (Debian's npm package would conflict with it).
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
 for package in "${packages[@]}"; do

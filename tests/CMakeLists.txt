@@ -124,3 +124,5 @@ add_test(NAME long_runs_quick
                  --sim-seconds 180 --rt-seconds 45 --out ${PROJECT_BINARY_DIR}/long-runs-quick)
 set_tests_properties(long_runs_quick PROPERTIES LABELS long TIMEOUT 300
                      ENVIRONMENT "MPCG_LONG_DOMAIN=223;MPCG_LONG_RSS_PERIOD=5")
+
+add_subdirectory(browser)  # mpcg view in Debian's chromium (label browser, docs/view.md)

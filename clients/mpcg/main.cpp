@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "system_commands.hpp"
+#include "view_command.hpp"
 #include "mpcg/common/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -20,7 +21,8 @@ int main(int argc, char** argv) {
                                                     mpcg::cli::add_mission_command(app),
                                                     mpcg::cli::add_record_command(app),
                                                     mpcg::cli::add_monitor_command(app),
-                                                    mpcg::cli::add_launch_command(app)};
+                                                    mpcg::cli::add_launch_command(app),
+                                                    mpcg::cli::add_view_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,0 +1,21 @@
+# The browser tests of mpcg view (docs/view.md): Debian's chromium, driven
+# headless by playwright-core (from the view's npm modules: no browser
+# download), loads the page beside a real-time `mpcg launch` (domain 31),
+# and of `mpcg view --replay` of an `mpcg compare` run. Screenshots and the
+# processes' output go to the test's directory in the build tree.
+find_program(MPCG_NODE node REQUIRED)
+find_program(MPCG_CHROMIUM chromium)
+if(NOT MPCG_CHROMIUM)
+  set(MPCG_CHROMIUM /usr/bin/chromium)  # the test then says it is missing (scripts/install-deps.sh)
+endif()
+set(view_modules ${PROJECT_BINARY_DIR}/clients/view/npm/node_modules)
+
+foreach(mode live replay)
+  add_test(NAME browser_view_${mode}
+           COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${view_modules}
+                   ${MPCG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/view_test.js ${mode}
+                   --mpcg $<TARGET_FILE:mpcg> --chromium ${MPCG_CHROMIUM}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/${mode} --domain 31)
+  # RUN_SERIAL: a real-time run on 2 cores must not share them with the suite.
+  set_tests_properties(browser_view_${mode} PROPERTIES LABELS browser TIMEOUT 300 RUN_SERIAL TRUE)
+endforeach()
