@@ -83,7 +83,11 @@ function onEvent(message) {
   for (const update of message.vehicles) {
     const v = vehicleOf(update.id);
     if (update.segments) setSegments(v, update.segments);
-    for (const s of update.samples) append(v, s);
+    for (const s of update.samples) {
+      // Live stamps are wall-clock seconds: plot them from the first one seen.
+      if (page.tOrigin === undefined) page.tOrigin = s.t;
+      append(v, { ...s, t: s.t - page.tOrigin });
+    }
     v.info = update;
     v.prediction = update.prediction || [];
     v.r_max = update.r_max;
