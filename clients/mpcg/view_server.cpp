@@ -4,7 +4,9 @@
 #include <httplib.h>
 #include <sys/socket.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "mpcg/common/input_error.hpp"
 
@@ -13,6 +15,10 @@ namespace mpcg::cli::view {
 namespace {
 
 constexpr int kStreamWaitMs = 500;  // a stream's idle keep-alive: how soon a gone client is seen
+// At most 20 events a second per client: a fleet's references come one by
+// one (800 a second for 100 vehicles at 8 Hz); batching them spares the page
+// a JSON parse per reference, and nothing is lost (the cursor keeps the rest).
+constexpr auto kEventInterval = std::chrono::milliseconds(50);
 
 void send_json(httplib::Response& res, const nlohmann::json& body) {
   res.set_header("Cache-Control", "no-store");
@@ -76,8 +82,11 @@ void ViewServer::add_event_stream() {
   server_->Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
     auto cursor = std::make_shared<Cursor>();
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
     res.set_chunked_content_provider(
-        "text/event-stream", [this, cursor](std::size_t, httplib::DataSink& sink) {
+        "text/event-stream", [this, cursor, last](std::size_t, httplib::DataSink& sink) {
+          std::this_thread::sleep_until(*last + kEventInterval);
+          *last = std::chrono::steady_clock::now();
           if (stopping_) return false;
           const nlohmann::json event = fleet_->next_event(*cursor, kStreamWaitMs);
           const std::string text = event.is_null() ? std::string(": idle\n\n")

@@ -11,6 +11,7 @@ const PLOT_POINTS = 600;     // points of a plot drawn
 const PLOT_WINDOW_S = 120;   // s of history in the live plots
 const MAP_INTERVAL_MS = 100; // the map at most 10 times a second
 const PLOT_INTERVAL_MS = 250;
+const TABLE_INTERVAL_MS = 1000; // the fleet table: 100 rows rebuilt once a second
 const FIELDS = ['t', 'x', 'y', 'psi', 'r', 'd', 'beta', 'r_ref', 'solve_ms', 'iterations', 'line'];
 const DEG = 180 / Math.PI;
 const SVG = 'http://www.w3.org/2000/svg';
@@ -267,6 +268,7 @@ function frameLoop() {
   let second = performance.now();
   let lastMap = 0;
   let lastPlot = 0;
+  let lastTable = 0;
   let last = performance.now();
   const frame = (now) => {
     frames++;
@@ -286,9 +288,12 @@ function frameLoop() {
     }
     if (page.plotsDirty && now - lastPlot >= PLOT_INTERVAL_MS) {
       drawPlots();
-      drawFleetTable();
       page.plotsDirty = false;
       lastPlot = now;
+    }
+    if (now - lastTable >= TABLE_INTERVAL_MS) {
+      drawFleetTable();
+      lastTable = now;
     }
     requestAnimationFrame(frame);
   };
