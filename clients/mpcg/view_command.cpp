@@ -5,9 +5,12 @@
 #include "view_command.hpp"
 
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <thread>
@@ -24,6 +27,8 @@ namespace mpcg::cli {
 namespace {
 
 using namespace std::chrono_literals;
+
+constexpr int kViewerNice = 10;
 
 struct ViewOptions {
   process::ProcessOptions process;
@@ -65,7 +70,16 @@ int run_replay(const ViewOptions& o) {
   return 0;
 }
 
+// Nice 10 before any thread starts (Linux threads inherit it): on a host
+// shared with the guidance, the viewer's CPU never comes before the loop's.
+void yield_to_guidance() {
+  if (setpriority(PRIO_PROCESS, 0, kViewerNice) != 0) {
+    spdlog::warn("mpcg view: could not lower its priority: {}", std::strerror(errno));
+  }
+}
+
 int run_live(const ViewOptions& o) {
+  yield_to_guidance();
   view::Fleet fleet;
   view::ViewServer server(&fleet, nullptr, o.web);
   const int port = server.start(o.bind, o.port);  // a taken port fails before DDS starts
