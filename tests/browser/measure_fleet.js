@@ -3,7 +3,8 @@
 //   node measure_fleet.js URL VIEWER_PID SECONDS
 // Opens the page in Debian's chromium for SECONDS, then prints the page's
 // frame rate, the NavState-taken-to-drawn delay of the selected vehicle,
-// how many vehicles the page has, and the viewer's CPU over that time.
+// the page's own script time per second (parsing events, drawing), how many
+// vehicles the page has, and the viewer's CPU over that time.
 const fs = require('fs');
 const { chromium } = require('playwright-core');
 
@@ -22,17 +23,20 @@ const ticks = () => {
   const c0 = ticks();
   const fps = [];
   const delays = [];
+  const script = [];
   while (Date.now() - t0 < Number(seconds) * 1000) {
     await page.waitForTimeout(1000);
     const s = await page.evaluate(() => ({ ...document.getElementById('stats').dataset }));
     fps.push(Number(s.fps));
     delays.push(Number(s.delayMs));
+    script.push(Number(s.scriptMsPerS));
     console.log(JSON.stringify(s));
   }
   const cpu = (ticks() - c0) / ((Date.now() - t0) / 1000);  // % of one core
   const mean = (a) => a.reduce((x, y) => x + y, 0) / a.length;
   console.log(`viewer CPU ${cpu.toFixed(1)} % of a core; page ${mean(fps).toFixed(1)} fps (min ${Math.min(...fps)}); ` +
-              `delay mean ${mean(delays).toFixed(1)} ms (max ${Math.max(...delays)})`);
+              `delay mean ${mean(delays).toFixed(1)} ms (max ${Math.max(...delays)}); ` +
+              `page script ${mean(script).toFixed(0)} ms per s`);
   await page.screenshot({ path: 'fleet.png' });
   await browser.close();
 })();

@@ -7,6 +7,7 @@
 const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#bcbd22'];
 const KEEP = 2400;           // samples per live vehicle in the page, as the viewer keeps
 const TRAIL_DRAWN = 150;     // points of a trail drawn (the selected vehicle: 4x)
+const BIG_FLEET = 20;        // beyond it only the selected vehicle is labelled, trails are shorter
 const PLOT_POINTS = 600;     // points of a plot drawn
 const PLOT_WINDOW_S = 120;   // s of history in the live plots
 const MAP_INTERVAL_MS = 100; // the map at most 10 times a second
@@ -18,7 +19,14 @@ const SVG = 'http://www.w3.org/2000/svg';
 
 const fleet = new Map();
 const page = { mode: 'live', selected: null, time: 0, t0: 0, t1: 0, playing: false,
-               mapDirty: true, plotsDirty: true, bounds: null, delays: [] };
+               mapDirty: true, plotsDirty: true, bounds: null, delays: [], busy: 0 };
+// Times f into page.busy: the page's own script work, per second in #stats.
+function timed(f) {
+  return (...a) => {
+    const t = performance.now();
+    try { return f(...a); } finally { page.busy += performance.now() - t; }
+  };
+}
 const $ = (id) => document.getElementById(id);
 
 function svgElement(tag, attrs, parent) {
@@ -41,8 +49,8 @@ function vehicleOf(id) {
   v.predicted = svgElement('polyline', { class: 'prediction', 'data-id': id }, $('predictions'));
   v.marker = svgElement('g', { class: 'vehicle', 'data-id': id }, $('markers'));
   svgElement('path', { d: 'M 1 0 L -0.6 0.5 L -0.6 -0.5 Z', fill: color }, v.marker);
-  const label = svgElement('text', { x: 1.2, y: 0, transform: 'scale(1,-1)' }, v.marker);
-  label.textContent = id;
+  v.label = svgElement('text', { x: 1.2, y: 0, transform: 'scale(1,-1)' }, v.marker);
+  v.label.textContent = id;
   v.marker.addEventListener('click', () => select(id));
   fleet.set(id, v);
   const option = document.createElement('option');
@@ -73,6 +81,7 @@ function append(v, sample) {
 function setSegments(v, segments) {
   v.segments = segments || [];
   v.pathGroup.replaceChildren();
+  v.activeLine = undefined;
   v.segmentLines = v.segments.map((points) =>
     svgElement('polyline', { class: 'path', points: points.join(' ') }, v.pathGroup));
   for (const points of v.segments) for (const p of points) grow(p[0], p[1]);
@@ -146,7 +155,9 @@ function drawVehicle(v) {
   const x = c.x[i];
   const y = c.y[i];
   grow(x, y);
-  const most = v.id === page.selected ? 4 * TRAIL_DRAWN : TRAIL_DRAWN;
+  const big = fleet.size > BIG_FLEET;
+  const most = v.id === page.selected ? 4 * TRAIL_DRAWN : big ? TRAIL_DRAWN / 3 : TRAIL_DRAWN;
+  v.label.style.display = big && v.id !== page.selected ? 'none' : '';
   v.trail.setAttribute('points', decimated(c.x, c.y, 0, end, most));
   const live = page.mode === 'live';
   v.predicted.setAttribute('points', live ? v.prediction.map((p) => p.join(',')).join(' ') : '');
@@ -156,7 +167,10 @@ function drawVehicle(v) {
   v.marker.dataset.y = y.toFixed(3);
   v.marker.dataset.t = c.t[i].toFixed(3);
   const line = c.line[i];
-  (v.segmentLines || []).forEach((e, k) => e.classList.toggle('active', k === line));
+  if (line !== v.activeLine && v.segmentLines) {
+    v.segmentLines.forEach((e, k) => e.classList.toggle('active', k === line));
+    v.activeLine = line;
+  }
 }
 
 function drawMap() {
@@ -274,6 +288,8 @@ function frameLoop() {
     frames++;
     if (now - second >= 1000) {
       $('stats').dataset.fps = (1000 * frames / (now - second)).toFixed(1);
+      $('stats').dataset.scriptMsPerS = (1000 * page.busy / (now - second)).toFixed(0);
+      page.busy = 0;
       $('stats').textContent = `${fleet.size} vehicles, ${$('stats').dataset.fps} fps` +
         ($('stats').dataset.delayMs ? `, delay ${$('stats').dataset.delayMs} ms` : '');
       frames = 0;
@@ -295,9 +311,10 @@ function frameLoop() {
       drawFleetTable();
       lastTable = now;
     }
-    requestAnimationFrame(frame);
+    requestAnimationFrame(timedFrame);
   };
-  requestAnimationFrame(frame);
+  const timedFrame = timed(frame);
+  requestAnimationFrame(timed(frame));
 }
 
 // ----------------------------------------------------------- replay
@@ -345,7 +362,7 @@ function startReplay(data) {
 
 function startLive() {
   const events = new EventSource('api/events');
-  events.addEventListener('state', (e) => onEvent(JSON.parse(e.data)));
+  events.addEventListener('state', timed((e) => onEvent(JSON.parse(e.data))));
   events.onopen = () => { $('mode').textContent = 'live'; };
   events.onerror = () => { $('mode').textContent = 'reconnecting'; };
 }
