@@ -19,3 +19,6 @@ foreach(mode live replay)
   # RUN_SERIAL: a real-time run on 2 cores must not share them with the suite.
   set_tests_properties(browser_view_${mode} PROPERTIES LABELS browser TIMEOUT 300 RUN_SERIAL TRUE)
 endforeach()
+
+# The viewer's store and replay without DDS or HTTP (label unit).
+mpcg_add_unit_test(test_view_fleet SOURCES test_view_fleet.cpp LIBS mpcg_view_cli)
