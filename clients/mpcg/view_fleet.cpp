@@ -12,7 +12,8 @@ namespace {
 
 constexpr std::size_t kRecentNavs = 32;        // a reference answers a NavState this recent
 constexpr double kArcStep = 5.0 * M_PI / 180;  // rad between drawn points of an arc
-// Per event: a client that fell this far behind (a stalled tab) gets the newest.
+// Per event, over the fleet: a client that fell this far behind (a new or a
+// stalled tab) gets each vehicle's newest.
 constexpr std::size_t kMaxEventSamples = 4096;
 
 double now_ms() {
@@ -212,14 +213,14 @@ nlohmann::json Fleet::next_event(Cursor& cursor, int wait_ms) const {
   if (n_ <= cursor.n) return nullptr;
   nlohmann::json vehicles = nlohmann::json::array();
   std::uint64_t newest = cursor.n;
-  std::size_t budget = kMaxEventSamples;
+  // Shared evenly, so that every vehicle of a big fleet gets its newest.
+  const std::size_t budget = std::max<std::size_t>(1, kMaxEventSamples / vehicles_.size());
   for (const auto& [id, v] : vehicles_) {
     std::deque<Sample> fresh;
     for (auto it = v.history.rbegin(); it != v.history.rend() && it->n > cursor.n; ++it) {
       fresh.push_front(*it);
     }
     while (fresh.size() > budget) fresh.pop_front();  // the newest matter most
-    budget -= fresh.size();
     const bool new_path = cursor.paths[id] != v.path_rev;
     if (fresh.empty() && !new_path) continue;
     for (const Sample& s : fresh) newest = std::max(newest, s.n);

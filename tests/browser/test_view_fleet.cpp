@@ -85,6 +85,24 @@ TEST(ViewFleet, AStreamGetsEachSampleAndEachPathOnce) {
   EXPECT_FALSE(second["vehicles"][0].contains("segments"));
 }
 
+TEST(ViewFleet, ANewStreamGetsEveryVehiclesNewestSamples) {
+  Fleet fleet;
+  for (const char* id : {"a", "b", "c"}) {
+    for (std::uint64_t seq = 1; seq <= 2000; ++seq) {
+      msg::YawRateReference r = reference(seq);
+      r.vehicle_id = id;
+      fleet.on_reference(r);
+    }
+  }
+  Cursor cursor;
+  const nlohmann::json event = fleet.next_event(cursor, 0);
+  ASSERT_EQ(event["vehicles"].size(), 3u);
+  for (const auto& v : event["vehicles"]) {
+    EXPECT_GT(v["samples"].size(), 1000u) << v["id"];
+    EXPECT_DOUBLE_EQ(v["samples"].back()["t"].get<double>(), 100.0 + 0.125 * 2000);
+  }
+}
+
 TEST(ViewFleet, ArcsAreDrawnOnTheirCircle) {
   const std::vector<Polyline> segments = sample_path(checks::mission_path(mission()));
   ASSERT_EQ(segments.size(), 3u);  // line, arc, line

@@ -20,6 +20,7 @@ fs.rmSync(args.out, { recursive: true, force: true });
 fs.mkdirSync(args.out, { recursive: true });
 const children = [];
 const browsers = [];
+const pageErrors = [];
 
 function check(ok, what) {
   if (!ok) throw new Error(`FAILED: ${what}`);
@@ -95,7 +96,7 @@ async function openPage(url) {
                                           args: ['--no-sandbox', '--disable-gpu'] });
   browsers.push(browser);
   const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
-  page.on('pageerror', (e) => { throw new Error(`page error: ${e.message}`); });
+  page.on('pageerror', (e) => pageErrors.push(e.message));
   await page.goto(url);
   return { browser, page };
 }
@@ -185,7 +186,10 @@ async function replay() {
 }
 
 (args.mode === 'live' ? live() : replay())
-  .then(() => console.log(`browser_view_${args.mode}: passed`))
+  .then(() => {
+    check(pageErrors.length === 0, `no script error in the page (${pageErrors.join('; ')})`);
+    console.log(`browser_view_${args.mode}: passed`);
+  })
   .catch((e) => {
     console.error(e.stack || String(e));
     process.exitCode = 1;
