@@ -24,19 +24,21 @@ const ticks = () => {
   const fps = [];
   const delays = [];
   const script = [];
+  const stamp = [];
   while (Date.now() - t0 < Number(seconds) * 1000) {
     await page.waitForTimeout(1000);
     const s = await page.evaluate(() => ({ ...document.getElementById('stats').dataset }));
     fps.push(Number(s.fps));
     delays.push(Number(s.delayMs));
     script.push(Number(s.scriptMsPerS));
+    stamp.push(Number(s.stampDelayMs));
     console.log(JSON.stringify(s));
   }
   const cpu = (ticks() - c0) / ((Date.now() - t0) / 1000);  // % of one core
   const mean = (a) => a.reduce((x, y) => x + y, 0) / a.length;
   console.log(`viewer CPU ${cpu.toFixed(1)} % of a core; page ${mean(fps).toFixed(1)} fps (min ${Math.min(...fps)}); ` +
               `delay mean ${mean(delays).toFixed(1)} ms (max ${Math.max(...delays)}); ` +
-              `page script ${mean(script).toFixed(0)} ms per s`);
+              `NavState stamp -> drawn ${mean(stamp).toFixed(1)} ms; page script ${mean(script).toFixed(0)} ms per s`);
   await page.screenshot({ path: 'fleet.png' });
   await browser.close();
 })();

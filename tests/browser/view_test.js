@@ -138,7 +138,8 @@ async function live() {
   await sleep(1500);
   check((await json(`${url}api/state`)).vehicles.length === 1, 'the viewer still answers after the dropped client');
   const stats = await page.locator('#stats');
-  console.log(`page: ${await stats.getAttribute('data-fps')} fps, NavState-taken-to-drawn ${await stats.getAttribute('data-delay-ms')} ms`);
+  console.log(`page: ${await stats.getAttribute('data-fps')} fps, sample taken by the viewer -> drawn ` +
+              `${await stats.getAttribute('data-delay-ms')} ms, NavState stamp -> drawn ${await stats.getAttribute('data-stamp-delay-ms')} ms`);
   await page.screenshot({ path: path.join(args.out, 'view_live.png') });
   await browser.close();
 }

@@ -178,10 +178,14 @@ function drawMap() {
   const v = fleet.get(page.selected);
   if (v && page.mode === 'live' && v.received.length) {
     // NavState taken by the viewer -> drawn here (one machine, one clock).
-    page.delays.push(Date.now() - v.received[v.received.length - 1]);
+    // And from the NavState's own stamp (wall-clock time in a real-time
+    // run): through the guidance's solve and the reference's way back too.
+    const last = v.cols.t.length - 1;
+    page.delays.push([Date.now() - v.received[last], Date.now() - 1000 * (v.cols.t[last] + page.tOrigin)]);
     if (page.delays.length > 50) page.delays.shift();
-    const mean = page.delays.reduce((a, b) => a + b, 0) / page.delays.length;
-    $('stats').dataset.delayMs = mean.toFixed(1);
+    const mean = (k) => page.delays.reduce((a, d) => a + d[k], 0) / page.delays.length;
+    $('stats').dataset.delayMs = mean(0).toFixed(1);
+    $('stats').dataset.stampDelayMs = mean(1).toFixed(1);
   }
 }
 
