@@ -16,6 +16,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(MPCG_BUILD_TESTS "Build the unit and integration tests" ON)
 option(MPCG_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# mpcg view (docs/view.md) needs cpp-httplib, and npm at build time for its
+# page; the container images leave it out.
+option(MPCG_BUILD_VIEW "Build mpcg view, the live web view, and its browser tests" ON)
 option(MPCG_DOCKER_TESTS "Build images and run docker-compose with Podman (root, slow)" OFF)
 option(MPCG_FUZZ_TESTS "Run scripts/fuzz.sh (its own clang build, 60 s a target) as a test" OFF)
 # libFuzzer targets (tests/fuzz); needs clang and sanitizer flags on the whole

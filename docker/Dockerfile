@@ -14,10 +14,11 @@ ENV DEBIAN_FRONTEND=noninteractive
 WORKDIR /src
 # The dependencies first, in a layer of their own (cached across source edits).
 COPY scripts/install-deps.sh scripts/install-deps.sh
-RUN ./scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
+# No mpcg view in the images: it needs npm to build and a browser to test.
+RUN MPCG_VIEW_DEPS=OFF ./scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release \
-          -DMPCG_BUILD_TESTS=OFF -DMPCG_BUILD_BENCHMARKS=OFF \
+          -DMPCG_BUILD_TESTS=OFF -DMPCG_BUILD_BENCHMARKS=OFF -DMPCG_BUILD_VIEW=OFF \
  && cmake --build /build -j"${JOBS}" \
  && strip /build/bin/*
 

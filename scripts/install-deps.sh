@@ -12,11 +12,15 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   openssl libssl-dev
   python3 python3-matplotlib python3-numpy
-  libcpp-httplib-dev chromium
 )
-# mpcg view's page is built with npm: Debian's, unless a node that ships
-# its own npm is there already (Debian's npm package would conflict with it).
-command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
+# mpcg view (docs/view.md): cpp-httplib, Chromium for its browser tests, and
+# npm for its page: Debian's, unless a node that ships its own npm is there
+# already (Debian's npm package would conflict with it). MPCG_VIEW_DEPS=OFF
+# leaves them out (the container images, built with -DMPCG_BUILD_VIEW=OFF).
+if [[ ${MPCG_VIEW_DEPS:-ON} != OFF ]]; then
+  packages+=(libcpp-httplib-dev chromium)
+  command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

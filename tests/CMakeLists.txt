@@ -125,4 +125,6 @@ add_test(NAME long_runs_quick
 set_tests_properties(long_runs_quick PROPERTIES LABELS long TIMEOUT 300
                      ENVIRONMENT "MPCG_LONG_DOMAIN=223;MPCG_LONG_RSS_PERIOD=5")
 
-add_subdirectory(browser)  # mpcg view in Debian's chromium (label browser, docs/view.md)
+if(MPCG_BUILD_VIEW)
+  add_subdirectory(browser)  # mpcg view in Debian's chromium (label browser, docs/view.md)
+endif()

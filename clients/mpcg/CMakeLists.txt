@@ -20,16 +20,20 @@ target_link_libraries(mpcg_system_cli PUBLIC mpcg_cli mpcg_process mpcg_checks m
                                       nlohmann_json::nlohmann_json)
 mpcg_set_warnings(mpcg_system_cli)
 
-# mpcg view (docs/view.md): cpp-httplib, and the page the build lays out.
-add_subdirectory(${PROJECT_SOURCE_DIR}/clients/view ${PROJECT_BINARY_DIR}/clients/view)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-add_library(mpcg_view_cli view_command.cpp view_fleet.cpp view_replay.cpp view_server.cpp)
-target_link_libraries(mpcg_view_cli PUBLIC mpcg_system_cli PkgConfig::HTTPLIB)
-target_compile_definitions(mpcg_view_cli PRIVATE MPCG_VIEW_WEB_DIR="${MPCG_VIEW_WEB_DIR}")
-add_dependencies(mpcg_view_cli mpcg_view_web)
-mpcg_set_warnings(mpcg_view_cli)
-
 add_executable(mpcg main.cpp)
-target_link_libraries(mpcg PRIVATE mpcg_cli mpcg_system_cli mpcg_view_cli)
+target_link_libraries(mpcg PRIVATE mpcg_cli mpcg_system_cli)
 mpcg_set_warnings(mpcg)
+
+# mpcg view (docs/view.md): cpp-httplib, and the page the build lays out.
+if(MPCG_BUILD_VIEW)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/clients/view ${PROJECT_BINARY_DIR}/clients/view)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_library(mpcg_view_cli view_command.cpp view_fleet.cpp view_replay.cpp view_server.cpp)
+  target_link_libraries(mpcg_view_cli PUBLIC mpcg_system_cli PkgConfig::HTTPLIB)
+  target_compile_definitions(mpcg_view_cli PRIVATE MPCG_VIEW_WEB_DIR="${MPCG_VIEW_WEB_DIR}")
+  add_dependencies(mpcg_view_cli mpcg_view_web)
+  mpcg_set_warnings(mpcg_view_cli)
+  target_link_libraries(mpcg PRIVATE mpcg_view_cli)
+  target_compile_definitions(mpcg PRIVATE MPCG_WITH_VIEW)
+endif()

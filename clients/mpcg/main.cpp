@@ -7,22 +7,24 @@
 
 #include "commands.hpp"
 #include "system_commands.hpp"
+#ifdef MPCG_WITH_VIEW  // not in the container images (MPCG_BUILD_VIEW)
 #include "view_command.hpp"
+#endif
 #include "mpcg/common/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mpcg: model predictive guidance for underactuated marine vehicles"};
   app.require_subcommand(1);
-  std::vector<mpcg::cli::CommandRunner> commands = {mpcg::cli::add_simulate_command(app),
-                                                    mpcg::cli::add_bench_command(app),
-                                                    mpcg::cli::add_tune_command(app),
-                                                    mpcg::cli::add_compare_command(app),
-                                                    mpcg::cli::add_evaluate_command(app),
-                                                    mpcg::cli::add_mission_command(app),
-                                                    mpcg::cli::add_record_command(app),
-                                                    mpcg::cli::add_monitor_command(app),
-                                                    mpcg::cli::add_launch_command(app),
-                                                    mpcg::cli::add_view_command(app)};
+  std::vector<mpcg::cli::CommandRunner> commands = {
+      mpcg::cli::add_simulate_command(app), mpcg::cli::add_bench_command(app),
+      mpcg::cli::add_tune_command(app),     mpcg::cli::add_compare_command(app),
+      mpcg::cli::add_evaluate_command(app), mpcg::cli::add_mission_command(app),
+      mpcg::cli::add_record_command(app),   mpcg::cli::add_monitor_command(app),
+      mpcg::cli::add_launch_command(app),
+#ifdef MPCG_WITH_VIEW
+      mpcg::cli::add_view_command(app),
+#endif
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
