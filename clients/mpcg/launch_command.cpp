@@ -69,6 +69,9 @@ class Launch {
   explicit Launch(const LaunchOptions& o) : o_(o) {}
 
   int run() {
+    // The children get explicit --dds and --domain: a bad variable is
+    // refused here, before anything starts.
+    process::check_environment(o_.process);
     fs::create_directories(o_.out);
     for (const char* name :
          {"mission", "guidance_server", "low_level_controller", "vehicle_sim", "recorder"}) {

@@ -109,6 +109,31 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"mission --turn-radius 1", "turn-radius"},
         BadInput{"mission --waypoints '0,0;10,0;10,10' --turn-radius 11", "turn-radius"}));
 
+// A bad MPCG_DDS_* variable is an input like a flag: it stops only what
+// would use it, with status 2 naming it, and never aborts (issue 16, item 1).
+TEST(Cli, BadDdsVariablesAreNamedOnlyWhereTheyMatter) {
+  const fs::path dir = fresh_directory("bad_dds_variables");
+  for (const char* domain : {"abc", "500"}) {
+    const std::string env = std::string("MPCG_DDS_DOMAIN=") + domain + " ";
+    const Outcome monitor = mpcg::test::run_mpcg_with_environment(env, "monitor --duration 0.1");
+    EXPECT_EQ(monitor.status, 2) << monitor.output;
+    EXPECT_NE(monitor.output.find("MPCG_DDS_DOMAIN"), std::string::npos) << monitor.output;
+    const Outcome told =
+        mpcg::test::run_mpcg_with_environment(env, "monitor --duration 0.1 --domain 3");
+    EXPECT_EQ(told.status, 0) << told.output;
+    const Outcome simulate = mpcg::test::run_mpcg_with_environment(
+        env, "simulate --duration 1 --out " + (dir / "simulate").string());
+    EXPECT_EQ(simulate.status, 0) << simulate.output;
+    const Outcome help = mpcg::test::run_mpcg_with_environment(env, "--help");
+    EXPECT_EQ(help.status, 0) << help.output;
+  }
+  const Outcome launch = mpcg::test::run_mpcg_with_environment(
+      "MPCG_DDS_VENDOR=rti ", "launch --lockstep --out " + (dir / "launch").string());
+  EXPECT_EQ(launch.status, 2) << launch.output;
+  EXPECT_NE(launch.output.find("MPCG_DDS_VENDOR"), std::string::npos) << launch.output;
+  EXPECT_FALSE(fs::exists(dir / "launch" / "mission.log")) << "a child was started";
+}
+
 TEST(Cli, BadConfigValueExitsWithStatusTwoNamingTheKey) {
   const fs::path dir = fresh_directory("bad_config");
   write_file(dir / "bad.yaml", "Tp: 30\nKbeta: -0.5\n");

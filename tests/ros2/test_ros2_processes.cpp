@@ -116,6 +116,17 @@ TEST_F(Ros2Processes, BadVariablesAreNamedBeforeAnythingStarts) {
     EXPECT_NE(output.find("ROS_LOCALHOST_ONLY"), std::string::npos) << output;
   }
   {
+    // The project's own variables, in every process (issue 16, item 1):
+    // refused where they would be used, never an abort, not for --help.
+    const ScopedEnv vendor("MPCG_DDS_VENDOR", "rti");
+    const auto [status, output] =
+        run({test::bin("guidance_server"), "--ros2", "--namespace", "asv1"}, dir / "c.log");
+    EXPECT_EQ(status, 2) << output;
+    EXPECT_NE(output.find("MPCG_DDS_VENDOR"), std::string::npos) << output;
+    const auto [help, help_output] = run({test::bin("vehicle_sim"), "--help"}, dir / "d.log");
+    EXPECT_EQ(help, 0) << help_output;
+  }
+  {
     const ScopedEnv domain("ROS_DOMAIN_ID", "500");
     const auto [status, output] =
         run({test::bin("guidance_server"), "--ros2", "--namespace", "asv1"}, dir / "b.log");

@@ -15,8 +15,11 @@ struct Outcome {
 };
 
 /// `arguments` go through the shell: quote what it must not split.
-inline Outcome run_mpcg(const std::string& arguments) {
-  const std::string command = std::string(MPCG_BINARY) + " " + arguments + " 2>&1";
+/// `environment` ("NAME=value ...", each followed by a space) is set for
+/// this run only.
+inline Outcome run_mpcg_with_environment(const std::string& environment,
+                                         const std::string& arguments) {
+  const std::string command = environment + std::string(MPCG_BINARY) + " " + arguments + " 2>&1";
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return outcome;
@@ -25,6 +28,10 @@ inline Outcome run_mpcg(const std::string& arguments) {
   const int raw = pclose(pipe);
   outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return outcome;
+}
+
+inline Outcome run_mpcg(const std::string& arguments) {
+  return run_mpcg_with_environment("", arguments);
 }
 
 }  // namespace mpcg::test

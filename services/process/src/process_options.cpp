@@ -9,9 +9,29 @@
 
 namespace mpcg::process {
 
+namespace {
+
+/// The environment's defaults, or the reason they are bad.
+void read_environment_defaults(ProcessOptions& options) {
+  try {
+    options.dds = dds::to_string(dds::default_vendor());
+  } catch (const InputError& error) {
+    options.vendor_error = error;
+  }
+  try {
+    options.domain = dds::default_domain();
+  } catch (const InputError& error) {
+    options.domain_error = error;
+  }
+}
+
+}  // namespace
+
 void add_process_flags(CLI::App& app, ProcessOptions& options) {
+  read_environment_defaults(options);
   app.add_option("--dds", options.dds, "DDS vendor: cyclone | fastdds (default $MPCG_DDS_VENDOR)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([&options](const std::string&) { options.dds_given = true; });
   app.add_option("--domain", options.domain, "DDS domain 0-232 (default $MPCG_DDS_DOMAIN or 0)")
       ->capture_default_str()
       ->each([&options](const std::string&) { options.domain_given = true; });
@@ -55,6 +75,12 @@ int effective_domain(const ProcessOptions& options) {
   return ros2_environment().domain.value_or(options.domain);
 }
 
+void check_environment(const ProcessOptions& options) {
+  if (options.vendor_error && !options.dds_given) throw *options.vendor_error;
+  if (options.domain_error && !options.domain_given) throw *options.domain_error;
+  if (options.ros2) ros2_environment();
+}
+
 std::string ProcessOptions::default_security_dir() {
   const char* value = std::getenv("MPCG_DDS_SECURITY");
   return value != nullptr ? value : "";
@@ -69,6 +95,7 @@ std::string identity_name(const std::string& participant_name) {
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
                                                    const std::string& name) {
   spdlog::set_level(spdlog::level::from_str(options.log_level));
+  check_environment(options);
   const dds::Vendor vendor = dds::parse_vendor(options.dds, "dds");
   if (options.domain < 0 || options.domain > dds::kMaxDomainId) {
     dds::parse_domain(std::to_string(options.domain));  // throws InputError("domain")

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/dds/participant.hpp"
 #include "mpcg/process/runtime.hpp"
 #include "mpcg/service/counters.hpp"
@@ -17,8 +18,10 @@
 namespace mpcg::process {
 
 struct ProcessOptions {
-  std::string dds = dds::to_string(dds::default_vendor());  ///< cyclone | fastdds
-  int domain = dds::default_domain();
+  /// cyclone | fastdds; add_process_flags sets $MPCG_DDS_VENDOR's, if valid.
+  std::string dds = dds::to_string(dds::Vendor::kCyclone);
+  /// add_process_flags sets $MPCG_DDS_DOMAIN's, if valid.
+  int domain = 0;
   bool lockstep = false;  ///< simulated time: answer each seq, no wall-clock deadlines
   std::string log_level = "info";
   /// DDS Security directory (dds::SecurityFiles::from_directory's layout);
@@ -32,12 +35,19 @@ struct ProcessOptions {
   /// under ROS_LOCALHOST_ONLY=1, else the vendor's own configuration.
   bool ros2 = false;
   bool domain_given = false;  ///< --domain was on the command line
+  bool dds_given = false;     ///< --dds was on the command line
+  /// A bad $MPCG_DDS_VENDOR or $MPCG_DDS_DOMAIN, thrown by make_participant
+  /// unless the flag it stands for was given: a bad variable must not stop
+  /// --help, a command without DDS, or a process told otherwise.
+  std::optional<InputError> vendor_error;
+  std::optional<InputError> domain_error;
 
   static std::string default_security_dir();
 };
 
 /// Registers --dds, --domain, --lockstep, --log-level, --secure and
-/// --secure-identity on `app`.
+/// --secure-identity on `app`, with $MPCG_DDS_VENDOR and $MPCG_DDS_DOMAIN as
+/// the defaults (a bad one is kept in vendor_error / domain_error).
 void add_process_flags(CLI::App& app, ProcessOptions& options);
 
 /// Registers --ros2 (for the processes and clients that speak the ROS 2
@@ -51,6 +61,12 @@ struct Ros2Environment {
 };
 /// Throws InputError naming the variable for a bad value.
 Ros2Environment ros2_environment();
+
+/// Throws the InputError of a bad $MPCG_DDS_VENDOR or $MPCG_DDS_DOMAIN
+/// whose flag was not given, and (--ros2) of a bad ROS_DOMAIN_ID or
+/// ROS_LOCALHOST_ONLY. make_participant calls it; a launcher that only
+/// forwards the options calls it itself.
+void check_environment(const ProcessOptions& options);
 
 /// The domain the options mean: --domain, else $MPCG_DDS_DOMAIN, else (with
 /// --ros2) $ROS_DOMAIN_ID, else 0.
