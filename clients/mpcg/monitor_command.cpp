@@ -84,26 +84,12 @@ void print_json(double t, const VehicleView& v) {
   std::printf("%s\n", line.dump().c_str());
 }
 
-const char* level_name(std::uint8_t level) {
-  switch (static_cast<msg::ros2::DiagnosticLevel>(level)) {
-    case msg::ros2::DiagnosticLevel::kOk:
-      return "ok";
-    case msg::ros2::DiagnosticLevel::kWarn:
-      return "warn";
-    case msg::ros2::DiagnosticLevel::kError:
-      return "error";
-    case msg::ros2::DiagnosticLevel::kStale:
-      return "stale";
-  }
-  return "unknown";
-}
-
 void print_diagnostic(double t, const msg::ros2::DiagnosticStatus& status, bool json) {
   if (json) {
     nlohmann::json line = {{"t", t},
                            {"name", status.name},
                            {"vehicle", status.hardware_id},
-                           {"level", level_name(status.level)},
+                           {"level", ros2::level_name(status.level)},
                            {"message", status.message}};
     for (const msg::ros2::KeyValue& entry : status.values) line[entry.key] = entry.value;
     std::printf("%s\n", line.dump().c_str());
@@ -113,7 +99,7 @@ void print_diagnostic(double t, const msg::ros2::DiagnosticStatus& status, bool 
   std::printf(
       "%8.1f s  %-12s %-5s %-28s line %3s  %-16s solve %7s ms  deadline misses %s  "
       "rejected %s",
-      t, status.hardware_id.c_str(), level_name(status.level), status.message.c_str(),
+      t, status.hardware_id.c_str(), ros2::level_name(status.level), status.message.c_str(),
       value("active_line").c_str(), value("solver_status").c_str(), value("solve_time_ms").c_str(),
       value("deadline_misses").c_str(), value("rejected_messages").c_str());
   if (ros2::value_of(status, "current_x")) {

@@ -100,20 +100,6 @@ double number_or(const msg::ros2::DiagnosticStatus& status, const std::string& k
   }
 }
 
-const char* level_name(std::uint8_t level) {
-  switch (static_cast<msg::ros2::DiagnosticLevel>(level)) {
-    case msg::ros2::DiagnosticLevel::kOk:
-      return "ok";
-    case msg::ros2::DiagnosticLevel::kWarn:
-      return "warn";
-    case msg::ros2::DiagnosticLevel::kError:
-      return "error";
-    case msg::ros2::DiagnosticLevel::kStale:
-      return "stale";
-  }
-  return "unknown";
-}
-
 class Ros2Recorder {
  public:
   explicit Ros2Recorder(const RecordOptions& o)
@@ -381,7 +367,7 @@ class Ros2Recorder {
       };
       processes.push_back({{"process", ros2::kGuidanceDiagnosticName},
                            {"vehicle_id", vehicle ? st.hardware_id : ""},
-                           {"state", level_name(st.level)},
+                           {"state", ros2::level_name(st.level)},
                            {"deadline_misses", count("deadline_misses")},
                            {"rejected_messages", count("rejected_messages")},
                            {"solver_failures", count("solver_failures")},

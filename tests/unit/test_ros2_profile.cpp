@@ -221,6 +221,8 @@ TEST(Ros2Diagnostics, AVehicleReportsItsStateAndCounters) {
             static_cast<std::uint8_t>(msg::ros2::DiagnosticLevel::kError));
   health.reference.reset();
   EXPECT_EQ(vehicle_status(health).message, "waiting for odometry");
+  EXPECT_STREQ(level_name(status.level), "warn");
+  EXPECT_STREQ(level_name(7), "unknown");
   EXPECT_EQ(process_status({}, true).level,
             static_cast<std::uint8_t>(msg::ros2::DiagnosticLevel::kWarn));
 }

@@ -110,6 +110,20 @@ DiagnosticStatus process_status(const service::Counters& total, bool degraded) {
   return status;
 }
 
+const char* level_name(std::uint8_t level) {
+  switch (static_cast<DiagnosticLevel>(level)) {
+    case DiagnosticLevel::kOk:
+      return "ok";
+    case DiagnosticLevel::kWarn:
+      return "warn";
+    case DiagnosticLevel::kError:
+      return "error";
+    case DiagnosticLevel::kStale:
+      return "stale";
+  }
+  return "unknown";
+}
+
 std::optional<std::string> value_of(const DiagnosticStatus& status, const std::string& key) {
   for (const msg::ros2::KeyValue& entry : status.values) {
     if (entry.key == key) return entry.value;

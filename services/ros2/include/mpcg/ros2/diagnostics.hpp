@@ -39,6 +39,9 @@ msg::ros2::DiagnosticStatus vehicle_status(const VehicleHealth& health);
 /// The process's entry: the totals, level WARN while `degraded`.
 msg::ros2::DiagnosticStatus process_status(const service::Counters& total, bool degraded);
 
+/// "ok", "warn", "error", "stale" for a DiagnosticStatus.level, else "unknown".
+const char* level_name(std::uint8_t level);
+
 /// The value of `key` in `status`, if present.
 std::optional<std::string> value_of(const msg::ros2::DiagnosticStatus& status,
                                     const std::string& key);
