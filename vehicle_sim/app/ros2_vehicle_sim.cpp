@@ -72,7 +72,7 @@ class Ros2VehicleSim {
                  process::effective_domain(options_.process),
                  options_.process.lockstep ? "lock-step" : "real time", scenario_.duration);
     if (!options_.state_file.empty()) sim_.resume(options_.state_file);
-    if (!wait_for_peers()) return 1;
+    if (!wait_for_peers(options_, odom_, cmd_vel_)) return 1;
     const auto last =
         static_cast<std::uint64_t>(std::floor(scenario_.duration / scenario_.Ts + 1e-9));
     if (options_.process.lockstep) {
@@ -88,24 +88,6 @@ class Ros2VehicleSim {
   }
 
  private:
-  // In lock-step the first samples should reach every subscriber: wait for
-  // them to match, then a little more so they match us too (docs/dds.md).
-  bool wait_for_peers() {
-    if (!options_.process.lockstep) return true;  // real time: the vehicle runs regardless
-    const double deadline = process::monotonic_seconds() + options_.start_timeout;
-    while (odom_.matched_readers() < options_.wait_readers || cmd_vel_.matched_writers() < 1) {
-      if (process::stop_requested()) return false;
-      if (process::monotonic_seconds() > deadline) {
-        spdlog::error("vehicle_sim: only {} odom readers and {} cmd_vel writers after {} s",
-                      odom_.matched_readers(), cmd_vel_.matched_writers(), options_.start_timeout);
-        return false;
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    std::this_thread::sleep_for(300ms);
-    return true;
-  }
-
   void run_lockstep(std::uint64_t last) {
     bool synchronise = true;
     bool first = true;

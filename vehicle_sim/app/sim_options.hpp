@@ -1,7 +1,11 @@
 // vehicle_sim's options, shared by its native and its ROS 2 adapter.
 #pragma once
 
+#include <spdlog/spdlog.h>
+
+#include <chrono>
 #include <string>
+#include <thread>
 
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/ros2/profile.hpp"
@@ -19,5 +23,27 @@ struct SimOptions {
   std::string ros2_namespace = "asv1";  // --ros2: the vehicle id
   std::string frame_id = ros2::kDefaultMapFrame;
 };
+
+/// In lock-step the first samples should reach every subscriber: waits for
+/// options.wait_readers readers of `out` and a writer of `in`, then a little
+/// more so they match us too (docs/dds.md). Real time: at once. False on
+/// stop or after options.start_timeout.
+template <class Writer, class Reader>
+bool wait_for_peers(const SimOptions& options, const Writer& out, const Reader& in) {
+  if (!options.process.lockstep) return true;  // real time: the vehicle runs regardless
+  const double deadline = process::monotonic_seconds() + options.start_timeout;
+  while (out.matched_readers() < options.wait_readers || in.matched_writers() < 1) {
+    if (process::stop_requested()) return false;
+    if (process::monotonic_seconds() > deadline) {
+      spdlog::error("vehicle_sim: only {} readers of {} and {} writers of {} after {} s",
+                    out.matched_readers(), out.topic(), in.matched_writers(), in.topic(),
+                    options.start_timeout);
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  return true;
+}
 
 }  // namespace mpcg::vehicle_app
