@@ -3,6 +3,8 @@
 // docs/dds.md), so parallel tests never meet.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <memory>
 #include <ostream>
@@ -50,6 +52,18 @@ struct VendorPair {
   Vendor reader;
   int index;
 };
+
+/// The four pairs (two round trips, two across vendors), in index order,
+/// and their test names ("CycloneToFastDds"), for INSTANTIATE_TEST_SUITE_P.
+inline auto all_vendor_pairs() {
+  return ::testing::Values(VendorPair{Vendor::kCyclone, Vendor::kCyclone, 0},
+                           VendorPair{Vendor::kFastDds, Vendor::kFastDds, 1},
+                           VendorPair{Vendor::kCyclone, Vendor::kFastDds, 2},
+                           VendorPair{Vendor::kFastDds, Vendor::kCyclone, 3});
+}
+inline std::string vendor_pair_name(const ::testing::TestParamInfo<VendorPair>& p) {
+  return std::string(vendor_label(p.param.writer)) + "To" + vendor_label(p.param.reader);
+}
 
 inline void PrintTo(const VendorPair& value, std::ostream* out) {
   *out << to_string(value.writer) << " -> " << to_string(value.reader);

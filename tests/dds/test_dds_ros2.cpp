@@ -111,15 +111,7 @@ TEST_P(DdsRos2RoundTrip, DiagnosticArray) {
   expect_round_trip(3, sample_diagnostics());
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, DdsRos2RoundTrip,
-                         ::testing::Values(VendorPair{Vendor::kCyclone, Vendor::kCyclone, 0},
-                                           VendorPair{Vendor::kFastDds, Vendor::kFastDds, 1},
-                                           VendorPair{Vendor::kCyclone, Vendor::kFastDds, 2},
-                                           VendorPair{Vendor::kFastDds, Vendor::kCyclone, 3}),
-                         [](const ::testing::TestParamInfo<VendorPair>& p) {
-                           return std::string(vendor_label(p.param.writer)) + "To" +
-                                  vendor_label(p.param.reader);
-                         });
+INSTANTIATE_TEST_SUITE_P(Vendors, DdsRos2RoundTrip, all_vendor_pairs(), vendor_pair_name);
 
 TEST(DdsRos2Types, AreNamedAsRos2sMiddlewareNamesThem) {
   EXPECT_STREQ(type_name(MessageType::kRos2Odometry), "nav_msgs::msg::dds_::Odometry_");

@@ -70,15 +70,7 @@ TEST_P(DdsRoundTrip, CurrentEstimate) {
   expect_round_trip(6, sample_current_estimate());
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, DdsRoundTrip,
-                         ::testing::Values(VendorPair{Vendor::kCyclone, Vendor::kCyclone, 0},
-                                           VendorPair{Vendor::kFastDds, Vendor::kFastDds, 1},
-                                           VendorPair{Vendor::kCyclone, Vendor::kFastDds, 2},
-                                           VendorPair{Vendor::kFastDds, Vendor::kCyclone, 3}),
-                         [](const ::testing::TestParamInfo<VendorPair>& p) {
-                           return std::string(vendor_label(p.param.writer)) + "To" +
-                                  vendor_label(p.param.reader);
-                         });
+INSTANTIATE_TEST_SUITE_P(Vendors, DdsRoundTrip, all_vendor_pairs(), vendor_pair_name);
 
 }  // namespace
 }  // namespace mpcg::dds::test
