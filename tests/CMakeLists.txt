@@ -81,6 +81,8 @@ gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults T
 # Integration: the closed loop, the command line, the paper's experiments.
 mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simulation)
 mpcg_add_integration_test(test_cli test_cli.cpp LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
+mpcg_add_integration_test(test_cli_plot test_cli_plot.cpp LIBS nlohmann_json::nlohmann_json
+                          RUNS_MPCG)
 mpcg_add_integration_test(test_estimate_wire test_estimate_wire.cpp
                           LIBS mpcg_guidance_service mpcg_simulation)
 mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simulation

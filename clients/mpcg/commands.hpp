@@ -15,6 +15,7 @@ CommandRunner add_bench_command(CLI::App& app);
 CommandRunner add_tune_command(CLI::App& app);
 CommandRunner add_compare_command(CLI::App& app);
 CommandRunner add_evaluate_command(CLI::App& app);
+CommandRunner add_plot_command(CLI::App& app);
 
 /// Exit status for rejected input (bad flag, bad config value).
 inline constexpr int kExitBadInput = 2;

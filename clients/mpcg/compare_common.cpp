@@ -111,6 +111,10 @@ std::string format_optional(const nlohmann::json& value, const char* format) {
 }
 
 bool draw_figures(const std::string& script, const std::filesystem::path& directory) {
+  return draw_figures(script, std::vector<std::string>{directory.string()});
+}
+
+bool draw_figures(const std::string& script, const std::vector<std::string>& arguments) {
   if (!std::filesystem::is_regular_file(script)) {
     std::printf("figures skipped: no plot script at %s\n", script.c_str());
     return false;
@@ -129,7 +133,8 @@ bool draw_figures(const std::string& script, const std::filesystem::path& direct
     std::printf("figures skipped: python3 with matplotlib is not available\n");
     return false;
   }
-  const std::string command = python + " " + quoted(script) + " " + quoted(directory.string());
+  std::string command = python + " " + quoted(script);
+  for (const std::string& argument : arguments) command += " " + quoted(argument);
   if (std::system(command.c_str()) != 0) {
     std::printf("figures: the plot script failed (%s)\n", command.c_str());
     return false;

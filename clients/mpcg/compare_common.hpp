@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "mpcg/indices/survey.hpp"
 #include "mpcg/scenario/scenario.hpp"
@@ -35,5 +36,7 @@ std::string format_optional(const nlohmann::json& value, const char* format);
 /// Runs `python3 SCRIPT DIR`; false (and a message) if python3 with
 /// matplotlib or the script is missing, or the script fails.
 bool draw_figures(const std::string& script, const std::filesystem::path& directory);
+/// The same with any arguments: `python3 SCRIPT ARGUMENTS...`.
+bool draw_figures(const std::string& script, const std::vector<std::string>& arguments);
 
 }  // namespace mpcg::cli

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       mpcg::cli::add_tune_command(app),     mpcg::cli::add_compare_command(app),
       mpcg::cli::add_evaluate_command(app), mpcg::cli::add_mission_command(app),
       mpcg::cli::add_record_command(app),   mpcg::cli::add_monitor_command(app),
-      mpcg::cli::add_launch_command(app),
+      mpcg::cli::add_launch_command(app),   mpcg::cli::add_plot_command(app),
 #ifdef MPCG_WITH_VIEW
       mpcg::cli::add_view_command(app),
 #endif

@@ -1,7 +1,8 @@
 // mpcg view: a live web view of the fleet (docs/view.md). A DDS subscriber
 // only: its stream readers are best-effort, so however slow the viewer or
 // its pages are, no writer of the guidance loop ever waits for it. With
-// --replay it serves recorded log.csv files instead, and joins no domain.
+// --replay it serves recorded log.csv files instead, and joins no domain;
+// with --ros2 it reads the ROS 2 profile's topics of each --namespace.
 #include "view_command.hpp"
 
 #include <spdlog/spdlog.h>
@@ -15,11 +16,15 @@
 #include <memory>
 #include <thread>
 
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
+#include "mpcg/ros2/diagnostics.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "system_commands.hpp"
 #include "view_fleet.hpp"
 #include "view_replay.hpp"
+#include "view_ros2.hpp"
 #include "view_server.hpp"
 
 namespace mpcg::cli {
@@ -37,6 +42,12 @@ struct ViewOptions {
   std::vector<std::string> replay;
   std::string web = MPCG_VIEW_WEB_DIR;
   double duration = -1.0;  // s; < 0: until SIGINT
+  // --ros2: the vehicles' namespaces, and what the guidance was given that
+  // the topics do not carry (the scenario: turn radius, r_max, ...).
+  std::vector<std::string> namespaces;
+  std::string frame_id = ros2::kDefaultMapFrame;
+  std::string preset;
+  std::string config;
 };
 
 // Keep-last 16 best effort: a burst survives a busy viewer, and a reliable
@@ -78,7 +89,83 @@ void yield_to_guidance() {
   }
 }
 
+view::Ros2ViewSettings ros2_settings(const ViewOptions& o) {
+  scenarios::Scenario scenario = scenarios::preset_scenario();
+  scenarios::apply_preset_and_config(scenario, o.preset, o.config);
+  view::Ros2ViewSettings settings;
+  settings.frame_id = o.frame_id;
+  settings.turn_radius = scenario.turn_radius;
+  settings.switch_distance = scenario.switch_distance;
+  settings.r_max = scenario.r_max;
+  return settings;
+}
+
+// One vehicle namespace's ROS 2 topics.
+struct Ros2Vehicle {
+  std::string ns;
+  dds::Reader<msg::ros2::Odometry> odom;
+  dds::Reader<msg::ros2::Path> mission;
+  dds::Reader<msg::ros2::Twist> cmd_vel;
+  dds::Reader<msg::ros2::Path> predicted_path;
+};
+
+// The streams best effort, as the native ones: a reliable publisher never
+// waits for the viewer. The mission stays reliable and transient local (a
+// viewer started late gets it).
+dds::QosProfile ros2_watch_qos(process::Ros2Topic topic) {
+  dds::QosProfile qos = process::ros2_qos(topic, false);
+  if (topic != process::Ros2Topic::kMission && topic != process::Ros2Topic::kDiagnostics) {
+    qos.reliability = dds::Reliability::kBestEffort;
+  }
+  return qos;
+}
+
+int run_live_ros2(const ViewOptions& o) {
+  yield_to_guidance();
+  view::Fleet fleet;
+  view::Ros2Feed feed(fleet, ros2_settings(o));
+  view::ViewServer server(&fleet, nullptr, o.web);
+  const int port = server.start(o.bind, o.port);
+  auto participant = process::make_participant(o.process, "mpcg-view");
+  using process::Ros2Topic;
+  process::Wakeup wakeup;
+  std::vector<Ros2Vehicle> vehicles;
+  for (const std::string& ns : o.namespaces) {
+    const ros2::VehicleTopics topics = ros2::vehicle_topics(ns);
+    Ros2Vehicle v{ns,
+                  participant->create_reader<msg::ros2::Odometry>(
+                      topics.odom, ros2_watch_qos(Ros2Topic::kOdometryIn)),
+                  participant->create_reader<msg::ros2::Path>(topics.mission,
+                                                              ros2_watch_qos(Ros2Topic::kMission)),
+                  participant->create_reader<msg::ros2::Twist>(topics.cmd_vel,
+                                                               ros2_watch_qos(Ros2Topic::kCommand)),
+                  participant->create_reader<msg::ros2::Path>(
+                      topics.predicted_path, ros2_watch_qos(Ros2Topic::kPredictedPath))};
+    v.odom.set_on_data([&] { wakeup.notify(); });
+    v.cmd_vel.set_on_data([&] { wakeup.notify(); });
+    vehicles.push_back(std::move(v));
+  }
+  auto diagnostics = participant->create_reader<msg::ros2::DiagnosticArray>(
+      ros2::kDiagnosticsTopic, ros2_watch_qos(Ros2Topic::kDiagnostics));
+  announce(o, port, "serving");
+  wait_until_stopped(o, [&] {
+    wakeup.wait(100ms);
+    for (const auto& array : diagnostics.take()) feed.on_diagnostics(array);
+    for (Ros2Vehicle& v : vehicles) {
+      for (const auto& path : v.mission.take()) feed.on_path(v.ns, path);
+      for (const auto& path : v.predicted_path.take()) feed.on_predicted_path(v.ns, path);
+      // cmd_vels first: each answers odometry that came before it.
+      const auto cmd_vels = v.cmd_vel.take();
+      for (const auto& twist : cmd_vels) feed.on_cmd_vel(v.ns, twist);
+      for (const auto& odometry : v.odom.take()) feed.on_odometry(v.ns, odometry);
+    }
+  });
+  server.stop();
+  return 0;
+}
+
 int run_live(const ViewOptions& o) {
+  if (o.process.ros2) return run_live_ros2(o);
   yield_to_guidance();
   view::Fleet fleet;
   view::ViewServer server(&fleet, nullptr, o.web);
@@ -115,6 +202,24 @@ int run_live(const ViewOptions& o) {
   return 0;
 }
 
+// Before anything starts: each flag where it means something.
+void check_view_options(const CLI::App& command, ViewOptions& o) {
+  if (!o.process.ros2) {
+    for (const char* flag : {"--namespace", "--frame-id", "--preset", "--config"}) {
+      if (command.count(flag) > 0) throw InputError(flag, "needs --ros2");
+    }
+    return;
+  }
+  if (!o.replay.empty()) throw InputError("--replay", "plays logs: not with --ros2");
+  if (o.namespaces.empty()) {
+    throw InputError("--namespace", "--ros2 needs at least one --namespace NS (e.g. asv1)");
+  }
+  for (std::string& ns : o.namespaces) ns = ros2::normalize_namespace(ns, "--namespace");
+  if (o.frame_id.empty()) throw InputError("--frame-id", "must not be empty");
+  process::ros2_environment();  // a bad ROS_DOMAIN_ID or ROS_LOCALHOST_ONLY
+  ros2_settings(o);             // a bad --config or --preset
+}
+
 }  // namespace
 
 CommandRunner add_view_command(CLI::App& app) {
@@ -131,8 +236,20 @@ CommandRunner add_view_command(CLI::App& app) {
   command->add_option("--replay", o->replay, "play these log.csv files instead of DDS");
   command->add_option("--web", o->web, "the page's files")->capture_default_str();
   command->add_option("--duration", o->duration, "exit after this many s (default: never)");
+  process::add_ros2_flag(*command, o->process);
+  command->add_option("--namespace", o->namespaces,
+                      "--ros2: a vehicle namespace to show (repeatable; the vehicle id)");
+  command->add_option("--frame-id", o->frame_id, "--ros2: the map frame of odometry and Path")
+      ->capture_default_str();
+  command->add_option("--preset", o->preset, "--ros2: the scenario's preset (mission | paper)");
+  command
+      ->add_option("--config", o->config,
+                   "--ros2: the scenario YAML the guidance was given (turn radius, "
+                   "switch distance, r_max: what the topics do not carry)")
+      ->check(CLI::ExistingFile);
   return [command, o]() {
     if (!command->parsed()) return -1;
+    check_view_options(*command, *o);
     process::install_stop_handlers();
     return o->replay.empty() ? run_live(*o) : run_replay(*o);
   };

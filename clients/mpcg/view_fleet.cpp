@@ -36,6 +36,7 @@ nlohmann::json estimate_json(const std::optional<msg::CurrentEstimate>& e) {
 // The predicted horizon in x/y: the same integration the ROS 2 profile
 // publishes as mpc/predicted_path (one function, so the two never differ).
 nlohmann::json prediction_json(const VehicleState& v) {
+  if (v.published_prediction) return points_json(*v.published_prediction);
   nlohmann::json out = nlohmann::json::array();
   if (!v.reference || !v.answered) return out;
   const double cx = v.estimate ? v.estimate->nu_x : 0.0;
@@ -71,15 +72,9 @@ nlohmann::json counter(const std::optional<msg::Status>& s, std::uint64_t msg::S
 
 std::vector<Polyline> sample_path(const path::Path& path) {
   std::vector<Polyline> out;
-  for (const path::PathSegment& segment : path.segments()) {
-    const path::Segment& g = segment.geometry;
-    const double turned = std::abs(g.curvature()) * g.length();
-    const int steps = g.is_arc() ? std::max(2, static_cast<int>(std::ceil(turned / kArcStep))) : 1;
+  for (const std::vector<path::Point>& points : path::polylines(path, kArcStep)) {
     Polyline line;
-    for (int i = 0; i <= steps; ++i) {
-      const path::Point p = g.point_at(g.length() * i / steps);
-      line.push_back({p.x, p.y});
-    }
+    for (const path::Point& p : points) line.push_back({p.x, p.y});
     out.push_back(std::move(line));
   }
   return out;
@@ -158,6 +153,11 @@ void Fleet::on_mission(const msg::Mission& mission) {
 void Fleet::on_config(const msg::GuidanceConfig& config) {
   std::lock_guard<std::mutex> lock(mutex_);
   vehicles_[config.vehicle_id].r_max = config.r_max;
+}
+
+void Fleet::on_prediction(const std::string& vehicle_id, Polyline points) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  vehicles_[vehicle_id].published_prediction = std::move(points);
 }
 
 void Fleet::changed() {

@@ -49,6 +49,9 @@ struct VehicleState {
   std::optional<msg::Status> status;  ///< the guidance_server's for this vehicle
   std::optional<msg::CurrentEstimate> estimate;
   std::vector<Polyline> segments;
+  /// The horizon as published (the ROS 2 profile's mpc/predicted_path);
+  /// without it, the one integrated from `reference`.
+  std::optional<Polyline> published_prediction;
   std::uint32_t mission_id = 0;
   std::uint64_t path_rev = 0;  ///< changes with the mission (the stream resends the path)
   double r_max = msg::GuidanceConfig{}.r_max;  ///< rad/s, until a GuidanceConfig says otherwise
@@ -71,6 +74,8 @@ class Fleet {
   void on_estimate(const msg::CurrentEstimate& estimate);
   void on_mission(const msg::Mission& mission);
   void on_config(const msg::GuidanceConfig& config);
+  /// A predicted horizon published in x/y (mpc/predicted_path).
+  void on_prediction(const std::string& vehicle_id, Polyline points);
 
   /// GET /api/state: every vehicle, its latest state, path and trail.
   nlohmann::json state() const;

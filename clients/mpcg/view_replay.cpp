@@ -7,6 +7,7 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "mpcg/simulation/run_summary.hpp"
 
 namespace mpcg::cli::view {
 
@@ -24,22 +25,9 @@ std::string run_id(const std::filesystem::path& file, std::set<std::string>& tak
 // The mission and r_max of the run, from the scenario its summary.json
 // records; a log without one (a real vehicle's) replays without its path.
 void read_summary(const std::filesystem::path& log, ReplayRun& run) {
-  std::ifstream in(log.parent_path() / "summary.json");
-  if (!in) return;
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  if (summary.is_discarded() || !summary.contains("scenario")) return;
-  const nlohmann::json& s = summary["scenario"];
-  if (s.contains("rmax-deg")) run.r_max = deg_to_rad(s["rmax-deg"].get<double>());
-  if (!s.contains("waypoints")) return;
-  std::vector<path::Point> waypoints;
-  for (const auto& p : s["waypoints"])
-    waypoints.push_back({p[0].get<double>(), p[1].get<double>()});
-  const double radius = s.value("turn-radius", 0.0);
-  try {
-    run.segments = sample_path(path::Path::from_waypoints(waypoints, radius));
-  } catch (const InputError&) {
-    run.segments.clear();  // the run was made with it, so only a hand-edited summary gets here
-  }
+  const simulation::RunMission mission = simulation::run_mission_beside(log);
+  if (mission.r_max) run.r_max = *mission.r_max;
+  if (mission.path) run.segments = sample_path(*mission.path);
 }
 
 nlohmann::json row_json(const simulation::LogRow& r) {

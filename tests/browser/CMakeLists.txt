@@ -1,7 +1,7 @@
 # The browser tests of mpcg view (docs/view.md): Debian's chromium, driven
 # headless by playwright-core (from the view's npm modules: no browser
-# download), loads the page beside a real-time `mpcg launch` (domain 31),
-# and of `mpcg view --replay` of an `mpcg compare` run. Screenshots and the
+# download), loads the page beside a real-time `mpcg launch` (native and
+# --ros2; a domain of 90-99), and of `mpcg view --replay` of an `mpcg compare` run. Screenshots and the
 # processes' output go to the test's directory in the build tree.
 find_program(MPCG_NODE node REQUIRED)
 find_program(MPCG_CHROMIUM chromium)
@@ -14,7 +14,7 @@ string(MD5 build_hash "${PROJECT_BINARY_DIR}")
 string(SUBSTRING "${build_hash}" 0 2 build_hash_byte)
 math(EXPR browser_domain "90 + 0x${build_hash_byte} % 10")
 
-foreach(mode live replay)
+foreach(mode live live-ros2 replay)
   add_test(NAME browser_view_${mode}
            COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${view_modules}
                    ${MPCG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/view_test.js ${mode}

@@ -10,9 +10,11 @@
 
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/ros2/diagnostics.hpp"
 #include "mpcg/simulation/run_output.hpp"
 #include "view_fleet.hpp"
 #include "view_replay.hpp"
+#include "view_ros2.hpp"
 
 namespace mpcg::cli::view {
 namespace {
@@ -148,6 +150,110 @@ TEST_F(ViewReplay, RefusesWhatIsNotALogNamingTheFlag) {
       EXPECT_NE(std::string(error.what()).find(file), std::string::npos);
     }
   }
+}
+
+// ------------------------------------------------------------ --ros2
+
+msg::ros2::Odometry odometry(double t, double x, double y, double yaw) {
+  msg::ros2::Odometry o;
+  o.header.stamp = ros2::to_ros(msg::Time::from_seconds(t));
+  o.header.frame_id = "map";
+  o.pose.pose.position.x = x;
+  o.pose.pose.position.y = y;
+  o.pose.pose.orientation = ros2::quaternion_of_yaw(yaw);
+  o.twist.twist.linear.x = 0.5;
+  return o;
+}
+
+msg::ros2::Path waypoints_path(const std::vector<msg::Point2>& points) {
+  return ros2::to_path(points, msg::Time::from_seconds(1.0));
+}
+
+msg::ros2::Twist yaw_rate(double r) {
+  msg::ros2::Twist t;
+  t.linear.x = 0.5;
+  t.angular.z = r;
+  return t;
+}
+
+// A cmd_vel answers the newest odometry; d and beta are that pose's on the
+// leg the switching puts it on: the second line of an L, 10 m along it.
+TEST(ViewRos2, ACmdVelIsDrawnAtTheNewestOdometryOnItsLeg) {
+  Fleet fleet;
+  Ros2Feed feed(fleet, {});
+  feed.on_path("asv1", waypoints_path({{0, 0}, {20, 0}, {20, 30}}));
+  feed.on_odometry("asv1", odometry(10.0, 5.0, 0.5, 0.0));
+  feed.on_cmd_vel("asv1", yaw_rate(0.1));
+  // Past the first line's end: on the second, going up x = 20; 1 m to its
+  // right (d < 0 for the right), heading along it plus 0.2 rad.
+  feed.on_odometry("asv1", odometry(10.125, 21.0, 10.0, M_PI / 2 + 0.2));
+  feed.on_cmd_vel("asv1", yaw_rate(-0.05));
+  const nlohmann::json v = fleet.state()["vehicles"][0];
+  EXPECT_EQ(v["id"], "asv1");
+  EXPECT_EQ(v["line"], 1);
+  EXPECT_NEAR(v["d"].get<double>(), -1.0, 1e-9);
+  EXPECT_NEAR(v["beta"].get<double>(), 0.2, 1e-9);
+  EXPECT_DOUBLE_EQ(v["r_ref"].get<double>(), -0.05);
+  EXPECT_DOUBLE_EQ(v["x"].get<double>(), 21.0);
+  EXPECT_NEAR(v["t"].get<double>(), 10.125, 1e-9);
+  EXPECT_EQ(v["path"].size(), 4u);  // two lines' ends
+  EXPECT_NEAR(v["r_max"].get<double>(), msg::GuidanceConfig{}.r_max, 1e-12);
+}
+
+TEST(ViewRos2, ThePredictedPathIsShownAsPublished) {
+  Fleet fleet;
+  Ros2Feed feed(fleet, {});
+  feed.on_odometry("asv1", odometry(1.0, 0.0, 0.0, 0.0));
+  feed.on_cmd_vel("asv1", yaw_rate(0.0));
+  msg::ros2::Path predicted = waypoints_path({{0, 0}, {1, 0.5}, {2, 1.5}});
+  feed.on_predicted_path("asv1", predicted);
+  const nlohmann::json v = fleet.state()["vehicles"][0];
+  ASSERT_EQ(v["prediction"].size(), 3u);
+  EXPECT_DOUBLE_EQ(v["prediction"][2][1].get<double>(), 1.5);
+}
+
+// The counters and the solver's figures come from the guidance's own
+// diagnostics entry; another node's entry with the same hardware id is not it.
+TEST(ViewRos2, DiagnosticsGiveTheCountersAndTheSolversFigures) {
+  Fleet fleet;
+  Ros2Feed feed(fleet, {});
+  msg::ros2::DiagnosticArray array;
+  ros2::VehicleHealth health;
+  health.vehicle_id = "asv1";
+  health.counters.deadline_misses = 3;
+  health.counters.rejected = 2;
+  msg::YawRateReference ref;
+  ref.solver_status = msg::SolverStatus::kAcceptable;
+  ref.solve_time = 0.0125;
+  ref.iterations = 7;
+  health.reference = ref;
+  array.status.push_back(ros2::vehicle_status(health));
+  msg::ros2::DiagnosticStatus other = array.status.back();
+  other.name = "some_other_node";
+  array.status.push_back(other);
+  feed.on_diagnostics(array);
+  feed.on_odometry("asv1", odometry(1.0, 0.0, 0.0, 0.0));
+  feed.on_cmd_vel("asv1", yaw_rate(0.0));
+  const nlohmann::json state = fleet.state();
+  ASSERT_EQ(state["vehicles"].size(), 1u);
+  const nlohmann::json v = state["vehicles"][0];
+  EXPECT_EQ(v["deadline_misses"], 3);
+  EXPECT_EQ(v["rejected"], 2);
+  EXPECT_EQ(v["status"], "acceptable");
+  EXPECT_NEAR(v["solve_ms"].get<double>(), 12.5, 1e-6);
+  EXPECT_EQ(v["iterations"], 7);
+}
+
+TEST(ViewRos2, OdometryInAnotherFrameIsRefused) {
+  Fleet fleet;
+  Ros2Feed feed(fleet, {});
+  msg::ros2::Odometry o = odometry(1.0, 0.0, 0.0, 0.0);
+  o.header.frame_id = "odom";
+  feed.on_odometry("asv1", o);
+  feed.on_cmd_vel("asv1", yaw_rate(0.1));
+  EXPECT_EQ(feed.refused(), 1u);
+  EXPECT_TRUE(fleet.state()["vehicles"][0]["samples"].empty());
+  EXPECT_FALSE(fleet.state()["vehicles"][0].contains("x"));  // nothing drawn
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 'use strict';
 // The browser test of mpcg view (tests/browser/CMakeLists.txt):
-//   node view_test.js live|replay --mpcg BIN --chromium BIN --out DIR --domain N
+//   node view_test.js live|live-ros2|replay --mpcg BIN --chromium BIN --out DIR --domain N
 // live: a real-time `mpcg launch` on its own domain, `mpcg view` beside it,
 // headless chromium on the page: the DOM names the vehicle, its marker moves
 // on the page between two moments, the +-r_max lines are drawn in the yaw
 // rate plot; a client that drops the event stream leaves the viewer up.
+// live-ros2: the same with `mpcg launch --ros2` and `mpcg view --ros2`
+// (the ROS 2 profile's topics: odom, cmd_vel, mpc/predicted_path, ...).
 // replay: `mpcg compare` (mpc, ilos), `mpcg view --replay` of both logs,
 // the slider moves both vehicles; a file that is not a log and a port in
 // use are refused with exit 2 naming the flag.
@@ -111,17 +113,32 @@ function dropStream(url) {
   });
 }
 
-async function live() {
-  await start('launch', ['launch', '--domain', args.domain, '--out', path.join(args.out, 'launch'),
-                         '--timeout', '200']);
-  const { url } = await start('view', ['view', '--domain', args.domain, '--port', '0']);
+async function waitForFile(file, ms) {
+  for (let waited = 0; !fs.existsSync(file); waited += 100) {
+    if (waited > ms) throw new Error(`FAILED: ${file} did not appear in ${ms} ms`);
+    await sleep(100);
+  }
+}
+
+async function live(ros2) {
+  const out = path.join(args.out, 'launch');
+  const profile = ros2 ? ['--ros2'] : [];
+  await start('launch', ['launch', ...profile, '--domain', args.domain, '--out', out, '--timeout', '200']);
+  let viewArgs = ['view', '--domain', args.domain, '--port', '0'];
+  if (ros2) {
+    // The scenario launch gives the guidance: its turn radius and r_max,
+    // which the ROS 2 topics do not carry.
+    await waitForFile(path.join(out, 'scenario.yaml'), 20000);
+    viewArgs = [...viewArgs, '--ros2', '--namespace', 'asv1', '--config', path.join(out, 'scenario.yaml')];
+  }
+  const { url } = await start('view', viewArgs);
   const { browser, page } = await openPage(url);
-  const id = 'asv-1';
+  const id = ros2 ? 'asv1' : 'asv-1';
   await page.waitForFunction((v) => {
     const m = document.querySelector(`#markers .vehicle[data-id="${v}"]`);
     return m && m.dataset.x !== undefined && Number(document.getElementById('plot-r').dataset.boundLines) === 2;
   }, id, { timeout: 120000 });
-  check((await page.locator(`#markers .vehicle[data-id="${id}"] text`).textContent()) === id, 'the map names the vehicle');
+  check((await page.locator(`#markers .vehicle[data-id="${id}"] .label`).textContent()) === id, 'the map names the vehicle');
   check((await page.locator('#status').getAttribute('data-vehicle')) === id, 'the status table names it');
   const first = await marker(page, id);
   await sleep(3000);
@@ -132,6 +149,7 @@ async function live() {
   const state = await json(`${url}api/state`);
   const v = state.vehicles.find((x) => x.id === id);
   check(v && v.prediction.length > 1 && v.path.length > 1 && v.r_max > 0, `/api/state: ${v.prediction.length} predicted points, ${v.path.length} path points`);
+  check(Number.isFinite(v.d) && Math.abs(v.d) < 20 && v.line >= 0, `/api/state: on line ${v.line}, d = ${v.d.toFixed(2)} m`);
   check(['t', 'x', 'y', 'psi', 'd', 'beta', 'r', 'r_ref', 'line', 'solve_ms', 'iterations', 'status',
          'deadline_misses', 'rejected', 'current_estimate'].every((k) => k in v), '/api/state has the documented fields');
   check((await dropStream(url)).startsWith('text/event-stream'), 'a client read the event stream and dropped it');
@@ -140,7 +158,7 @@ async function live() {
   const stats = await page.locator('#stats');
   console.log(`page: ${await stats.getAttribute('data-fps')} fps, sample taken by the viewer -> drawn ` +
               `${await stats.getAttribute('data-delay-ms')} ms, NavState stamp -> drawn ${await stats.getAttribute('data-stamp-delay-ms')} ms`);
-  await page.screenshot({ path: path.join(args.out, 'view_live.png') });
+  await page.screenshot({ path: path.join(args.out, ros2 ? 'view_live_ros2.png' : 'view_live.png') });
   await browser.close();
 }
 
@@ -162,6 +180,8 @@ async function replay() {
   const { browser, page } = await openPage(url);
   await page.waitForSelector('#markers .vehicle[data-id="ilos"][data-x]');
   check((await page.locator('#vehicle option').allTextContents()).join(',') === 'mpc,ilos', 'the selector names both runs');
+  await page.waitForFunction(() => Number(document.getElementById('plot-r').dataset.runs) === 2);
+  check(await page.evaluate(() => page.plots.r.series.length === 1 + 2 + 2), 'the plots draw both runs (r_ref of each, +-r_max)');
   const slide = async (t) => {
     // As a person drags it: the value, then the input event the page listens to.
     await page.locator('#slider').evaluate((e, tt) => {
@@ -186,7 +206,8 @@ async function replay() {
   await browser.close();
 }
 
-(args.mode === 'live' ? live() : replay())
+const modes = { live: () => live(false), 'live-ros2': () => live(true), replay };
+modes[args.mode]()
   .then(() => {
     check(pageErrors.length === 0, `no script error in the page (${pageErrors.join('; ')})`);
     console.log(`browser_view_${args.mode}: passed`);

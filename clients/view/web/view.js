@@ -15,7 +15,6 @@ const PLOT_INTERVAL_MS = 250;
 const TABLE_INTERVAL_MS = 1000; // the fleet table: 100 rows rebuilt once a second
 const FIELDS = ['t', 'x', 'y', 'psi', 'r', 'd', 'beta', 'r_ref', 'solve_ms', 'iterations', 'line'];
 const DEG = 180 / Math.PI;
-const SVG = 'http://www.w3.org/2000/svg';
 
 const fleet = new Map();
 const page = { mode: 'live', selected: null, time: 0, t0: 0, t1: 0, playing: false,
@@ -29,13 +28,6 @@ function timed(f) {
 }
 const $ = (id) => document.getElementById(id);
 
-function svgElement(tag, attrs, parent) {
-  const e = document.createElementNS(SVG, tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (parent) parent.appendChild(e);
-  return e;
-}
-
 // ------------------------------------------------------------- the fleet
 
 function vehicleOf(id) {
@@ -44,14 +36,17 @@ function vehicleOf(id) {
   const color = COLORS[fleet.size % COLORS.length];
   v = { id, color, cols: Object.fromEntries(FIELDS.map((f) => [f, []])), info: {}, segments: [],
         prediction: [], r_max: NaN, received: [] };
-  v.pathGroup = svgElement('g', { 'data-id': id }, $('paths'));
-  v.trail = svgElement('polyline', { class: 'trail', stroke: color, 'data-id': id }, $('trails'));
-  v.predicted = svgElement('polyline', { class: 'prediction', 'data-id': id }, $('predictions'));
-  v.marker = svgElement('g', { class: 'vehicle', 'data-id': id }, $('markers'));
-  svgElement('path', { d: 'M 1 0 L -0.6 0.5 L -0.6 -0.5 Z', fill: color }, v.marker);
-  v.label = svgElement('text', { x: 1.2, y: 0, transform: 'scale(1,-1)' }, v.marker);
+  // The marker on the map is drawn on the canvas; this element over it is
+  // what a click hits, what names the vehicle, and what a test reads.
+  v.marker = document.createElement('div');
+  v.marker.className = 'vehicle';
+  v.marker.dataset.id = id;
+  v.label = document.createElement('span');
+  v.label.className = 'label';
   v.label.textContent = id;
+  v.marker.appendChild(v.label);
   v.marker.addEventListener('click', () => select(id));
+  $('markers').appendChild(v.marker);
   fleet.set(id, v);
   const option = document.createElement('option');
   option.value = id;
@@ -67,6 +62,7 @@ function select(id) {
   $('vehicle').value = id;
   for (const v of fleet.values()) v.marker.classList.toggle('selected', v.id === id);
   page.mapDirty = page.plotsDirty = true;
+  if (page.mode === 'replay') makeReplayPlots();
 }
 
 function append(v, sample) {
@@ -80,11 +76,8 @@ function append(v, sample) {
 
 function setSegments(v, segments) {
   v.segments = segments || [];
-  v.pathGroup.replaceChildren();
-  v.activeLine = undefined;
-  v.segmentLines = v.segments.map((points) =>
-    svgElement('polyline', { class: 'path', points: points.join(' ') }, v.pathGroup));
   for (const points of v.segments) for (const p of points) grow(p[0], p[1]);
+  map.pathsDirty = true;
 }
 
 // One event of the stream: for each vehicle, the samples this page has
@@ -106,32 +99,86 @@ function onEvent(message) {
 }
 
 // ----------------------------------------------------------- the map
+//
+// A canvas in metres, y up, one scale both ways: 100 vehicles' paths,
+// trails and horizons are a few thousand line segments a frame, which a
+// canvas draws in a few milliseconds where an SVG of them had the browser
+// re-rasterise the whole scene. The paths, which change only with a mission
+// or the view, are drawn once into a layer of their own. Until the user
+// zooms (wheel) or pans (drag), the view fits everything seen; a double
+// click fits it again.
+
+const map = { scale: 1, cx: 0, cy: 0, userView: false, pathsDirty: true, layer: null,
+              width: 0, height: 0, dpr: 1, drag: null };
 
 function grow(x, y) {
   const b = page.bounds || { x0: x, x1: x, y0: y, y1: y };
-  const out = x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1;
+  const out = !page.bounds || x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1;
   page.bounds = { x0: Math.min(b.x0, x), x1: Math.max(b.x1, x), y0: Math.min(b.y0, y), y1: Math.max(b.y1, y) };
-  if (out || !b) fitView();
+  if (out && !map.userView) fitView();
 }
 
-// Equal aspect: the viewBox is in metres (y up through the world's flip) and
-// preserveAspectRatio "meet" keeps one metre the same both ways.
 function fitView() {
   const b = page.bounds;
+  if (!b || !map.width) return;
   const margin = 0.1 * Math.max(b.x1 - b.x0, b.y1 - b.y0, 10);
   const w = b.x1 - b.x0 + 2 * margin;
   const h = b.y1 - b.y0 + 2 * margin;
-  $('map').setAttribute('viewBox', `${b.x0 - margin} ${-(b.y1 + margin)} ${w} ${h}`);
-  page.markerScale = Math.max(w, h) / 50;
+  map.scale = Math.min(map.width / w, map.height / h);
+  map.cx = (b.x0 + b.x1) / 2;
+  map.cy = (b.y0 + b.y1) / 2;
+  map.pathsDirty = page.mapDirty = true;
 }
 
-// Every n-th of the points from..to-1, and the last one.
-function decimated(xs, ys, from, to, most) {
-  const step = Math.max(1, Math.ceil((to - from) / most));
-  const out = [];
-  for (let i = from; i < to; i += step) out.push(`${xs[i].toFixed(2)},${ys[i].toFixed(2)}`);
-  if (to > from) out.push(`${xs[to - 1].toFixed(2)},${ys[to - 1].toFixed(2)}`);
-  return out.join(' ');
+const toPx = (x, y) => [map.width / 2 + (x - map.cx) * map.scale, map.height / 2 - (y - map.cy) * map.scale];
+const toWorld = (px, py) => [map.cx + (px - map.width / 2) / map.scale, map.cy - (py - map.height / 2) / map.scale];
+
+function resizeMap() {
+  const canvas = $('map');
+  map.dpr = window.devicePixelRatio || 1;
+  map.width = canvas.clientWidth;
+  map.height = canvas.clientHeight;
+  canvas.width = Math.round(map.width * map.dpr);
+  canvas.height = Math.round(map.height * map.dpr);
+  map.layer = document.createElement('canvas');
+  map.layer.width = canvas.width;
+  map.layer.height = canvas.height;
+  if (!map.userView) fitView();
+  map.pathsDirty = page.mapDirty = true;
+}
+
+function polyline(ctx, points) {
+  ctx.beginPath();
+  points.forEach((p, k) => {
+    const [px, py] = toPx(p[0], p[1]);
+    if (k === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+  });
+  ctx.stroke();
+}
+
+function drawPathLayer() {
+  const ctx = map.layer.getContext('2d');
+  ctx.setTransform(map.dpr, 0, 0, map.dpr, 0, 0);
+  ctx.clearRect(0, 0, map.width, map.height);
+  ctx.strokeStyle = '#999';
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash([6, 4]);
+  for (const v of fleet.values()) for (const segment of v.segments) polyline(ctx, segment);
+  map.pathsDirty = false;
+}
+
+// The trail from..to-1, every n-th point and the last one.
+function trail(ctx, v, to, most) {
+  const c = v.cols;
+  const step = Math.max(1, Math.ceil(to / most));
+  ctx.beginPath();
+  for (let i = 0; i < to; i += step) {
+    const [px, py] = toPx(c.x[i], c.y[i]);
+    if (i === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+  }
+  const [px, py] = toPx(c.x[to - 1], c.y[to - 1]);
+  ctx.lineTo(px, py);
+  ctx.stroke();
 }
 
 // The index one past the last sample at or before the page's time.
@@ -147,35 +194,79 @@ function endIndex(v) {
   return Math.max(lo, 1);
 }
 
-function drawVehicle(v) {
+function drawVehicle(ctx, v) {
   const end = endIndex(v);
-  if (end === 0) return;
+  if (end === 0 || v.cols.t.length === 0) return;
   const c = v.cols;
   const i = end - 1;
   const x = c.x[i];
   const y = c.y[i];
   grow(x, y);
+  const selected = v.id === page.selected;
   const big = fleet.size > BIG_FLEET;
-  const most = v.id === page.selected ? 4 * TRAIL_DRAWN : big ? TRAIL_DRAWN / 3 : TRAIL_DRAWN;
-  v.label.style.display = big && v.id !== page.selected ? 'none' : '';
-  v.trail.setAttribute('points', decimated(c.x, c.y, 0, end, most));
-  const live = page.mode === 'live';
-  v.predicted.setAttribute('points', live ? v.prediction.map((p) => p.join(',')).join(' ') : '');
-  const s = page.markerScale || 1;
-  v.marker.setAttribute('transform', `translate(${x},${y}) rotate(${c.psi[i] * DEG}) scale(${s})`);
+  const line = c.line[i];
+  if (line >= 0 && v.segments[line]) {
+    ctx.setLineDash([]);
+    ctx.strokeStyle = '#e60';
+    ctx.lineWidth = 2.5;
+    polyline(ctx, v.segments[line]);
+  }
+  ctx.setLineDash([]);
+  ctx.strokeStyle = v.color;
+  ctx.globalAlpha = 0.8;
+  ctx.lineWidth = selected ? 2 : 1.5;
+  trail(ctx, v, end, selected ? 4 * TRAIL_DRAWN : big ? TRAIL_DRAWN / 3 : TRAIL_DRAWN);
+  ctx.globalAlpha = 1;
+  if (page.mode === 'live' && v.prediction.length > 1) {
+    ctx.setLineDash([4, 3]);
+    ctx.strokeStyle = '#0a0';
+    ctx.lineWidth = 2;
+    polyline(ctx, v.prediction);
+  }
+  const [px, py] = toPx(x, y);
+  glyph(ctx, px, py, c.psi[i], v.color, selected);
+  v.marker.style.transform = `translate(${px.toFixed(1)}px, ${py.toFixed(1)}px)`;
   v.marker.dataset.x = x.toFixed(3);
   v.marker.dataset.y = y.toFixed(3);
   v.marker.dataset.t = c.t[i].toFixed(3);
-  const line = c.line[i];
-  if (line !== v.activeLine && v.segmentLines) {
-    v.segmentLines.forEach((e, k) => e.classList.toggle('active', k === line));
-    v.activeLine = line;
+  v.label.style.display = big && !selected ? 'none' : '';
+}
+
+// A triangle along the heading (counter-clockwise from x; the canvas's y
+// points down, hence -psi).
+function glyph(ctx, px, py, psi, color, selected) {
+  ctx.save();
+  ctx.translate(px, py);
+  ctx.rotate(-psi);
+  ctx.beginPath();
+  ctx.moveTo(9, 0);
+  ctx.lineTo(-5, 5);
+  ctx.lineTo(-5, -5);
+  ctx.closePath();
+  ctx.fillStyle = color;
+  ctx.fill();
+  if (selected) {
+    ctx.setLineDash([]);
+    ctx.strokeStyle = '#000';
+    ctx.lineWidth = 1.5;
+    ctx.stroke();
   }
+  ctx.restore();
 }
 
 function drawMap() {
-  for (const v of fleet.values()) drawVehicle(v);
+  if (!map.width) resizeMap();
+  if (map.pathsDirty) drawPathLayer();
+  const ctx = $('map').getContext('2d');
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.clearRect(0, 0, map.layer.width, map.layer.height);
+  ctx.drawImage(map.layer, 0, 0);
+  ctx.setTransform(map.dpr, 0, 0, map.dpr, 0, 0);
+  ctx.lineJoin = 'round';
+  for (const v of fleet.values()) if (v.id !== page.selected) drawVehicle(ctx, v);
   const v = fleet.get(page.selected);
+  if (v) drawVehicle(ctx, v);  // on top
+  $('map').dataset.scale = map.scale.toFixed(4);
   if (v && page.mode === 'live' && v.received.length) {
     // NavState taken by the viewer -> drawn here (one machine, one clock).
     // And from the NavState's own stamp (wall-clock time in a real-time
@@ -187,6 +278,61 @@ function drawMap() {
     $('stats').dataset.delayMs = mean(0).toFixed(1);
     $('stats').dataset.stampDelayMs = mean(1).toFixed(1);
   }
+}
+
+function zoomAt(px, py, factor) {
+  const [wx, wy] = toWorld(px, py);
+  map.scale *= factor;
+  map.cx = wx - (px - map.width / 2) / map.scale;
+  map.cy = wy + (py - map.height / 2) / map.scale;
+  map.userView = true;
+  map.pathsDirty = page.mapDirty = true;
+}
+
+// The vehicle drawn nearest to a point of the canvas, within 15 px.
+function vehicleNear(px, py) {
+  let best = null;
+  let bestDistance = 15;
+  for (const v of fleet.values()) {
+    const i = endIndex(v) - 1;
+    if (i < 0 || v.cols.t.length === 0) continue;
+    const [vx, vy] = toPx(v.cols.x[i], v.cols.y[i]);
+    const distance = Math.hypot(vx - px, vy - py);
+    if (distance < bestDistance) [best, bestDistance] = [v, distance];
+  }
+  return best;
+}
+
+function mapInteraction() {
+  const canvas = $('map');
+  new ResizeObserver(() => resizeMap()).observe(canvas);
+  const at = (e) => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+  canvas.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    const [px, py] = at(e);
+    zoomAt(px, py, Math.exp(-e.deltaY / 500));
+  }, { passive: false });
+  canvas.addEventListener('mousedown', (e) => { map.drag = { at: at(e), moved: false }; });
+  window.addEventListener('mouseup', (e) => {
+    const drag = map.drag;
+    map.drag = null;
+    if (drag && !drag.moved && e.target === canvas) {
+      const v = vehicleNear(...at(e));
+      if (v) select(v.id);
+    }
+  });
+  canvas.addEventListener('mousemove', (e) => {
+    if (!map.drag) return;
+    const [px, py] = at(e);
+    const [dx, dy] = [px - map.drag.at[0], py - map.drag.at[1]];
+    if (Math.abs(dx) + Math.abs(dy) < 3 && !map.drag.moved) return;
+    map.drag = { at: [px, py], moved: true };
+    map.cx -= dx / map.scale;
+    map.cy += dy / map.scale;
+    map.userView = true;
+    map.pathsDirty = page.mapDirty = true;
+  });
+  canvas.addEventListener('dblclick', () => { map.userView = false; fitView(); });
 }
 
 // ----------------------------------------------------------- the plots
@@ -212,6 +358,62 @@ function makePlots() {
   };
 }
 
+// Replay: every run in the same plots (d, r_ref against the bound, solve
+// time), the selected one drawn thicker; made again when the selection
+// changes, as uPlot's series are fixed when it is made.
+function makeReplayPlots() {
+  const runs = [...fleet.values()];
+  if (!page.plots || runs.length === 0) return;
+  for (const plot of Object.values(page.plots)) plot.destroy();
+  const each = (label) => runs.map((v) => ({ label: `${v.id} ${label}`, stroke: v.color, spanGaps: true,
+                                             width: v.id === page.selected ? 2.5 : 1.25 }));
+  page.plots = {
+    track: makePlot('plot-track', 'cross-track d (m), every run', each('d m')),
+    r: makePlot('plot-r', 'r_ref (deg/s) of every run against the bound',
+      [...each('r_ref'), { label: '+r_max', stroke: '#555', dash: [6, 4] },
+       { label: '-r_max', stroke: '#555', dash: [6, 4] }]),
+    solver: makePlot('plot-solver', 'solve time (ms), every run', each('solve ms')),
+  };
+  page.plotsDirty = true;
+}
+
+// One run's column up to the slider's time, every n-th: [t, values].
+function runColumn(v, field, scale) {
+  const end = endIndex(v);
+  const step = Math.max(1, Math.ceil(end / PLOT_POINTS));
+  const t = [];
+  const values = [];
+  for (let i = 0; i < end; i += step) {
+    t.push(v.cols.t[i]);
+    values.push(v.cols[field][i] * scale);
+  }
+  return [t, values];
+}
+
+function drawReplayPlots() {
+  const runs = [...fleet.values()];
+  const selected = fleet.get(page.selected);
+  if (!selected || !page.plots) return;
+  const joined = (field, scale) => uPlot.join(runs.map((v) => runColumn(v, field, scale)));
+  const bound = selected.r_max * DEG;
+  const r = joined('r_ref', DEG);
+  const upper = r[0].map(() => bound);
+  const lower = r[0].map(() => -bound);
+  page.plots.track.setData(joined('d', 1));
+  page.plots.r.setData([...r, upper, lower]);
+  page.plots.solver.setData(joined('solve_ms', 1));
+  $('plot-r').dataset.runs = runs.length;
+  markBounds(upper, lower, selected.r_max);
+  drawStatus(selected);
+}
+
+// What the test reads: the bound lines handed to uPlot, and their value.
+function markBounds(upper, lower, rMax) {
+  const drawn = [upper, lower].filter((s) => s.length > 0 && Number.isFinite(s[0])).length;
+  $('plot-r').dataset.boundLines = drawn;
+  $('plot-r').dataset.rMax = Number.isFinite(rMax) ? rMax.toFixed(4) : '';
+}
+
 // The selected vehicle's columns over the plotted window, every n-th.
 function plotColumns(v) {
   const end = endIndex(v);
@@ -227,6 +429,7 @@ function plotColumns(v) {
 }
 
 function drawPlots() {
+  if (page.mode === 'replay') return drawReplayPlots();
   const v = fleet.get(page.selected);
   if (!v || !page.plots) return;
   const c = plotColumns(v);
@@ -236,10 +439,7 @@ function drawPlots() {
   page.plots.track.setData([c.t, c.d, c.beta]);
   page.plots.r.setData([c.t, c.r, c.r_ref, upper, lower]);
   page.plots.solver.setData([c.t, c.solve, c.it]);
-  // What the test reads: the bound lines handed to uPlot, and their value.
-  const drawn = [upper, lower].filter((s) => s.length > 0 && Number.isFinite(s[0])).length;
-  $('plot-r').dataset.boundLines = drawn;
-  $('plot-r').dataset.rMax = Number.isFinite(v.r_max) ? v.r_max.toFixed(4) : '';
+  markBounds(upper, lower, v.r_max);
   drawStatus(v);
 }
 
@@ -349,6 +549,7 @@ function startReplay(data) {
     for (const row of run.rows) append(v, row);
     v.info = { status: run.rows.length ? run.rows[run.rows.length - 1].status : '', law: run.id };
   }
+  makeReplayPlots();
   const starts = data.runs.map((r) => r.rows[0].t);
   const ends = data.runs.map((r) => r.rows[r.rows.length - 1].t);
   page.t0 = Math.min(...starts);
@@ -373,6 +574,7 @@ function startLive() {
 
 async function main() {
   makePlots();
+  mapInteraction();
   $('vehicle').addEventListener('change', () => select($('vehicle').value));
   frameLoop();
   const mode = await (await fetch('api/mode')).json();

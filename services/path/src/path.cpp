@@ -182,4 +182,17 @@ void require_flyable_turns(const std::string& field, double turn_radius, double 
                               std::to_string(rad_to_deg(r_max)) + " deg/s");
 }
 
+std::vector<std::vector<Point>> polylines(const Path& path, double arc_step) {
+  std::vector<std::vector<Point>> out;
+  for (const PathSegment& segment : path.segments()) {
+    const Segment& g = segment.geometry;
+    const double turned = std::abs(g.curvature()) * g.length();
+    const int steps = g.is_arc() ? std::max(2, static_cast<int>(std::ceil(turned / arc_step))) : 1;
+    std::vector<Point> line;
+    for (int i = 0; i <= steps; ++i) line.push_back(g.point_at(g.length() * i / steps));
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
 }  // namespace mpcg::path

@@ -110,4 +110,9 @@ class Path {
 void require_flyable_turns(const std::string& field, double turn_radius, double speed,
                            double r_max);
 
+/// The path for drawing: one polyline per segment, in order (a line's two
+/// ends; an arc's points at most `arc_step` rad of turn apart, both ends
+/// included).
+std::vector<std::vector<Point>> polylines(const Path& path, double arc_step);
+
 }  // namespace mpcg::path

@@ -1,0 +1,90 @@
+// mpcg plot as a user runs it: the figures of a simulated run, what they
+// drew (plot.json: rows, the path's segments, the bound), and bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/run_mpcg.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using mpcg::test::Outcome;
+using mpcg::test::run_mpcg;
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mpcg_test_cli_plot_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// An L of two legs joined by an arc of 5 m: three segments; 30 s at Ts =
+// 0.125 s: 241 rows; the bound 15 deg/s.
+class PlotOfARun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    run_ = fresh_directory("run");
+    const Outcome simulated = run_mpcg(
+        "simulate --waypoints '0,0;30,0;30,30' --turn-radius 5 --rmax-deg 15 --duration 30 "
+        "--d0 2 --out " +
+        run_.string());
+    ASSERT_EQ(simulated.status, 0) << simulated.output;
+  }
+  static fs::path run_;
+};
+fs::path PlotOfARun::run_;
+
+TEST_F(PlotOfARun, DrawsThePathTheErrorsTheYawRateAgainstItsBoundAndTheSolver) {
+  const fs::path out = fresh_directory("figures");
+  const Outcome plotted = run_mpcg("plot " + run_.string() + " --out " + out.string());
+  ASSERT_EQ(plotted.status, 0) << plotted.output;
+  for (const char* figure : {"path.png", "errors.png", "yaw_rate.png", "solver.png"}) {
+    ASSERT_TRUE(fs::is_regular_file(out / figure)) << figure;
+    EXPECT_GT(fs::file_size(out / figure), 10000u) << figure;  // a drawn figure, not an empty one
+  }
+  const nlohmann::json drawn = nlohmann::json::parse(std::ifstream(out / "plot.json"));
+  EXPECT_EQ(drawn["rows"], 241);
+  EXPECT_EQ(drawn["figures"]["path.png"]["segments"], 3);  // line, arc, line
+  EXPECT_EQ(drawn["figures"]["path.png"]["vehicle"], 241);
+  EXPECT_DOUBLE_EQ(drawn["figures"]["yaw_rate.png"]["bound_deg"][0].get<double>(), 15.0);
+  EXPECT_DOUBLE_EQ(drawn["figures"]["yaw_rate.png"]["bound_deg"][1].get<double>(), -15.0);
+  EXPECT_EQ(drawn["figures"]["yaw_rate.png"]["r_ref"], 241);
+}
+
+TEST_F(PlotOfARun, ALogFileAndNoOutGoBesideTheLog) {
+  const fs::path copy = fresh_directory("beside");
+  fs::copy_file(run_ / "log.csv", copy / "log.csv");
+  const Outcome plotted = run_mpcg("plot " + (copy / "log.csv").string());
+  ASSERT_EQ(plotted.status, 0) << plotted.output;
+  EXPECT_TRUE(fs::is_regular_file(copy / "yaw_rate.png"));
+  // No summary.json beside it: no path, the default bound (20 deg/s).
+  const nlohmann::json drawn = nlohmann::json::parse(std::ifstream(copy / "plot.json"));
+  EXPECT_EQ(drawn["figures"]["path.png"]["segments"], 0);
+  EXPECT_DOUBLE_EQ(drawn["figures"]["yaw_rate.png"]["bound_deg"][0].get<double>(), 20.0);
+}
+
+TEST_F(PlotOfARun, BadInputIsRefusedNamingItAndWritesNothing) {
+  const fs::path dir = fresh_directory("bad");
+  std::ofstream(dir / "notes.md") << "# not a log\n";
+  const Outcome not_a_log = run_mpcg("plot " + (dir / "notes.md").string());
+  EXPECT_EQ(not_a_log.status, 2) << not_a_log.output;
+  EXPECT_NE(not_a_log.output.find("run"), std::string::npos) << not_a_log.output;
+  EXPECT_NE(not_a_log.output.find("not a log.csv"), std::string::npos) << not_a_log.output;
+
+  const Outcome missing = run_mpcg("plot " + (dir / "nothing").string());
+  EXPECT_EQ(missing.status, 2) << missing.output;
+
+  std::ofstream(dir / "a-file") << "x";
+  const Outcome out_is_file =
+      run_mpcg("plot " + run_.string() + " --out " + (dir / "a-file").string());
+  EXPECT_EQ(out_is_file.status, 2) << out_is_file.output;
+  EXPECT_NE(out_is_file.output.find("--out"), std::string::npos) << out_is_file.output;
+  EXPECT_FALSE(fs::exists(dir / "path.png"));
+}
+
+}  // namespace
