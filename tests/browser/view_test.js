@@ -32,9 +32,9 @@ function check(ok, what) {
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // A child whose output goes to OUT/NAME.log; resolves with the URL the viewer prints.
-function start(name, argv) {
+function start(name, argv, env) {
   const log = fs.openSync(path.join(args.out, `${name}.log`), 'w');
-  const child = spawn(args.mpcg, argv, { stdio: ['ignore', 'pipe', log] });
+  const child = spawn(args.mpcg, argv, { stdio: ['ignore', 'pipe', log], env: { ...process.env, ...env } });
   children.push(child);
   let out = '';
   return new Promise((resolve, reject) => {
@@ -131,7 +131,9 @@ async function live(ros2) {
     await waitForFile(path.join(out, 'scenario.yaml'), 20000);
     viewArgs = [...viewArgs, '--ros2', '--namespace', 'asv1', '--config', path.join(out, 'scenario.yaml')];
   }
-  const { url } = await start('view', viewArgs);
+  // launch --ros2 keeps its processes on loopback (ROS_LOCALHOST_ONLY=1),
+  // as a ROS 2 node beside it would be told to.
+  const { url } = await start('view', viewArgs, ros2 ? { ROS_LOCALHOST_ONLY: '1' } : {});
   const { browser, page } = await openPage(url);
   const id = ros2 ? 'asv1' : 'asv-1';
   await page.waitForFunction((v) => {
