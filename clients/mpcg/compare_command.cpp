@@ -135,19 +135,42 @@ void write_report(const fs::path& file, const nlohmann::json& compare, bool with
   if (!md) throw std::runtime_error("error writing " + file.string());
 }
 
-int run_compare(const CompareOptions& options, const scenarios::ScenarioOptions& settings) {
+/// Every scheme's scenario, each law parsed and the scenario checked, before
+/// anything runs (InputError "schemes" for an unknown law).
+std::vector<SchemeRun> planned_runs(const CompareOptions& options,
+                                    const scenarios::ScenarioOptions& settings) {
   const Scenario base = settings.build(base_scenario(options.scenario));
   std::vector<SchemeRun> runs;
   for (const std::string& name : options.schemes) {
     Scenario scenario = base;
     scenario.guidance = guidance::parse_law(name, "schemes");
-    std::printf("running %s ...\n", name.c_str());
+    scenarios::validate(scenario);
+    runs.push_back({name, scenario, {}});
+  }
+  return runs;
+}
+
+/// The files of a previous comparison in --out (refused, as a run directory).
+std::vector<std::string> compare_result_files(const CompareOptions& options) {
+  std::vector<std::string> files = {"compare.json", "report.md"};
+  for (const std::string& name : options.schemes) files.push_back(name + "/log.csv");
+  return files;
+}
+
+int run_compare(const CompareOptions& options, const scenarios::ScenarioOptions& settings) {
+  std::vector<SchemeRun> runs = planned_runs(options, settings);
+  simulation::prepare_run_directory(options.out, "out", compare_result_files(options));
+  // All runs first: one that throws leaves nothing written.
+  for (SchemeRun& run : runs) {
+    std::printf("running %s ...\n", run.name.c_str());
     std::fflush(stdout);
-    runs.push_back({name, scenario, simulation::run_closed_loop(scenario)});
-    simulation::write_run(fs::path(options.out) / name, scenario, runs.back().result);
+    run.result = simulation::run_closed_loop(run.scenario);
+  }
+  for (const SchemeRun& run : runs) {
+    simulation::write_run(fs::path(options.out) / run.name, run.scenario, run.result);
   }
   const nlohmann::json compare = compare_json(options.scenario, runs);
-  std::ofstream(fs::path(options.out) / "compare.json") << compare.dump(2) << '\n';
+  simulation::write_file_atomically(fs::path(options.out) / "compare.json", compare.dump(2) + "\n");
   const bool figures = !options.no_plots && draw_figures(options.plot_script, options.out);
   write_report(fs::path(options.out) / "report.md", compare, figures);
   std::ostringstream table;

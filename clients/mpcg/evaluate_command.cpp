@@ -46,8 +46,18 @@ void print_table(const std::vector<simulation::LegResult>& legs) {
 int run_evaluate(const EvaluateOptions& options) {
   require_positive("epsilon", options.epsilon);
   require_non_negative("rmax-deg", options.rmax_deg);
-  const std::vector<simulation::LogRow> log = simulation::read_log_csv(options.log);
-  if (log.size() < 2) throw InputError("log", "needs at least two rows");
+  const std::vector<simulation::LogRow> all = simulation::read_log_csv(options.log);
+  // A recorder's rows without guidance and rows back in time (a repeated or
+  // late NavState) are left out, as the recorder's summary.json leaves them.
+  simulation::SkippedRows skipped;
+  const std::vector<simulation::LogRow> log = simulation::usable_rows(all, &skipped);
+  if (skipped.total() > 0) {
+    std::printf(
+        "mpcg evaluate: %zu of %zu rows left out: %zu without guidance (no_guidance), %zu "
+        "not after the row before (time_back)\n",
+        skipped.total(), all.size(), skipped.no_guidance, skipped.time_back);
+  }
+  if (log.size() < 2) throw InputError("log", "needs at least two usable rows");
   const std::vector<simulation::LegResult> legs =
       simulation::evaluate_legs(log, {options.epsilon, deg_to_rad(options.rmax_deg)});
   std::printf("mpcg evaluate: %s, %zu rows, %zu lines, epsilon = %g m\n", options.log.c_str(),
@@ -57,14 +67,13 @@ int run_evaluate(const EvaluateOptions& options) {
     const nlohmann::json out = {
         {"log", options.log},
         {"rows", log.size()},
+        {"rows_skipped", {{"no_guidance", skipped.no_guidance}, {"time_back", skipped.time_back}}},
         {"epsilon", options.epsilon},
         {"rmax_deg", options.rmax_deg},
         {"indices",
          legs.empty() ? nlohmann::json(nullptr) : simulation::indices_json(legs.front().indices)},
         {"legs", simulation::legs_json(legs)}};
-    std::ofstream file(options.json_file);
-    file << out.dump(2) << '\n';
-    if (!file) throw std::runtime_error("cannot write " + options.json_file);
+    simulation::write_file_atomically(options.json_file, out.dump(2) + "\n");
     std::printf("wrote %s\n", options.json_file.c_str());
   }
   return 0;

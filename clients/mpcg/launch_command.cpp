@@ -16,14 +16,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/process/child_process.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/ros2/profile.hpp"
+#include "mpcg/simulation/run_output.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {
@@ -64,20 +67,86 @@ std::string write_default_scenario(const fs::path& out) {
   return file.string();
 }
 
+constexpr double kProgressEvery = 5.0;  // s of wall time between progress lines
+
+// The recorder's log.csv as it grows (it is written row by row), for the
+// launch's progress lines: rows, the active line, legs done, solver health.
+class LogProgress {
+ public:
+  explicit LogProgress(fs::path file) : file_(std::move(file)) {}
+
+  void poll() {
+    std::ifstream in(file_);
+    if (!in) return;
+    in.seekg(static_cast<std::streamoff>(offset_));
+    std::string text;
+    // A last line without its newline is still being written: read it later.
+    while (std::getline(in, text) && !in.eof()) {
+      offset_ += text.size() + 1;
+      const std::vector<std::string> cells = split(text);
+      if (columns_.empty()) {
+        for (std::size_t i = 0; i < cells.size(); ++i) columns_[cells[i]] = i;
+        continue;
+      }
+      take(cells);
+    }
+  }
+
+  std::string line() const {
+    char text[200];
+    if (rows_ == 0) return "no rows yet";
+    std::snprintf(text, sizeof text,
+                  "t = %.1f s, %zu rows, line %s (%zu legs done), %zu solver failures", t_, rows_,
+                  line_.c_str(), legs_done_, failures_);
+    return text;
+  }
+
+ private:
+  static std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream stream(text);
+    while (std::getline(stream, cell, ',')) cells.push_back(cell);
+    return cells;
+  }
+
+  std::string cell(const std::vector<std::string>& cells, const char* column) const {
+    const auto found = columns_.find(column);
+    return found != columns_.end() && found->second < cells.size() ? cells[found->second] : "";
+  }
+
+  void take(const std::vector<std::string>& cells) {
+    ++rows_;
+    t_ = std::atof(cell(cells, "t").c_str());
+    const std::string line = cell(cells, "line");
+    if (!line_.empty() && line != line_) ++legs_done_;
+    line_ = line;
+    if (cell(cells, "solver_status") == "failed") ++failures_;
+  }
+
+  fs::path file_;
+  std::size_t offset_ = 0;
+  std::map<std::string, std::size_t> columns_;
+  std::size_t rows_ = 0;
+  double t_ = 0.0;
+  std::string line_;
+  std::size_t legs_done_ = 0;
+  std::size_t failures_ = 0;
+};
+
 class Launch {
  public:
   explicit Launch(const LaunchOptions& o) : o_(o) {}
 
   int run() {
-    // The children get explicit --dds and --domain: a bad variable is
-    // refused here, before anything starts.
-    process::check_environment(o_.process);
-    fs::create_directories(o_.out);
+    check_everything();
+    // A run directory of its own: one holding a previous run's results is
+    // refused (exit 2 naming --out), so they never sit beside this run's logs.
+    simulation::prepare_run_directory(o_.out, "out");
     for (const char* name :
          {"mission", "guidance_server", "low_level_controller", "vehicle_sim", "recorder"}) {
       fs::remove(fs::path(o_.out) / (std::string(name) + ".log"));
     }
-    check_security();
     config_ = o_.config.empty() ? write_default_scenario(o_.out) : o_.config;
     if (o_.process.ros2) {
       start_ros2();
@@ -173,6 +242,26 @@ class Launch {
     children_.emplace_back(name, argv, (fs::path(o_.out) / (name + ".log")).string());
   }
 
+  /// What each child would refuse at its start, refused here before any
+  /// starts (InputError naming the flag, exit 2): the environment (the
+  /// children get explicit --dds and --domain), every vendor, the security
+  /// files, and the scenario as the mission client, the controller and the
+  /// vehicle read it (its keys, waypoints, guidance law, preset).
+  void check_everything() const {
+    process::check_environment(o_.process);
+    const std::pair<const char*, const std::string*> vendors[] = {
+        {"dds-mission", &o_.dds_mission},
+        {"dds-guidance", &o_.dds_guidance},
+        {"dds-controller", &o_.dds_controller},
+        {"dds-vehicle", &o_.dds_vehicle},
+        {"dds-recorder", &o_.dds_recorder}};
+    for (const auto& [flag, vendor] : vendors) {
+      if (!vendor->empty()) dds::parse_vendor(*vendor, flag);
+    }
+    check_security();
+    check_launch_mission(o_.config, o_.preset, o_.vehicle, o_.process.ros2);
+  }
+
   /// A missing security file of any child is reported before anything starts
   /// (InputError "secure" naming the file).
   void check_security() const {
@@ -193,7 +282,16 @@ class Launch {
 
   int wait_for_recorder() {
     const double start = process::monotonic_seconds();
+    double last_progress = start;
+    LogProgress progress(fs::path(o_.out) / "log.csv");
     while (!process::stop_requested()) {
+      if (process::monotonic_seconds() - last_progress >= kProgressEvery) {
+        // On stderr, as mpcg tune's progress.
+        last_progress = process::monotonic_seconds();
+        progress.poll();
+        std::fprintf(stderr, "mpcg launch: %.0f s: %s\n", last_progress - start,
+                     progress.line().c_str());
+      }
       for (process::ChildProcess& child : children_) {
         const std::optional<int> status = child.wait_for(0ms);
         if (!status) continue;
@@ -312,6 +410,8 @@ CommandRunner add_launch_command(CLI::App& app) {
   return [command, o]() {
     if (!command->parsed()) return -1;
     if (!o->preset.empty()) scenarios::parse_preset(o->preset, "preset");  // before any process
+    require_positive("timeout", o->timeout);
+    if (command->count("--duration") > 0) require_positive("duration", o->duration);
     check_profile_flags(*command, *o);
     process::install_stop_handlers();
     Launch launch(*o);

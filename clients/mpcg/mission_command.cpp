@@ -149,7 +149,13 @@ int run_ros2_mission(const MissionOptions& o) {
   return 0;
 }
 
-int run_mission(const MissionOptions& o) {
+struct MissionMessages {
+  msg::Mission mission;
+  std::optional<msg::GuidanceConfig> config;
+};
+
+/// What run_mission publishes, checked as the server checks it (InputError).
+MissionMessages mission_messages(const MissionOptions& o) {
   const scenarios::Scenario scenario = mission_scenario(o);
   std::optional<msg::GuidanceConfig> config;
   msg::Mission mission = default_lawnmower_mission(o.vehicle, o.surge);
@@ -171,7 +177,11 @@ int run_mission(const MissionOptions& o) {
   mission.turn_radius = scenario.turn_radius;
   if (!o.guidance.empty()) mission.guidance_law = guidance::parse_law(o.guidance);
   checks::check(mission);  // refuse to publish what the server would reject
+  return {mission, config};
+}
 
+int run_mission(const MissionOptions& o) {
+  const auto [mission, config] = mission_messages(o);
   auto participant = process::make_participant(o.process, "mpcg-mission");
   auto missions = participant->create_writer<msg::Mission>();
   missions.write(mission);
@@ -204,6 +214,21 @@ constexpr double kLawnmowerSpacing = 5.0;  // m
 constexpr int kLawnmowerLegs = 4;
 
 }  // namespace
+
+void check_launch_mission(const std::string& config, const std::string& preset,
+                          const std::string& vehicle, bool ros2) {
+  MissionOptions o;
+  o.config = config;
+  o.preset = preset;
+  o.vehicle = vehicle;
+  if (!ros2) {
+    mission_messages(o);
+    return;
+  }
+  if (mission_scenario(o).guidance != msg::GuidanceLaw::kMpc) {
+    throw InputError("guidance", "only yaw-rate laws (mpc) fly in the ROS 2 profile");
+  }
+}
 
 double default_lawnmower_turn_radius() {
   return 0.5 * kLawnmowerSpacing;  // a semicircle from one survey leg to the next

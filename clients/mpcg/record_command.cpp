@@ -13,13 +13,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/common/angles.hpp"
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
@@ -32,8 +36,6 @@ namespace mpcg::cli {
 namespace {
 
 using namespace std::chrono_literals;
-
-constexpr double kEstimateGrace = 2.0;  // s
 
 // What the topics said about one seq.
 struct Entry {
@@ -69,6 +71,22 @@ std::pair<const char*, const char*> status_and_source(msg::SolverStatus status) 
   return {"none", "law"};
 }
 
+// Rows go to log.csv as they come (crash-safe recording, docs/reliability.md):
+// each NavState waits at most kRowGrace s of wall time for its reference,
+// command and estimate, is written in the order the NavStates came, and
+// what is written is flushed at once. Only the rows still waiting and a
+// bounded window of seqs stay in memory.
+constexpr double kRowGrace = 0.5;              // s
+constexpr std::size_t kRememberedSeqs = 4096;  // to mark a repeated seq
+constexpr std::size_t kMaxEarlyParts = 4096;   // answers waiting for their NavState
+constexpr double kProgressEvery = 5.0;         // s of wall time between progress lines
+
+// A NavState and what came for it, waiting to be written.
+struct Pending {
+  Entry entry;
+  double since = 0.0;  // wall time its NavState came
+};
+
 class Recorder {
  public:
   explicit Recorder(const RecordOptions& o) : o_(o) {
@@ -95,41 +113,58 @@ class Recorder {
 
   int run() {
     const double start = process::monotonic_seconds();
-    while (!process::stop_requested() && !done()) {
+    last_progress_ = start;
+    while (!process::stop_requested() && !finished_) {
       if (process::monotonic_seconds() - start > o_.timeout) {
         spdlog::error("mpcg record: timed out after {} s", o_.timeout);
         break;
       }
       wakeup_.wait(20ms);
       drain();
+      write_ready(false);
+      progress();
     }
-    drain();
-    return write(process::monotonic_seconds() - start);
+    if (!finished_) {
+      drain();
+      write_ready(true);  // stopped or timed out: what came is kept
+    }
+    return finish(process::monotonic_seconds() - start);
   }
 
  private:
   void drain() {
     for (auto& m : missions_.take()) {
-      if (m.vehicle_id == o_.vehicle) mission_ = m;
+      if (m.vehicle_id != o_.vehicle) continue;
+      mission_ = m;
+      path_.reset();  // the rows from now on use its path
     }
     for (auto& c : configs_.take()) {
       if (c.vehicle_id == o_.vehicle) config_ = c;
     }
+    const double now = process::monotonic_seconds();
     for (auto& n : navs_.take()) {
-      if (n.vehicle_id == o_.vehicle && !entries_[n.seq].nav) entries_[n.seq].nav = n;
+      if (n.vehicle_id != o_.vehicle) continue;
+      Pending pending{Entry{}, now};
+      const auto early = early_.find(n.seq);
+      if (early != early_.end()) {
+        pending.entry = std::move(early->second);
+        early_.erase(early);
+      }
+      pending.entry.nav = n;
+      pending_.push_back(std::move(pending));
     }
     for (auto& r : refs_.take()) {
-      if (r.vehicle_id != o_.vehicle || entries_[r.seq].ref) continue;
-      entries_[r.seq].ref = r;
-      if (r.mission_complete && !complete_seq_) complete_seq_ = r.seq;
+      if (r.vehicle_id != o_.vehicle) continue;
+      if (r.mission_complete) note_complete(r.seq);
+      attach(r.seq, &Entry::ref, r);
     }
     for (auto& c : commands_.take()) {
-      if (c.vehicle_id == o_.vehicle && !entries_[c.seq].command) entries_[c.seq].command = c;
+      if (c.vehicle_id == o_.vehicle) attach(c.seq, &Entry::command, c);
     }
     for (auto& e : estimates_ ? estimates_.take() : std::vector<msg::CurrentEstimate>{}) {
-      if (e.vehicle_id != o_.vehicle || entries_[e.seq].estimate) continue;
-      entries_[e.seq].estimate = e;
+      if (e.vehicle_id != o_.vehicle) continue;
       saw_estimate_ = true;
+      attach(e.seq, &Entry::estimate, e);
     }
     for (auto& st : statuses_.take()) {
       // Process-wide ones and this vehicle's (the server has one per vehicle).
@@ -139,11 +174,156 @@ class Recorder {
     }
   }
 
+  /// A reference, command or estimate to the NavState of its seq still
+  /// waiting (the newest one of that seq), or kept until its NavState comes.
+  template <typename T>
+  void attach(std::uint64_t seq, std::optional<T> Entry::*part, const T& value) {
+    for (auto it = pending_.rbegin(); it != pending_.rend(); ++it) {
+      if (it->entry.nav->seq != seq) continue;
+      if (!(it->entry.*part)) it->entry.*part = value;
+      return;
+    }
+    if (written_.count(seq) > 0) return;  // too late for its row
+    Entry& early = early_[seq];
+    if (!(early.*part)) early.*part = value;
+    while (early_.size() > kMaxEarlyParts) early_.erase(early_.begin());
+  }
+
+  void note_complete(std::uint64_t seq) {
+    mission_complete_ = true;
+    if (!complete_seq_) complete_seq_ = seq;
+    // Its row already written (the reference came after kRowGrace): done.
+    if (o_.until_complete && written_.count(seq) > 0) finished_ = true;
+  }
+
+  bool ready(const Pending& p, double now) const {
+    if (now - p.since > kRowGrace) return true;
+    if (!writer_ && !config_) return false;  // the header waits for the GuidanceConfig
+    const Entry& e = p.entry;
+    return e.ref && e.command && (!saw_estimate_ || e.estimate);
+  }
+
+  void write_ready(bool everything) {
+    const double now = process::monotonic_seconds();
+    bool wrote = false;
+    while (!finished_ && !pending_.empty() && (everything || ready(pending_.front(), now))) {
+      wrote = write_row(pending_.front().entry) || wrote;
+      pending_.pop_front();
+    }
+    if (wrote) writer_->flush();
+  }
+
+  void open_writer() {
+    std::optional<bool> estimating;
+    if (config_) {
+      try {
+        estimating = checks::to_estimator_settings(*config_).has_value();
+      } catch (const std::exception&) {
+      }
+    }
+    estimate_columns_ = saw_estimate_ || estimating.value_or(false);
+    writer_.emplace(log_file(), estimate_columns_, true);
+  }
+
+  std::filesystem::path log_file() const { return std::filesystem::path(o_.out) / "log.csv"; }
+
+  /// The marks of a row (LogRow::note) against the rows written before it.
+  std::string marks(std::uint64_t seq, double t, bool guided) const {
+    std::string note;
+    const auto add = [&note](const char* mark) {
+      note += (note.empty() ? "" : "+") + std::string(mark);
+    };
+    if (written_.count(seq) > 0) {
+      add("repeated");
+    } else if (last_seq_ && seq < *last_seq_) {
+      add("seq_back");
+    } else if (last_seq_ && seq > *last_seq_ + 1) {
+      add("seq_gap");
+    }
+    if (last_t_ && !(t > *last_t_)) add("time_back");
+    if (!guided) add("no_guidance");
+    return note;
+  }
+
+  // Writes the row of `e` unless past the end of the record; false if not.
+  bool write_row(const Entry& e) {
+    if (!origin_) {
+      // Lock-step stamps are simulation time from 0; real-time ones the epoch.
+      origin_ = e.nav->stamp.sec < 1000000000 ? 0.0 : e.nav->stamp.seconds();
+    }
+    const double t = e.nav->stamp.seconds() - *origin_;
+    if (!o_.until_complete && t > o_.duration + 1e-9) {
+      finished_ = true;
+      return false;
+    }
+    if (!writer_) open_writer();
+    if (e.estimate && !estimate_columns_ && !warned_estimate_) {
+      spdlog::warn(
+          "mpcg record: current estimates came after log.csv was begun without their columns");
+      warned_estimate_ = true;
+    }
+    simulation::LogRow r = row(e, t);
+    const std::uint64_t seq = e.nav->seq;
+    r.note = marks(seq, t, e.ref || e.command);
+    count_marks(r.note);
+    writer_->write(r);
+    remember(seq);
+    last_seq_ = seq;
+    last_t_ = last_t_ ? std::max(*last_t_, t) : t;
+    if (e.ref) {
+      ++answered_;
+      if (e.ref->solver_status == msg::SolverStatus::kFailed ||
+          e.ref->solver_status == msg::SolverStatus::kFallbackShifted ||
+          e.ref->solver_status == msg::SolverStatus::kFallbackSaturated) {
+        ++solver_failures_;
+      }
+    }
+    if (o_.until_complete ? complete_seq_ && written_.count(*complete_seq_) > 0
+                          : t >= o_.duration - 1e-9) {
+      finished_ = true;
+    }
+    return true;
+  }
+
+  void count_marks(const std::string& note) {
+    std::size_t begin = 0;
+    while (begin < note.size()) {
+      const std::size_t end = std::min(note.find('+', begin), note.size());
+      ++marked_[note.substr(begin, end - begin)];
+      begin = end + 1;
+    }
+  }
+
+  void remember(std::uint64_t seq) {
+    if (!written_.insert(seq).second) return;
+    written_order_.push_back(seq);
+    if (written_order_.size() > kRememberedSeqs) {
+      written_.erase(written_order_.front());
+      written_order_.pop_front();
+    }
+  }
+
+  // About every kProgressEvery s: rows, leg and solver health so far (stderr).
+  void progress() {
+    const double now = process::monotonic_seconds();
+    if (now - last_progress_ < kProgressEvery) return;
+    last_progress_ = now;
+    const std::size_t rows = writer_ ? writer_->rows() : 0;
+    std::fprintf(stderr,
+                 "mpcg record: %zu rows (t = %s s), line %d, %zu answered, %zu solver failures, "
+                 "%zu marked\n",
+                 rows, last_t_ ? std::to_string(*last_t_).c_str() : "n/a", line_, answered_,
+                 solver_failures_, marked_rows());
+  }
+
+  std::size_t marked_rows() const {
+    std::size_t n = 0;
+    for (const auto& [mark, count] : marked_) n += count;
+    return n;
+  }
+
   // The Status part of summary.json.
-  void add_statuses(const std::filesystem::path& file) const {
-    std::ifstream in(file);
-    nlohmann::json summary = nlohmann::json::parse(in);
-    in.close();
+  void add_statuses(nlohmann::json& summary) const {
     nlohmann::json processes = nlohmann::json::array();
     std::uint64_t deadline_misses = 0;
     for (const auto& [key, st] : last_status_) {
@@ -161,40 +341,6 @@ class Recorder {
     }
     summary["processes"] = processes;
     summary["deadline_misses_total"] = deadline_misses;
-    std::ofstream(file) << summary.dump(2) << "\n";
-  }
-
-  double t0() const {
-    for (const auto& [seq, e] : entries_) {
-      // Lock-step stamps are simulation time from 0; real-time ones the epoch.
-      if (e.nav) return e.nav->stamp.sec < 1000000000 ? 0.0 : e.nav->stamp.seconds();
-    }
-    return 0.0;
-  }
-
-  // The last row is there, and in a run that estimates the current its
-  // estimate too: that comes on a topic of its own, in no fixed order with
-  // the reference (waited for kEstimateGrace s of wall time at most).
-  bool done() {
-    const Entry* last = last_entry();
-    if (last == nullptr) return false;
-    if (!saw_estimate_ || last->estimate) return true;
-    const double now = process::monotonic_seconds();
-    if (!estimate_wait_since_) estimate_wait_since_ = now;
-    return now - *estimate_wait_since_ > kEstimateGrace;
-  }
-
-  const Entry* last_entry() const {
-    if (o_.until_complete && complete_seq_) {
-      const auto found = entries_.find(*complete_seq_);
-      return found != entries_.end() && found->second.nav ? &found->second : nullptr;
-    }
-    const double origin = t0();
-    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
-      if (!it->second.nav) continue;
-      return it->second.nav->stamp.seconds() - origin >= o_.duration - 1e-9 ? &it->second : nullptr;
-    }
-    return nullptr;
   }
 
   scenarios::Scenario scenario() const {
@@ -224,11 +370,21 @@ class Recorder {
     return s;
   }
 
-  std::optional<simulation::LogRow> row(const Entry& e, const std::optional<path::Path>& path,
-                                        double origin, int& line) const {
-    if (!e.nav || (!e.ref && !e.command)) return std::nullopt;
+  /// The path of the mission heard last (the config's without one).
+  const std::optional<path::Path>& path() {
+    if (!path_) {
+      try {
+        path_ = scenarios::mission_path(scenario());
+      } catch (const std::exception&) {
+        path_.emplace(std::nullopt);
+      }
+    }
+    return *path_;
+  }
+
+  simulation::LogRow row(const Entry& e, double t) {
     simulation::LogRow row;
-    row.t = e.nav->stamp.seconds() - origin;
+    row.t = t;
     row.x = e.nav->x;
     row.y = e.nav->y;
     row.psi = e.nav->psi;
@@ -238,17 +394,21 @@ class Recorder {
     row.y_nav = e.nav->y;
     if (e.ref) {
       row.r_ref = e.ref->r_ref;
-      if (e.ref->active_line >= 0) line = e.ref->active_line;
+      if (e.ref->active_line >= 0) line_ = e.ref->active_line;
       row.solve_ms = e.ref->solve_time * 1e3;
       row.iterations = e.ref->iterations;
       std::tie(row.solver_status, row.reference_source) = status_and_source(e.ref->solver_status);
-    } else {
+    } else if (e.command) {
       // No reference reached the recorder: a hold, or a command tracking a
       // reference whose writer died before it got here (a killed server).
       row.r_ref = e.command->yaw_rate;
       row.solver_status = "none";
       row.reference_source =
           e.command->mode == msg::ActuatorMode::kSafeHold ? "safe_hold" : "unrecorded";
+    } else {
+      // Neither came: written, marked no_guidance, left out of the indices.
+      row.solver_status = "none";
+      row.reference_source = "unrecorded";
     }
     if (e.command && e.command->mode == msg::ActuatorMode::kSafeHold) {
       // The vehicle got the hold, whatever reference came too late for it.
@@ -256,12 +416,12 @@ class Recorder {
       row.solver_status = "none";
       row.reference_source = "safe_hold";
     }
-    row.line = line;
-    if (path) {
+    row.line = line_;
+    if (const std::optional<path::Path>& p = path()) {
       // active_line is the segment of the path with its arcs, as in `mpcg simulate`.
-      const std::vector<path::PathSegment>& segments = path->segments();
+      const std::vector<path::PathSegment>& segments = p->segments();
       const path::Segment& segment =
-          segments[std::min<std::size_t>(static_cast<std::size_t>(line), segments.size() - 1)]
+          segments[std::min<std::size_t>(static_cast<std::size_t>(line_), segments.size() - 1)]
               .geometry;
       const path::LineFrame frame = segment.frame({row.x, row.y}, row.psi);
       row.s = frame.s;
@@ -273,33 +433,39 @@ class Recorder {
     return row;
   }
 
-  int write(double wall_s) {
+  // summary.json from log.csv read back, as `mpcg evaluate` reads it.
+  int finish(double wall_s) {
+    std::filesystem::create_directories(o_.out);
+    if (!writer_) open_writer();  // no row: a log.csv of its header
+    writer_->flush();
+    const std::size_t written = writer_->rows();
+    writer_.reset();
+    simulation::SkippedRows skipped;
     const scenarios::Scenario s = scenario();
-    std::optional<path::Path> path;
-    try {
-      path = scenarios::mission_path(s);
-    } catch (const std::exception&) {
-    }
     simulation::RunResult result;
-    const double origin = t0();
-    int line = 0;
-    for (const auto& [seq, e] : entries_) {
-      if (complete_seq_ && seq > *complete_seq_) break;
-      if (auto r = row(e, path, origin, line)) {
-        if (r->t > o_.duration + 1e-9) break;
-        result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(r->r_ref));
-        result.log.push_back(std::move(*r));
-      }
+    result.log = simulation::usable_rows(simulation::read_log_csv(log_file()), &skipped);
+    for (const simulation::LogRow& r : result.log) {
+      result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(r.r_ref));
     }
-    result.mission_complete = complete_seq_.has_value();
+    result.mission_complete = mission_complete_;
     result.legs = simulation::evaluate_legs(result.log, {s.epsilon, s.r_max});
     result.solver = simulation::solver_statistics(result.log);
     result.wall_s = wall_s;
-    simulation::write_run(o_.out, s, result);
-    add_statuses(std::filesystem::path(o_.out) / "summary.json");
+    nlohmann::json summary = simulation::summary_json(s, result);
+    nlohmann::json marked = nlohmann::json::object();
+    for (const auto& [mark, count] : marked_) marked[mark] = count;
+    summary["rows"] = {{"written", written},
+                       {"used", result.log.size()},
+                       {"skipped_no_guidance", skipped.no_guidance},
+                       {"skipped_time_back", skipped.time_back},
+                       {"marked", marked}};
+    add_statuses(summary);
+    simulation::write_file_atomically(std::filesystem::path(o_.out) / "summary.json",
+                                      summary.dump(2) + "\n");
     std::printf(
-        "mpcg record: vehicle '%s': %zu rows, %s, max |r_ref| = %.4f deg/s, %zu legs; wrote %s\n",
-        o_.vehicle.c_str(), result.log.size(),
+        "mpcg record: vehicle '%s': %zu rows (%zu marked, %zu left out of the indices), %s, "
+        "max |r_ref| = %.4f deg/s, %zu legs; wrote %s\n",
+        o_.vehicle.c_str(), written, marked_rows(), skipped.total(),
         result.mission_complete ? "mission complete" : "mission not complete",
         rad_to_deg(result.max_abs_r_ref), result.legs.size(), o_.out.c_str());
     return result.log.empty() ? 1 : 0;
@@ -316,12 +482,28 @@ class Recorder {
   dds::Reader<msg::GuidanceConfig> configs_;
   dds::Reader<msg::Status> statuses_;
   process::Wakeup wakeup_;
-  std::map<std::uint64_t, Entry> entries_;
+  std::deque<Pending> pending_;           // in the order their NavStates came
+  std::map<std::uint64_t, Entry> early_;  // answers before their NavState
+  std::set<std::uint64_t> written_;       // the last kRememberedSeqs seqs written
+  std::deque<std::uint64_t> written_order_;
+  std::optional<simulation::LogCsvWriter> writer_;
+  bool estimate_columns_ = false;
+  bool warned_estimate_ = false;
+  std::optional<std::optional<path::Path>> path_;  // unset: to compute
+  std::optional<double> origin_;
+  std::optional<std::uint64_t> last_seq_;
+  std::optional<double> last_t_;
+  int line_ = 0;
   std::optional<msg::Mission> mission_;
   std::optional<msg::GuidanceConfig> config_;
   std::optional<std::uint64_t> complete_seq_;
+  bool mission_complete_ = false;
+  bool finished_ = false;
   bool saw_estimate_ = false;
-  std::optional<double> estimate_wait_since_;
+  std::map<std::string, std::size_t> marked_;
+  std::size_t answered_ = 0;
+  std::size_t solver_failures_ = 0;
+  double last_progress_ = 0.0;
   std::map<std::pair<std::string, std::string>, msg::Status> last_status_;
 };
 
@@ -356,18 +538,24 @@ CommandRunner add_record_command(CLI::App& app) {
       ->capture_default_str();
   return [command, o]() {
     if (!command->parsed()) return -1;
-    process::install_stop_handlers();
+    // Every value before anything starts or is written (exit 2 naming it).
+    require_positive("duration", o->duration);
+    require_positive("timeout", o->timeout);
     if (o->process.ros2) {
       if (command->count("--vehicle") > 0) {
         throw InputError("vehicle", "with --ros2 the vehicle id is the --namespace");
       }
       o->ros2_namespace = ros2::normalize_namespace(o->ros2_namespace);
       if (o->frame_id.empty()) throw InputError("frame-id", "must not be empty");
+      simulation::prepare_run_directory(o->out, "out");
+      process::install_stop_handlers();
       return run_ros2_record(*o);
     }
     for (const std::string name : {"namespace", "frame-id"}) {
       if (command->count("--" + name) > 0) throw InputError(name, "needs --ros2");
     }
+    simulation::prepare_run_directory(o->out, "out");
+    process::install_stop_handlers();
     Recorder recorder(*o);
     return recorder.run();
   };

@@ -18,6 +18,12 @@ CommandRunner add_record_command(CLI::App& app);
 CommandRunner add_monitor_command(CLI::App& app);
 CommandRunner add_launch_command(CLI::App& app);
 
+/// What `mpcg launch` starts its mission client with, checked as that
+/// client checks it before publishing (InputError naming the field), so a
+/// bad config is refused before any process starts.
+void check_launch_mission(const std::string& config, const std::string& preset,
+                          const std::string& vehicle, bool ros2);
+
 /// The default mission (docs/scenarios.md): a lawnmower of 4 legs of
 /// 20 m, 5 m apart, from the origin along +x, at the scenario's U, turning
 /// on semicircles (default_lawnmower_turn_radius) from one leg to the next.

@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
+#include "mpcg/simulation/run_output.hpp"
 #include "mpcg/tuning/figures.hpp"
 #include "mpcg/tuning/output.hpp"
 #include "mpcg/tuning/tuner.hpp"
@@ -36,6 +37,39 @@ struct TuneOptions {
   std::string merge_out;
   std::string plot_dir;
   std::string bench_file;
+  std::string resume;  ///< an interrupted tuning's directory to continue
+};
+
+/// The files of a tuning directory: a new tuning refuses an --out holding any.
+const std::vector<std::string>& tuning_files() {
+  static const std::vector<std::string> files = {"config.yaml", "runs.json", "stage1.csv",
+                                                 "stage2.csv", tuning::kJournalFile};
+  return files;
+}
+
+// Each finished run goes to DIR/journal.jsonl at once (with config.yaml,
+// written at the first), so a killed tuning resumes with --resume DIR.
+class Journal {
+ public:
+  Journal(std::filesystem::path dir, std::string config_text)
+      : dir_(std::move(dir)), config_text_(std::move(config_text)) {}
+
+  void add(const tuning::StageData& stage, std::size_t run, const tuning::RunOutcome& outcome) {
+    if (!out_.is_open()) {
+      if (!std::filesystem::exists(dir_ / "config.yaml")) {
+        simulation::write_file_atomically(dir_ / "config.yaml", config_text_);
+      }
+      out_.open(dir_ / tuning::kJournalFile, std::ios::app | std::ios::binary);
+    }
+    out_ << tuning::journal_line(stage, run, outcome);
+    out_.flush();
+    if (!out_) throw std::runtime_error("cannot write " + (dir_ / tuning::kJournalFile).string());
+  }
+
+ private:
+  std::filesystem::path dir_;
+  std::string config_text_;
+  std::ofstream out_;
 };
 
 #ifndef MPCG_TUNE_PLOT_SCRIPT
@@ -150,11 +184,33 @@ bool complete(const tuning::TuningResults& results) {
          (!results.stage2 || results.stage2->complete());
 }
 
-int run_tune(const TuneOptions& o) {
-  if (o.config_file.empty()) throw InputError("config", "missing: mpcg tune CONFIG.yaml --out DIR");
-  if (o.out.empty()) throw InputError("out", "missing: mpcg tune CONFIG.yaml --out DIR");
+/// --resume DIR: the directory's config (the one given must be the same)
+/// and its journal; the output goes back into DIR.
+std::string resumed_config(TuneOptions& o) {
+  const std::filesystem::path dir = o.resume;
+  const std::string text = read_text(dir / "config.yaml", "resume");
+  if (!o.config_file.empty() && read_text(o.config_file, "config") != text) {
+    throw InputError("config", o.config_file + " is not the config of " + o.resume);
+  }
+  if (!o.out.empty() && std::filesystem::path(o.out) != dir) {
+    throw InputError("out", "with --resume DIR the output goes to DIR");
+  }
+  o.out = o.resume;
+  o.config_file = (dir / "config.yaml").string();
+  return text;
+}
+
+int run_tune(TuneOptions o) {
+  std::string text;
+  if (!o.resume.empty()) {
+    text = resumed_config(o);
+  } else {
+    if (o.config_file.empty())
+      throw InputError("config", "missing: mpcg tune CONFIG.yaml --out DIR");
+    if (o.out.empty()) throw InputError("out", "missing: mpcg tune CONFIG.yaml --out DIR");
+    text = read_text(o.config_file, "config");
+  }
   if (o.jobs < 0) throw InputError("jobs", "must be >= 0 (0: all cores)");
-  const std::string text = read_text(o.config_file, "config");
   const tuning::TuningConfig config = parse_config(text, o.config_file);
   tuning::TuneOptions options;
   options.stages = tuning::parse_stage_selection(o.stage);
@@ -168,6 +224,21 @@ int run_tune(const TuneOptions& o) {
     options.stage1_from = read_part(o.stage1_from, text, config, "stage1-from").stage1;
     if (!options.stage1_from) throw InputError("stage1-from", o.stage1_from + " has no stage 1");
   }
+  if (!o.resume.empty()) {
+    options.done =
+        tuning::read_journal(std::filesystem::path(o.out) / tuning::kJournalFile, config);
+  } else {
+    try {
+      simulation::prepare_run_directory(o.out, "out", tuning_files());
+    } catch (const InputError& error) {
+      throw InputError("out", error.reason() + " (or continue it: --resume " + o.out + ")");
+    }
+  }
+  Journal journal(o.out, text);
+  options.on_run = [&journal](const tuning::StageData& stage, std::size_t run,
+                              const tuning::RunOutcome& outcome) {
+    journal.add(stage, run, outcome);
+  };
   const auto start = std::chrono::steady_clock::now();
   const tuning::TuningResults results =
       tuning::tune(config, options, tuning::closed_loop_runner(config.limits, config.objective));
@@ -208,6 +279,7 @@ int run_merge(const TuneOptions& o) {
   for (const std::string& dir : o.merge_dirs)
     parts.push_back(read_part(dir, text, config, "merge"));
   const tuning::TuningResults merged = tuning::merge_results(parts);
+  simulation::prepare_run_directory(o.merge_out, "out", tuning_files());
   const auto files = tuning::write_outputs(o.merge_out, config, text, merged);
   std::printf("mpcg tune merge: %zu directories\n", o.merge_dirs.size());
   print_summary(config, merged, files);
@@ -231,6 +303,10 @@ CommandRunner add_tune_command(CLI::App& app) {
       ->capture_default_str();
   tune->add_option("--stage1-from", o->stage1_from,
                    "with --stage 2: start from the pick of this directory's complete stage 1")
+      ->check(CLI::ExistingDirectory);
+  tune->add_option("--resume", o->resume,
+                   "continue the interrupted tuning in this directory (its config.yaml and "
+                   "journal.jsonl): only the runs not yet finished run")
       ->check(CLI::ExistingDirectory);
   tune->add_flag("--no-progress", o->no_progress, "no progress on stderr");
   tune->add_flag("--no-plot", o->no_plot,

@@ -99,6 +99,7 @@ LogRow parse_row(const Header& header, const std::vector<std::string>& cells, st
   r.fix = whole("fix");
   r.fix_x = number("fix_x", false, std::nan(""));
   r.fix_y = number("fix_y", false, std::nan(""));
+  r.note = text("note");  // a recorder's marks (LogRow::note)
   // A log of a run that estimated the current (estimate_log_columns).
   if (header.has("nu_x_hat")) {
     r.estimate = EstimateColumns{number("nu_x_hat", false, std::nan("")),

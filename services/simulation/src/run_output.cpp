@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mpcg/common/angles.hpp"
+#include "mpcg/common/input_error.hpp"
 
 namespace mpcg::simulation {
 
@@ -62,30 +63,60 @@ const std::vector<const char*>& log_columns() {
 }
 
 void write_log_csv(const std::filesystem::path& file, const std::vector<LogRow>& log) {
-  std::ofstream out = open_for_writing(file);
+  LogCsvWriter writer(file, has_estimates(log), false);
+  for (const LogRow& row : log) writer.write(row);
+  writer.flush();
+}
+
+LogCsvWriter::LogCsvWriter(const std::filesystem::path& file, bool estimates, bool notes)
+    : file_(file), out_(open_for_writing(file)), estimates_(estimates), notes_(notes) {
   const auto& columns = log_columns();
-  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
-  const bool estimates = has_estimates(log);
-  if (estimates) {
-    for (const char* column : estimate_log_columns()) out << ',' << column;
+  for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
+  if (estimates_) {
+    for (const char* column : estimate_log_columns()) out_ << ',' << column;
   }
-  out << '\n';
+  if (notes_) out_ << ",note";
+  out_ << '\n';
+}
+
+void LogCsvWriter::write(const LogRow& row) {
   char buffer[512];
-  for (const LogRow& row : log) {
-    // %.17g keeps every double exact, so a log re-read gives the same indices.
-    std::snprintf(
-        buffer, sizeof buffer,
-        "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s,"
-        "%.17g,%.17g,%.17g,%d,%.17g,%.17g",
-        row.t, row.x, row.y, row.psi, row.u, row.r, row.r_ref, row.s, row.d, row.beta, row.d_int,
-        row.line, row.solve_ms, row.solver_status.c_str(), row.iterations,
-        row.reference_source.c_str(), row.psi_ref, row.x_nav, row.y_nav, row.fix, row.fix_x,
-        row.fix_y);
-    out << buffer;
-    if (estimates) write_estimate_cells(out, row.estimate);
-    out << '\n';
+  // %.17g keeps every double exact, so a log re-read gives the same indices.
+  std::snprintf(
+      buffer, sizeof buffer,
+      "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f,%s,%d,%s,"
+      "%.17g,%.17g,%.17g,%d,%.17g,%.17g",
+      row.t, row.x, row.y, row.psi, row.u, row.r, row.r_ref, row.s, row.d, row.beta, row.d_int,
+      row.line, row.solve_ms, row.solver_status.c_str(), row.iterations,
+      row.reference_source.c_str(), row.psi_ref, row.x_nav, row.y_nav, row.fix, row.fix_x,
+      row.fix_y);
+  out_ << buffer;
+  if (estimates_) write_estimate_cells(out_, row.estimate);
+  if (notes_) out_ << ',' << row.note;
+  out_ << '\n';
+  ++rows_;
+}
+
+void LogCsvWriter::flush() {
+  out_.flush();
+  if (!out_) throw std::runtime_error("error writing " + file_.string());
+}
+
+std::vector<LogRow> usable_rows(std::vector<LogRow> log, SkippedRows* skipped) {
+  SkippedRows counts;
+  std::vector<LogRow> kept;
+  kept.reserve(log.size());
+  for (LogRow& row : log) {
+    if (row.note.find("no_guidance") != std::string::npos) {
+      ++counts.no_guidance;
+    } else if (!kept.empty() && !(row.t > kept.back().t)) {
+      ++counts.time_back;
+    } else {
+      kept.push_back(std::move(row));
+    }
   }
-  if (!out) throw std::runtime_error("error writing " + file.string());
+  if (skipped != nullptr) *skipped = counts;
+  return kept;
 }
 
 nlohmann::json indices_json(const indices::EpisodeIndices& e) {
@@ -210,6 +241,44 @@ nlohmann::json summary_json(const scenarios::Scenario& scenario, const RunResult
   // Only with an estimate: a run without one keeps today's summary.
   if (has_estimates(result.log)) summary["current_estimate"] = current_estimate_json(result.log);
   return summary;
+}
+
+const std::vector<std::string>& run_result_files() {
+  static const std::vector<std::string> files = {"log.csv", "summary.json"};
+  return files;
+}
+
+void prepare_run_directory(const std::filesystem::path& directory, const std::string& flag,
+                           const std::vector<std::string>& results) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(directory, error) && !fs::is_directory(directory, error)) {
+    throw InputError(flag, "'" + directory.string() + "' is a file, not a directory");
+  }
+  std::string found;
+  for (const std::string& name : results) {
+    if (fs::exists(directory / name, error)) found += (found.empty() ? "" : ", ") + name;
+  }
+  if (!found.empty()) {
+    throw InputError(flag, "'" + directory.string() + "' holds a previous run (" + found +
+                               "): give a new directory or remove it");
+  }
+  fs::create_directories(directory, error);
+  if (error || !fs::is_directory(directory)) {
+    throw InputError(flag, "cannot create '" + directory.string() +
+                               "': " + (error ? error.message() : "not a directory"));
+  }
+}
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path partial = file.string() + ".partial";
+  {
+    std::ofstream out = open_for_writing(partial);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("error writing " + partial.string());
+  }
+  std::filesystem::rename(partial, file);
 }
 
 void write_run(const std::filesystem::path& directory, const scenarios::Scenario& scenario,

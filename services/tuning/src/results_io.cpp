@@ -1,6 +1,7 @@
 // runs.json: the raw outcomes, the one input a merge needs besides the config.
 // nlohmann writes doubles so that they read back bit for bit, which is what
 // makes a merge score exactly as the unsharded run did.
+#include <fstream>
 #include <string>
 
 #include "mpcg/common/input_error.hpp"
@@ -98,6 +99,54 @@ TuningResults results_from_json(const nlohmann::json& json, const TuningConfig& 
     }
   } catch (const nlohmann::json::exception& error) {
     throw InputError("runs.json", error.what());
+  }
+  return results;
+}
+
+std::string journal_line(const StageData& stage, std::size_t run, const RunOutcome& outcome) {
+  const json line = {{"stage", stage.plan.stage},
+                     {"Tp", stage.plan.Tp},
+                     {"Nsteps", stage.plan.Nsteps},
+                     {"total", stage.plan.runs.size()},
+                     {"run", run_record(stage.plan.runs.at(run), outcome)}};
+  return line.dump() + "\n";
+}
+
+TuningResults read_journal(const std::filesystem::path& file, const TuningConfig& config) {
+  TuningResults results;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return results;  // nothing finished yet
+  std::string text;
+  for (std::size_t number = 1; std::getline(in, text); ++number) {
+    // The last line of a tuning killed while writing it has no newline.
+    if (in.eof()) break;
+    const std::string where = file.string() + " line " + std::to_string(number);
+    try {
+      const json line = json::parse(text);
+      const int stage = line.at("stage").get<int>();
+      if (stage != 1 && stage != 2) throw InputError("resume", where + ": unknown stage");
+      std::optional<StageData>& data = stage == 1 ? results.stage1 : results.stage2;
+      const double tp = line.at("Tp").get<double>();
+      const int nsteps = line.at("Nsteps").get<int>();
+      if (!data || data->plan.Tp != tp || data->plan.Nsteps != nsteps) {
+        // Stage 2 at another horizon is another plan: the newest counts.
+        data.emplace();
+        data->plan = stage == 1 ? plan_stage1(config) : plan_stage2(config, tp, nsteps);
+        data->outcomes.resize(data->plan.runs.size());
+      }
+      const json& record = line.at("run");
+      const std::size_t index = record.at("index").get<std::size_t>();
+      if (line.at("total").get<std::size_t>() != data->plan.runs.size() ||
+          index >= data->outcomes.size()) {
+        throw InputError("resume", where + ": does not fit the config");
+      }
+      check_fits(record, data->plan.runs[index]);
+      data->outcomes[index] = outcome_from_json(record.at("outcome"));
+    } catch (const json::exception& error) {
+      throw InputError("resume", where + ": " + error.what());
+    } catch (const InputError& error) {
+      throw InputError("resume", where + ": " + error.reason());
+    }
   }
   return results;
 }

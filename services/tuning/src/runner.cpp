@@ -255,8 +255,9 @@ struct Worker {
 class Pool {
  public:
   Pool(const std::vector<scenarios::Scenario>& scenarios, const IndexedRunFunction& run,
-       std::vector<RunOutcome>& outcomes)
-      : scenarios_(scenarios), run_(run), outcomes_(outcomes) {}
+       std::vector<RunOutcome>& outcomes,
+       const std::function<void(std::size_t, const RunOutcome&)>& on_finished)
+      : scenarios_(scenarios), run_(run), outcomes_(outcomes), on_finished_(on_finished) {}
   ~Pool() {
     for (Worker& worker : workers_) stop(worker);
   }
@@ -328,6 +329,7 @@ class Pool {
     }
     worker.task.reset();
     ++done_;
+    if (on_finished_) on_finished_(task, outcomes_[task]);
     if (worker.fd >= 0) assign(worker);
     if (!worker.task) stop(worker);
   }
@@ -358,6 +360,7 @@ class Pool {
   const std::vector<scenarios::Scenario>& scenarios_;
   const IndexedRunFunction& run_;
   std::vector<RunOutcome>& outcomes_;
+  const std::function<void(std::size_t, const RunOutcome&)>& on_finished_;
   std::vector<Worker> workers_;
   std::size_t next_ = 0;
   std::size_t done_ = 0;
@@ -377,7 +380,7 @@ std::vector<RunOutcome> run_all_indexed(const std::vector<scenarios::Scenario>& 
   std::vector<RunOutcome> outcomes(scenarios.size());
   if (scenarios.empty()) return outcomes;
   Progress progress(options, scenarios.size());
-  Pool pool(scenarios, run, outcomes);
+  Pool pool(scenarios, run, outcomes, options.on_finished);
   pool.start(std::min(resolve_jobs(options.jobs), static_cast<int>(scenarios.size())));
   progress.draw(0);
   while (pool.done() < scenarios.size()) {

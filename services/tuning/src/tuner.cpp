@@ -30,23 +30,39 @@ StageSelection parse_stage_selection(const std::string& text) {
 
 namespace {
 
-// Runs this shard's part of a stage.
-StageData run_stage(StagePlan plan, const Shard& shard, const RunnerOptions& runner,
-                    const RunFunction& run) {
-  const std::vector<std::size_t> mine = shard_indices(plan, shard);
-  std::vector<scenarios::Scenario> scenarios;
-  for (std::size_t index : mine) scenarios.push_back(plan.runs[index].scenario);
-  RunnerOptions options = runner;
-  options.label = "stage " + std::to_string(plan.stage);
-  if (!shard.whole())
-    options.label += " shard " + std::to_string(shard.k) + "/" + std::to_string(shard.n);
-  const std::vector<RunOutcome> outcomes = run_all(scenarios, run, options);
-
+// Runs this shard's part of a stage, but for the runs `done` already holds.
+StageData run_stage(StagePlan plan, const Shard& shard, const TuneOptions& tune,
+                    const std::optional<StageData>& done, const RunFunction& run) {
   StageData data;
   data.shard = shard;
   data.outcomes.resize(plan.runs.size());
-  for (std::size_t i = 0; i < mine.size(); ++i) data.outcomes[mine[i]] = outcomes[i];
   data.plan = std::move(plan);
+  const bool same_plan = done && done->outcomes.size() == data.plan.runs.size() &&
+                         done->plan.Tp == data.plan.Tp && done->plan.Nsteps == data.plan.Nsteps;
+  std::vector<std::size_t> todo;
+  std::vector<scenarios::Scenario> scenarios;
+  for (std::size_t index : shard_indices(data.plan, shard)) {
+    if (same_plan && done->outcomes[index]) {
+      data.outcomes[index] = done->outcomes[index];
+      continue;
+    }
+    todo.push_back(index);
+    scenarios.push_back(data.plan.runs[index].scenario);
+  }
+  RunnerOptions options = tune.runner;
+  options.label = "stage " + std::to_string(data.plan.stage);
+  if (!shard.whole())
+    options.label += " shard " + std::to_string(shard.k) + "/" + std::to_string(shard.n);
+  if (todo.size() < shard_indices(data.plan, shard).size()) {
+    options.label += " (" + std::to_string(shard_indices(data.plan, shard).size() - todo.size()) +
+                     " runs resumed)";
+  }
+  options.on_finished = [&](std::size_t i, const RunOutcome& outcome) {
+    data.outcomes[todo[i]] = outcome;
+    if (tune.on_run) tune.on_run(data, todo[i], outcome);
+  };
+  const std::vector<RunOutcome> outcomes = run_all(scenarios, run, options);
+  for (std::size_t i = 0; i < todo.size(); ++i) data.outcomes[todo[i]] = outcomes[i];
   return data;
 }
 
@@ -74,7 +90,8 @@ TuningResults tune(const TuningConfig& config, const TuneOptions& options, const
   }
   TuningResults results;
   if (one) {
-    results.stage1 = run_stage(plan_stage1(config), options.shard, options.runner, run);
+    results.stage1 =
+        run_stage(plan_stage1(config), options.shard, options, options.done.stage1, run);
   } else if (options.stage1_from) {
     if (!options.stage1_from->complete()) throw InputError("stage1-from", "stage 1 is incomplete");
     results.stage1 = options.stage1_from;
@@ -87,7 +104,8 @@ TuningResults tune(const TuningConfig& config, const TuneOptions& options, const
     } else {
       fixed_stage2_horizon(config, tp, nsteps);
     }
-    results.stage2 = run_stage(plan_stage2(config, tp, nsteps), options.shard, options.runner, run);
+    results.stage2 = run_stage(plan_stage2(config, tp, nsteps), options.shard, options,
+                               options.done.stage2, run);
   }
   return results;
 }

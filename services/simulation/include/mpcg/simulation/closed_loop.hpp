@@ -46,6 +46,10 @@ struct LogRow {
   /// Only while the guidance estimates the current: a log without any keeps
   /// today's columns, byte for byte.
   std::optional<EstimateColumns> estimate;
+  /// A recorder's marks (column `note`, docs/reliability.md): "" for a
+  /// plain row, else '+'-joined seq_gap, seq_back, repeated, time_back,
+  /// no_guidance. Simulated rows have none.
+  std::string note;
 };
 
 struct SolverStatistics {

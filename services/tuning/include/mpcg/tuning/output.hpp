@@ -41,6 +41,19 @@ std::vector<std::filesystem::path> write_outputs(const std::filesystem::path& di
                                                  const std::string& config_text,
                                                  const TuningResults& results);
 
+/// The journal of a tuning in progress (DIR/journal.jsonl): one line per
+/// finished run, appended and flushed as it finishes, so an interrupted
+/// tuning keeps its runs and `mpcg tune --resume DIR` runs only the others.
+inline constexpr const char* kJournalFile = "journal.jsonl";
+
+/// One journal line (with its newline) for run `run` of `stage`.
+std::string journal_line(const StageData& stage, std::size_t run, const RunOutcome& outcome);
+
+/// The runs a journal holds (none if the file is missing), each checked
+/// against `config`'s plan; a last line cut short by a kill is ignored.
+/// Throws mpcg::InputError ("resume") naming the line otherwise.
+TuningResults read_journal(const std::filesystem::path& file, const TuningConfig& config);
+
 /// Reads directory/runs.json (InputError "runs.json" if missing or broken).
 TuningResults read_results(const std::filesystem::path& directory, const TuningConfig& config);
 

@@ -74,6 +74,10 @@ struct RunnerOptions {
   bool progress = true;  ///< report progress on `progress_stream`
   std::FILE* progress_stream = stderr;
   std::string label = "runs";  ///< shown before the progress
+  /// Called in the calling process as each run finishes (in finishing
+  /// order) with its position in the list: a tuning keeps each finished run
+  /// on disk at once (docs/tuning.md, resuming).
+  std::function<void(std::size_t, const RunOutcome&)> on_finished;
 };
 
 /// Runs `run` on every scenario in forked workers; element i of the result

@@ -3,6 +3,7 @@
 // alone, whole or one shard of it, and the merge of shards.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,12 @@ struct TuneOptions {
   /// A complete stage 1 (e.g. merged shards) whose pick sets stage 2's
   /// horizon when only stage 2 runs; it is carried into the results.
   std::optional<StageData> stage1_from;
+  /// Runs already done (an interrupted tuning's, read back by
+  /// read_journal): only the others run; stage 2's count only if planned at
+  /// the same horizon.
+  TuningResults done;
+  /// Called as each run finishes (stage 1 or 2, plan index, outcome).
+  std::function<void(const StageData& stage, std::size_t run, const RunOutcome&)> on_run;
 };
 
 /// Runs the selected stages. Throws mpcg::InputError for a selection the
