@@ -49,6 +49,7 @@ mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp unit/test_cu
                    LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_simulation)
+mpcg_add_unit_test(test_marked_rows SOURCES unit/test_marked_rows.cpp LIBS mpcg_simulation)
 mpcg_add_unit_test(test_messages SOURCES unit/test_messages.cpp LIBS mpcg_checks)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service)
 mpcg_add_unit_test(test_low_level_service SOURCES unit/test_low_level_service.cpp LIBS mpcg_low_level_service)

@@ -128,7 +128,8 @@ TEST(ArcsOverDds, WithoutEstimationTheLogKeepsTodaysColumns) {
   ASSERT_FALSE(flown.system.empty());
   ASSERT_EQ(flown.system.size(), flown.simulated.size());
   EXPECT_LE(worst_difference(flown, {"t", "x", "y", "psi", "d", "beta"}), 1e-6);
-  EXPECT_EQ(flown.header, kPlainHeader);
+  // The recorder adds its marks' column (docs/reliability.md, section 5).
+  EXPECT_EQ(flown.header, std::string(kPlainHeader) + ",note");
   const std::string simulated = file_text(dir / "sim" / "log.csv");
   EXPECT_EQ(simulated.substr(0, simulated.find('\n')), kPlainHeader);
   EXPECT_FALSE(flown.summary.contains("current_estimate"));
