@@ -326,19 +326,26 @@ class Launch {
   int print_legs() const {
     std::ifstream file(fs::path(o_.out) / "summary.json");
     const nlohmann::json summary = nlohmann::json::parse(file);
-    std::printf("mpcg launch: %s, mission %s, %zu legs, max |r_ref| = %.3f deg/s\n",
+    const std::size_t legs = summary["legs"].size();
+    std::printf("mpcg launch: %s, mission %s, %zu %s, max |r_ref| = %.3f deg/s\n",
                 o_.process.lockstep ? "lock-step" : "real time",
-                summary.value("mission_complete", false) ? "complete" : "NOT complete",
-                summary["legs"].size(), summary.value("max_abs_r_ref_deg", 0.0));
+                summary.value("mission_complete", false) ? "complete" : "NOT complete", legs,
+                legs == 1 ? "line" : "lines", summary.value("max_abs_r_ref_deg", 0.0));
     std::printf("%5s %9s %9s %9s %9s %9s %9s %9s\n", "line", "H_par", "H_perp", "A1", "A2", "H2",
                 "t_s", "dr_mean");
-    auto cell = [](const nlohmann::json& leg, const char* key) {
-      return leg.contains(key) && leg[key].is_number() ? leg[key].get<double>() : std::nan("");
+    // An index a leg does not define is n/a, as mpcg evaluate prints it.
+    auto cell = [](const nlohmann::json& leg, const char* key, const char* format) {
+      if (!leg.contains(key) || !leg[key].is_number()) return std::string("n/a");
+      char text[32];
+      std::snprintf(text, sizeof text, format, leg[key].get<double>());
+      return std::string(text);
     };
     for (const nlohmann::json& leg : summary["legs"]) {
-      std::printf("%5d %9.3f %9.3f %9.3f %9.3f %9.3f %9.2f %9.3f\n", leg.value("line", -1),
-                  cell(leg, "H_par"), cell(leg, "H_perp"), cell(leg, "A1"), cell(leg, "A2"),
-                  cell(leg, "H2"), cell(leg, "t_s"), cell(leg, "dr_mean"));
+      std::printf("%5d %9s %9s %9s %9s %9s %9s %9s\n", leg.value("line", -1),
+                  cell(leg, "H_par", "%.3f").c_str(), cell(leg, "H_perp", "%.3f").c_str(),
+                  cell(leg, "A1", "%.3f").c_str(), cell(leg, "A2", "%.3f").c_str(),
+                  cell(leg, "H2", "%.3f").c_str(), cell(leg, "t_s", "%.2f").c_str(),
+                  cell(leg, "dr_mean", "%.3f").c_str());
     }
     const nlohmann::json& solver = summary["solver"];
     std::printf(

@@ -286,6 +286,7 @@ class Recorder {
   }
 
   void count_marks(const std::string& note) {
+    if (!note.empty()) ++marked_rows_;
     std::size_t begin = 0;
     while (begin < note.size()) {
       const std::size_t end = std::min(note.find('+', begin), note.size());
@@ -316,11 +317,7 @@ class Recorder {
                  solver_failures_, marked_rows());
   }
 
-  std::size_t marked_rows() const {
-    std::size_t n = 0;
-    for (const auto& [mark, count] : marked_) n += count;
-    return n;
-  }
+  std::size_t marked_rows() const { return marked_rows_; }
 
   // The Status part of summary.json.
   void add_statuses(nlohmann::json& summary) const {
@@ -500,7 +497,8 @@ class Recorder {
   bool mission_complete_ = false;
   bool finished_ = false;
   bool saw_estimate_ = false;
-  std::map<std::string, std::size_t> marked_;
+  std::map<std::string, std::size_t> marked_;  // rows per mark
+  std::size_t marked_rows_ = 0;
   std::size_t answered_ = 0;
   std::size_t solver_failures_ = 0;
   double last_progress_ = 0.0;

@@ -106,6 +106,7 @@ TEST(Recording, ASeqJumpAndARepeatedNavStateAreWrittenAndMarked) {
   ASSERT_TRUE(navs.wait_for_readers(1, 30s));
   ASSERT_TRUE(refs.wait_for_readers(1, 30s));
   ASSERT_TRUE(commands.wait_for_readers(1, 30s));
+  std::this_thread::sleep_for(1s);  // the recorder's side of the match too (volatile topics)
   const auto send = [&](std::uint64_t seq, int k) {
     msg::NavState nav;
     nav.vehicle_id = "asv-1";
@@ -210,14 +211,14 @@ TEST(Recording, BadValuesAndAnOutHoldingARunAreRefusedBeforeAnythingStarts) {
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
-// A reduced grid (4 + 2 runs of 20 s) of config/paper-tuning.yaml's form.
+// A reduced grid (4 + 2 runs of 60 s) of config/paper-tuning.yaml's form.
 constexpr const char* kSmallTuning = R"(scenario:
   preset: paper
   U: 0.5
   current-x: 0.2
   rmax-deg: 20
   Ts: 0.125
-  duration: 20
+  duration: 60
   model: linear
   horizon-mode: acado
   Kd: 1
