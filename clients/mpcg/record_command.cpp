@@ -19,7 +19,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
 
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/common/angles.hpp"
@@ -77,6 +76,7 @@ std::pair<const char*, const char*> status_and_source(msg::SolverStatus status) 
 // what is written is flushed at once. Only the rows still waiting and a
 // bounded window of seqs stay in memory.
 constexpr double kRowGrace = 0.5;              // s
+constexpr double kLockstepGrace = 5.0;         // s, lock-step: the loop waits for the answer too
 constexpr std::size_t kRememberedSeqs = 4096;  // to mark a repeated seq
 constexpr std::size_t kMaxEarlyParts = 4096;   // answers waiting for their NavState
 constexpr double kProgressEvery = 5.0;         // s of wall time between progress lines
@@ -144,6 +144,10 @@ class Recorder {
     const double now = process::monotonic_seconds();
     for (auto& n : navs_.take()) {
       if (n.vehicle_id != o_.vehicle) continue;
+      if (resent(n)) {
+        ++resent_;  // the same sample again (lock-step resends it): no new row
+        continue;
+      }
       Pending pending{Entry{}, now};
       const auto early = early_.find(n.seq);
       if (early != early_.end()) {
@@ -187,6 +191,13 @@ class Recorder {
     Entry& early = early_[seq];
     if (!(early.*part)) early.*part = value;
     while (early_.size() > kMaxEarlyParts) early_.erase(early_.begin());
+  }  /// The same NavState (seq and stamp) as one waiting or written.
+  bool resent(const msg::NavState& n) const {
+    for (const Pending& p : pending_) {
+      if (p.entry.nav->seq == n.seq && p.entry.nav->stamp == n.stamp) return true;
+    }
+    const auto written = written_.find(n.seq);
+    return written != written_.end() && written->second == n.stamp;
   }
 
   void note_complete(std::uint64_t seq) {
@@ -194,19 +205,25 @@ class Recorder {
     if (!complete_seq_) complete_seq_ = seq;
     // Its row already written (the reference came after kRowGrace): done.
     if (o_.until_complete && written_.count(seq) > 0) finished_ = true;
-  }
-
-  bool ready(const Pending& p, double now) const {
-    if (now - p.since > kRowGrace) return true;
-    if (!writer_ && !config_) return false;  // the header waits for the GuidanceConfig
+  }  // `newer`: a NavState of another sample waits behind this one.
+  bool ready(const Pending& p, double now, bool newer) const {
+    const double waited = now - p.since;
+    if (waited > kLockstepGrace) return true;
     const Entry& e = p.entry;
-    return e.ref && e.command && (!saw_estimate_ || e.estimate);
+    const bool answered = e.ref && e.command && (!saw_estimate_ || e.estimate);
+    // The header waits for the GuidanceConfig (are the estimate columns in?).
+    if (answered && (writer_ || config_)) return true;
+    if (waited <= kRowGrace) return false;
+    // In lock-step the vehicle waits for this sample's command: until it
+    // moves on, waiting loses nothing.
+    return !o_.process.lockstep || newer;
   }
 
   void write_ready(bool everything) {
     const double now = process::monotonic_seconds();
     bool wrote = false;
-    while (!finished_ && !pending_.empty() && (everything || ready(pending_.front(), now))) {
+    while (!finished_ && !pending_.empty() &&
+           (everything || ready(pending_.front(), now, pending_.size() > 1))) {
       wrote = write_row(pending_.front().entry) || wrote;
       pending_.pop_front();
     }
@@ -237,7 +254,7 @@ class Recorder {
       add("repeated");
     } else if (last_seq_ && seq < *last_seq_) {
       add("seq_back");
-    } else if (last_seq_ && seq > *last_seq_ + 1) {
+    } else if (last_seq_ && seq > *last_seq_ + 1 && written_.count(seq - 1) == 0) {
       add("seq_gap");
     }
     if (last_t_ && !(t > *last_t_)) add("time_back");
@@ -266,9 +283,10 @@ class Recorder {
     const std::uint64_t seq = e.nav->seq;
     r.note = marks(seq, t, e.ref || e.command);
     count_marks(r.note);
-    writer_->write(r);
-    remember(seq);
-    last_seq_ = seq;
+    writer_->write(
+        r);  // A repeated seq is out of the sequence: the next row is judged by the one before.
+    if (written_.count(seq) == 0) last_seq_ = seq;
+    remember(seq, e.nav->stamp);
     last_t_ = last_t_ ? std::max(*last_t_, t) : t;
     if (e.ref) {
       ++answered_;
@@ -294,9 +312,8 @@ class Recorder {
       begin = end + 1;
     }
   }
-
-  void remember(std::uint64_t seq) {
-    if (!written_.insert(seq).second) return;
+  void remember(std::uint64_t seq, const msg::Time& stamp) {
+    if (!written_.emplace(seq, stamp).second) return;
     written_order_.push_back(seq);
     if (written_order_.size() > kRememberedSeqs) {
       written_.erase(written_order_.front());
@@ -455,6 +472,7 @@ class Recorder {
                        {"used", result.log.size()},
                        {"skipped_no_guidance", skipped.no_guidance},
                        {"skipped_time_back", skipped.time_back},
+                       {"resent", resent_},
                        {"marked", marked}};
     add_statuses(summary);
     simulation::write_file_atomically(std::filesystem::path(o_.out) / "summary.json",
@@ -479,9 +497,9 @@ class Recorder {
   dds::Reader<msg::GuidanceConfig> configs_;
   dds::Reader<msg::Status> statuses_;
   process::Wakeup wakeup_;
-  std::deque<Pending> pending_;           // in the order their NavStates came
-  std::map<std::uint64_t, Entry> early_;  // answers before their NavState
-  std::set<std::uint64_t> written_;       // the last kRememberedSeqs seqs written
+  std::deque<Pending> pending_;                 // in the order their NavStates came
+  std::map<std::uint64_t, Entry> early_;        // answers before their NavState
+  std::map<std::uint64_t, msg::Time> written_;  // the last kRememberedSeqs seqs written
   std::deque<std::uint64_t> written_order_;
   std::optional<simulation::LogCsvWriter> writer_;
   bool estimate_columns_ = false;
@@ -499,6 +517,7 @@ class Recorder {
   bool saw_estimate_ = false;
   std::map<std::string, std::size_t> marked_;  // rows per mark
   std::size_t marked_rows_ = 0;
+  std::size_t resent_ = 0;  // NavStates that came again, same seq and stamp
   std::size_t answered_ = 0;
   std::size_t solver_failures_ = 0;
   double last_progress_ = 0.0;

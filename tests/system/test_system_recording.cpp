@@ -91,7 +91,8 @@ TEST(Recording, AKilledRecorderLeavesTheRowsItHadInARealTimeLaunch) {
 }
 
 // A participant of the test's own plays vehicle, server and controller: one
-// NavState's seq jumps 12 ahead, and one NavState comes twice.
+// NavState's seq jumps 12 ahead, one seq comes again with another time, and
+// one sample is sent twice.
 TEST(Recording, ASeqJumpAndARepeatedNavStateAreWrittenAndMarked) {
   const fs::path dir = scratch("record-seq");
   process::ChildProcess recorder("recorder",
@@ -107,12 +108,12 @@ TEST(Recording, ASeqJumpAndARepeatedNavStateAreWrittenAndMarked) {
   ASSERT_TRUE(refs.wait_for_readers(1, 30s));
   ASSERT_TRUE(commands.wait_for_readers(1, 30s));
   std::this_thread::sleep_for(1s);  // the recorder's side of the match too (volatile topics)
-  const auto send = [&](std::uint64_t seq, int k) {
+  const auto send = [&](std::uint64_t seq, double t) {
     msg::NavState nav;
     nav.vehicle_id = "asv-1";
     nav.seq = seq;
-    nav.stamp = msg::Time::from_seconds(0.125 * k);  // simulation time from 0
-    nav.x = 0.0625 * k;
+    nav.stamp = msg::Time::from_seconds(t);  // simulation time from 0
+    nav.x = 0.5 * t;
     nav.u = 0.5;
     navs.write(nav);
     msg::YawRateReference ref;
@@ -132,14 +133,17 @@ TEST(Recording, ASeqJumpAndARepeatedNavStateAreWrittenAndMarked) {
     std::this_thread::sleep_for(20ms);
   };
   for (int k = 0; k <= 40; ++k) {
-    send(k == 20 ? 32 : static_cast<std::uint64_t>(k), k);  // row 20: seq 32 instead of 20
-    if (k == 32) send(32, 32);                              // the same NavState again
+    send(k == 20 ? 32 : static_cast<std::uint64_t>(k), 0.125 * k);  // at 2.5 s: seq 32, not 20
+    if (k == 10) send(10, 0.125 * k);  // the same sample again: no new row
+    if (k == 32) send(25, 3.5);        // seq 25 again, of another time, earlier than 4 s
   }
   const std::optional<int> status = recorder.wait_for(30s);
   ASSERT_TRUE(status.has_value()) << "the recorder did not finish";
   ASSERT_EQ(*status, 0) << file_text(dir / "recorder.log");
 
-  // t = 0 .. 4.5 s: 37 NavStates and the repeat.
+  // t = 0 .. 4.5 s: 37 NavStates and seq 25's second one.
+  // Marked: 20 seq 32 after 19; 21 seq 21 after 32; 32 seq 32 again (at 4 s);
+  // 33 seq 25 again, at 3.5 s.
   const std::vector<Row> rows = read_log(dir / "rec" / "log.csv");
   ASSERT_EQ(rows.size(), 38u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -151,11 +155,14 @@ TEST(Recording, ASeqJumpAndARepeatedNavStateAreWrittenAndMarked) {
     EXPECT_EQ(rows[i].count("note") ? rows[i].at("note") : "", expected) << "row " << i;
   }
   EXPECT_DOUBLE_EQ(number(rows[20], "t"), 2.5);
+  EXPECT_DOUBLE_EQ(number(rows[33], "t"), 3.5);
+  EXPECT_DOUBLE_EQ(number(rows[34], "t"), 4.125);
   EXPECT_DOUBLE_EQ(number(rows.back(), "t"), 4.5);
   const nlohmann::json summary = read_json(dir / "rec" / "summary.json");
   EXPECT_EQ(summary["rows"]["written"].get<int>(), 38);
   EXPECT_EQ(summary["rows"]["used"].get<int>(), 37);
   EXPECT_EQ(summary["rows"]["skipped_time_back"].get<int>(), 1);
+  EXPECT_EQ(summary["rows"]["resent"].get<int>(), 1);
   EXPECT_EQ(summary["rows"]["marked"]["seq_gap"].get<int>(), 1);
   EXPECT_EQ(summary["rows"]["marked"]["repeated"].get<int>(), 2);
   ASSERT_EQ(run("evaluate", {bin("mpcg"), "evaluate", (dir / "rec" / "log.csv").string()},
