@@ -94,6 +94,7 @@ mpcg_add_integration_test(test_cli_survey test_cli_survey.cpp
 add_subdirectory(system)  # the DDS processes together (label system)
 add_subdirectory(ros2)  # guidance_server --ros2 against plain ROS 2 nodes (label ros2)
 add_subdirectory(security)  # DDS Security on both vendors (label security)
+add_subdirectory(network)  # two hosts in network namespaces: --interface, --peers (label dds)
 if(MPCG_FUZZ)
   add_subdirectory(fuzz)  # libFuzzer targets (label fuzz; scripts/fuzz.sh)
 endif()

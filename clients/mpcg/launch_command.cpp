@@ -165,6 +165,10 @@ class Launch {
                  "--log-level", o_.process.log_level});
     if (o_.process.lockstep) argv.push_back("--lockstep");
     if (o_.process.ros2) argv.push_back("--ros2");
+    // Between hosts: the children use the interface and peers checked here.
+    if (!o_.process.interface.empty())
+      argv.insert(argv.end(), {"--interface", o_.process.interface});
+    if (!o_.process.peers.empty()) argv.insert(argv.end(), {"--peers", o_.process.peers});
     // Each child finds its own identity in the directory (its process name).
     if (!o_.process.secure.empty()) {
       argv.insert(argv.end(), {"--secure", fs::absolute(o_.process.secure).string()});

@@ -15,6 +15,7 @@ add_library(mpcg_dds
   src/qos.cpp
   src/security.cpp
   src/vendor.cpp
+  src/network.cpp
   src/cyclone_convert.cpp
   src/cyclone_participant.cpp
   src/fastdds_convert.cpp

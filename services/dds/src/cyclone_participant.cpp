@@ -75,13 +75,16 @@ class DomainRegistry {
   std::map<int, Entry> domains_;
 };
 
-/// The configuration for dds_create_domain: the given one, else the
-/// loopback one (kLoopback) or CYCLONEDDS_URI (kVendorDefault), and the
+/// The configuration for dds_create_domain: the given one, else that of the
+/// interface and peers (explicit_network), else the loopback one
+/// (kLoopback) or CYCLONEDDS_URI (kVendorDefault), and the
 /// <Security> block after it (Cyclone merges comma-separated sources).
 /// Empty: let Cyclone create the domain from CYCLONEDDS_URI itself.
 std::string domain_config(const ParticipantOptions& options) {
   std::string config = options.cyclone_config;
-  if (config.empty() && options.network == Network::kLoopback) {
+  if (config.empty() && options.explicit_network()) {
+    config = cyclone_network_config(options.interface_address, options.peers);
+  } else if (config.empty() && options.network == Network::kLoopback) {
     config = cyclone_loopback_config();
   }
   if (!options.security.enabled()) return config;

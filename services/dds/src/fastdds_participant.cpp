@@ -1,5 +1,6 @@
 // The Fast DDS 2.9 (C++ DDS API) implementation of the publish/subscribe
 // interface.
+#include <arpa/inet.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -62,30 +63,103 @@ std::uint32_t discovery_port(int domain, int index) {
   return static_cast<std::uint32_t>(7400 + 250 * domain + 10 + 2 * index);
 }
 
-/// True if UDP `port` on 127.0.0.1 can be bound (nobody, Cyclone or Fast DDS,
-/// in any process, holds it).
-bool loopback_port_free(std::uint32_t port) {
+/// True if UDP `port` on `address` (network order) can be bound (nobody,
+/// Cyclone or Fast DDS, in any process, holds it).
+bool port_free(in_addr_t address, std::uint32_t port) {
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd < 0) return true;
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool free = ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0;
+  sockaddr_in socket_address{};
+  socket_address.sin_family = AF_INET;
+  socket_address.sin_port = htons(static_cast<std::uint16_t>(port));
+  socket_address.sin_addr.s_addr = address;
+  const bool free =
+      ::bind(fd, reinterpret_cast<const sockaddr*>(&socket_address), sizeof(socket_address)) == 0;
   ::close(fd);
   return free;
+}
+
+/// Free on 127.0.0.1 and, if given, on the interface's address (a
+/// participant bound there holds the port on that address only).
+bool ports_free(const std::string& interface_address, std::uint32_t port) {
+  in_addr address{};
+  const bool on_interface =
+      !interface_address.empty() && inet_pton(AF_INET, interface_address.c_str(), &address) == 1;
+  for (const std::uint32_t p : {port, port + 1}) {
+    if (!port_free(htonl(INADDR_LOOPBACK), p)) return false;
+    if (on_interface && !port_free(address.s_addr, p)) return false;
+  }
+  return true;
 }
 
 /// The lowest participant index whose discovery and user ports are free, or
 /// -1. Fast DDS's own choice counts up per process and never reuses an id,
 /// so a long-lived process would leave the range that loopback discovery
 /// probes after kMaxLocalParticipants participants.
-int free_participant_index(int domain) {
+int free_participant_index(int domain, const std::string& interface_address) {
   for (int index = 0; index < kMaxLocalParticipants; ++index) {
-    const std::uint32_t port = discovery_port(domain, index);
-    if (loopback_port_free(port) && loopback_port_free(port + 1)) return index;
+    if (ports_free(interface_address, discovery_port(domain, index))) return index;
   }
   return -1;
+}
+
+frtps::rtps::Locator_t udp_locator(const std::string& address, std::uint32_t port) {
+  frtps::rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  frtps::rtps::IPLocator::setIPv4(locator, address);
+  locator.port = port;
+  return locator;
+}
+
+/// Unicast discovery to the discovery ports of the first
+/// kMaxLocalParticipants participants on each of `hosts`, as Cyclone does.
+void announce_to(const std::vector<std::string>& hosts, int domain,
+                 fdds::DomainParticipantQos& qos) {
+  auto& peers = qos.wire_protocol().builtin.initialPeersList;
+  peers.clear();
+  for (const std::string& host : hosts) {
+    for (int index = 0; index < kMaxLocalParticipants; ++index) {
+      peers.push_back(udp_locator(host, discovery_port(domain, index)));
+    }
+  }
+}
+
+/// UDPv4 only, on `interface_address` if given (the whitelist takes
+/// addresses, not interface names, in 2.9): no built-in transports, so no
+/// shared memory unless asked for (the container trap, docs/dds.md).
+void use_udp(const std::string& interface_address, bool shared_memory,
+             fdds::DomainParticipantQos& qos) {
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.clear();
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  if (!interface_address.empty()) udp->interfaceWhiteList.push_back(interface_address);
+  qos.transport().user_transports.push_back(udp);
+  if (shared_memory) {
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  }
+}
+
+/// --interface and --peers: with peers, multicast off (discovery listens on
+/// a unicast locator only and announces to the peers and to this host).
+/// Needs the participant id, for the discovery port.
+void apply_explicit_network(const ParticipantOptions& options, int domain,
+                            fdds::DomainParticipantQos& qos) {
+  if (options.peers.empty()) return;
+  std::vector<std::string> hosts = options.peers;
+  if (!options.interface_address.empty() &&
+      std::find(hosts.begin(), hosts.end(), options.interface_address) == hosts.end()) {
+    hosts.push_back(options.interface_address);
+  }
+  announce_to(hosts, domain, qos);
+  const int index = qos.wire_protocol().participant_id;
+  if (index < 0) fail("no free participant index on domain " + std::to_string(domain));
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.clear();
+  const std::string listen =
+      options.interface_address.empty() ? "0.0.0.0" : options.interface_address;
+  builtin.metatrafficUnicastLocatorList.push_back(
+      udp_locator(listen, discovery_port(domain, index)));
 }
 
 /// Serialises participant creation in this process, so that two threads do
@@ -185,30 +259,11 @@ class FastDdsParticipant final
     factory->load_profiles();
     fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
     qos.name(options.name);
-    if (options.network == Network::kLoopback) {
-      // UDPv4 on 127.0.0.1 only (the whitelist takes addresses, not
-      // interface names, in 2.9), no built-in transports: no shared memory
-      // unless asked for (the container trap, docs/dds.md).
-      qos.transport().use_builtin_transports = false;
-      qos.transport().user_transports.clear();
-      auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-      udp->interfaceWhiteList.push_back("127.0.0.1");
-      qos.transport().user_transports.push_back(udp);
-      if (options.fastdds_shared_memory) {
-        qos.transport().user_transports.push_back(
-            std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-      }
-      // Unicast discovery: announce to the discovery ports of the first
-      // kMaxLocalParticipants participants on 127.0.0.1, as Cyclone does.
-      auto& peers = qos.wire_protocol().builtin.initialPeersList;
-      peers.clear();
-      for (int index = 0; index < kMaxLocalParticipants; ++index) {
-        frtps::rtps::Locator_t locator;
-        locator.kind = LOCATOR_KIND_UDPv4;
-        frtps::rtps::IPLocator::setIPv4(locator, 127, 0, 0, 1);
-        locator.port = discovery_port(domain_id, index);
-        peers.push_back(locator);
-      }
+    if (options.explicit_network()) {
+      use_udp(options.interface_address, false, qos);
+    } else if (options.network == Network::kLoopback) {
+      use_udp("127.0.0.1", options.fastdds_shared_memory, qos);
+      announce_to({"127.0.0.1"}, domain_id, qos);
     }
     if (options.security.enabled()) apply_security(options.security, qos);
     std::lock_guard<std::mutex> lock(creation_mutex());
@@ -216,9 +271,12 @@ class FastDdsParticipant final
     // own choice does not see the ports Cyclone participants hold, so a Fast
     // DDS participant could share a discovery port with a Cyclone one on the
     // same host and neither would hear the other.
-    if (options.network == Network::kLoopback || qos.wire_protocol().participant_id < 0) {
-      qos.wire_protocol().participant_id = free_participant_index(domain_id);
+    if (options.network == Network::kLoopback || options.explicit_network() ||
+        qos.wire_protocol().participant_id < 0) {
+      qos.wire_protocol().participant_id =
+          free_participant_index(domain_id, options.interface_address);
     }
+    if (options.explicit_network()) apply_explicit_network(options, domain_id, qos);
     participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
     if (participant_ == nullptr) {
       fail("cannot create a participant on domain " + std::to_string(domain_id));

@@ -84,30 +84,7 @@ ParticipantOptions ParticipantOptions::from_environment() {
 }
 
 std::string cyclone_loopback_config() {
-  // Unicast discovery on 127.0.0.1 only. AllowMulticast=false needs
-  // ParticipantIndex=auto (0.10's default "none" picks random ports that
-  // peers cannot find) and the peer list; Cyclone then probes the discovery
-  // ports of participant indices 0..MaxAutoParticipantIndex on 127.0.0.1.
-  //
-  // Receive buffers of 256 KiB instead of 1 MiB. Cyclone writes incoming
-  // packets one after the other into its current receive buffer (one per
-  // receive thread) and only replaces it when full; at one vehicle's traffic
-  // (~1 kB/s) a 1 MiB buffer takes a quarter of an hour to fill, so every
-  // process's resident memory rose steadily through a 10-minute run, then
-  // fell back. 256 KiB bounds that saw-tooth and turns it within ~2 minutes.
-  // The chunk size stays Cyclone's 128 KiB: a packet must fit in one chunk,
-  // and Fast DDS sends datagrams of up to 64 KiB.
-  return "<CycloneDDS><Domain id=\"any\">"
-         "<General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
-         "<AllowMulticast>false</AllowMulticast></General>"
-         "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
-         "<MaxAutoParticipantIndex>" +
-         std::to_string(kMaxLocalParticipants - 1) +
-         "</MaxAutoParticipantIndex>"
-         "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
-         "<Sizing><ReceiveBufferSize>256KiB</ReceiveBufferSize>"
-         "<ReceiveBufferChunkSize>128KiB</ReceiveBufferChunkSize></Sizing>"
-         "</Domain></CycloneDDS>";
+  return cyclone_network_config("127.0.0.1", {"127.0.0.1"});
 }
 
 std::shared_ptr<Participant> make_participant(Vendor vendor, int domain_id,

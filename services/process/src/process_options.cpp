@@ -25,7 +25,40 @@ void read_environment_defaults(ProcessOptions& options) {
   }
 }
 
+const char* env_or_empty(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr ? value : "";
+}
+
+/// --interface and --peers, with their variables as the defaults.
+void add_network_flags(CLI::App& app, ProcessOptions& options) {
+  options.interface = env_or_empty("MPCG_DDS_INTERFACE");
+  options.peers = env_or_empty("MPCG_DDS_PEERS");
+  app.add_option("--interface", options.interface,
+                 "NAME|ADDRESS: the network interface of DDS traffic between hosts, e.g. eth0 "
+                 "or 192.168.1.20 (default $MPCG_DDS_INTERFACE; none: loopback, "
+                 "docs/integration.md)")
+      ->each([&options](const std::string&) { options.interface_given = true; });
+  app.add_option("--peers", options.peers,
+                 "HOST[,HOST...]: discover these hosts by unicast, multicast off (default "
+                 "$MPCG_DDS_PEERS)")
+      ->each([&options](const std::string&) { options.peers_given = true; });
+}
+
 }  // namespace
+
+void apply_network(const ProcessOptions& options, dds::ParticipantOptions& participant) {
+  if (!options.interface.empty()) {
+    participant.interface_address =
+        dds::resolve_interface(options.interface,
+                               options.interface_given ? "interface" : "MPCG_DDS_INTERFACE")
+            .address;
+  }
+  if (!options.peers.empty()) {
+    participant.peers =
+        dds::resolve_peers(options.peers, options.peers_given ? "peers" : "MPCG_DDS_PEERS");
+  }
+}
 
 void add_process_flags(CLI::App& app, ProcessOptions& options) {
   read_environment_defaults(options);
@@ -45,6 +78,7 @@ void add_process_flags(CLI::App& app, ProcessOptions& options) {
                  "(default $MPCG_DDS_SECURITY; docs/security.md)");
   app.add_option("--secure-identity", options.secure_identity,
                  "identity in the --secure directory (default: this process's name)");
+  add_network_flags(app, options);
 }
 
 void add_ros2_flag(CLI::App& app, ProcessOptions& options) {
@@ -79,6 +113,8 @@ void check_environment(const ProcessOptions& options) {
   if (options.vendor_error && !options.dds_given) throw *options.vendor_error;
   if (options.domain_error && !options.domain_given) throw *options.domain_error;
   if (options.ros2) ros2_environment();
+  dds::ParticipantOptions network;
+  apply_network(options, network);
 }
 
 std::string ProcessOptions::default_security_dir() {
@@ -108,6 +144,7 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
     participant.network =
         ros2_environment().localhost_only ? dds::Network::kLoopback : dds::Network::kVendorDefault;
   }
+  apply_network(options, participant);
   if (options.lockstep) participant.timing.deadline_periods = 0.0;
   if (!options.secure.empty()) {
     const std::string identity =

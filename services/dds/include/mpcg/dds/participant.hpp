@@ -109,6 +109,16 @@ struct ParticipantOptions {
   /// generated loopback one, or CYCLONEDDS_URI under kVendorDefault.
   std::string cyclone_config;
   QosTiming timing;  ///< for the default per-topic QoS
+  /// Between hosts (--interface, --peers; docs/integration.md): when either
+  /// is set they replace `network`'s choice of interface and discovery.
+  /// An IPv4 address of one of this host's interfaces (resolve_interface);
+  /// empty: the vendor's choice.
+  std::string interface_address;
+  /// IPv4 addresses of the hosts discovered by unicast (resolve_peers).
+  /// Non-empty: multicast off; discovery announces to the discovery ports
+  /// of the first kMaxLocalParticipants participants on each peer and on
+  /// interface_address (so that this host's own processes find each other).
+  std::vector<std::string> peers;
   /// DDS Security; off unless security.enabled(). Cyclone: a <Security>
   /// block in the domain configuration (one per domain and process, like the
   /// rest of it); Fast DDS: dds.sec.* participant properties.
@@ -116,7 +126,25 @@ struct ParticipantOptions {
 
   /// Defaults, with the network from $MPCG_DDS_NETWORK if set.
   static ParticipantOptions from_environment();
+  /// An interface or peers were given (they override `network`).
+  bool explicit_network() const { return !interface_address.empty() || !peers.empty(); }
 };
+
+/// An interface of this host with its IPv4 address.
+struct NetworkInterface {
+  std::string name;     ///< e.g. "eth0"
+  std::string address;  ///< e.g. "192.168.1.20"
+};
+/// `text` is the name or an IPv4 address of an interface of this host that
+/// is up; else InputError(field) listing the host's interfaces.
+NetworkInterface resolve_interface(const std::string& text, const std::string& field = "interface");
+/// "HOST[,HOST...]": each a unicast IPv4 address or a host name resolved to
+/// one; duplicates dropped. InputError(field) naming the bad entry.
+std::vector<std::string> resolve_peers(const std::string& text, const std::string& field = "peers");
+/// The Cyclone configuration of an interface and a peer list (either may be
+/// empty): unicast discovery with multicast off when there are peers.
+std::string cyclone_network_config(const std::string& interface_address,
+                                   const std::vector<std::string>& peers);
 
 /// The Cyclone configuration kLoopback uses (a CYCLONEDDS_URI-style XML).
 std::string cyclone_loopback_config();

@@ -34,8 +34,16 @@ struct ProcessOptions {
   /// domain then defaults to $ROS_DOMAIN_ID and the network to loopback
   /// under ROS_LOCALHOST_ONLY=1, else the vendor's own configuration.
   bool ros2 = false;
-  bool domain_given = false;  ///< --domain was on the command line
-  bool dds_given = false;     ///< --dds was on the command line
+  /// --interface NAME|ADDRESS, default $MPCG_DDS_INTERFACE: the network
+  /// interface between hosts (docs/integration.md); empty: MPCG_DDS_NETWORK's.
+  std::string interface;
+  /// --peers HOST[,HOST...], default $MPCG_DDS_PEERS: unicast discovery of
+  /// these hosts, multicast off; empty: none.
+  std::string peers;
+  bool interface_given = false;  ///< --interface was on the command line
+  bool peers_given = false;      ///< --peers was on the command line
+  bool domain_given = false;     ///< --domain was on the command line
+  bool dds_given = false;        ///< --dds was on the command line
   /// A bad $MPCG_DDS_VENDOR or $MPCG_DDS_DOMAIN, thrown by make_participant
   /// unless the flag it stands for was given: a bad variable must not stop
   /// --help, a command without DDS, or a process told otherwise.
@@ -45,10 +53,17 @@ struct ProcessOptions {
   static std::string default_security_dir();
 };
 
-/// Registers --dds, --domain, --lockstep, --log-level, --secure and
-/// --secure-identity on `app`, with $MPCG_DDS_VENDOR and $MPCG_DDS_DOMAIN as
-/// the defaults (a bad one is kept in vendor_error / domain_error).
+/// Registers --dds, --domain, --lockstep, --log-level, --secure,
+/// --secure-identity, --interface and --peers on `app`, with
+/// $MPCG_DDS_VENDOR and $MPCG_DDS_DOMAIN as the defaults (a bad one is kept
+/// in vendor_error / domain_error), $MPCG_DDS_INTERFACE and $MPCG_DDS_PEERS
+/// (checked where a participant would use them).
 void add_process_flags(CLI::App& app, ProcessOptions& options);
+
+/// Resolves --interface and --peers (or their variables) into `participant`:
+/// InputError naming the flag, or the variable when the flag was not given,
+/// for an interface this host lacks or a bad peer.
+void apply_network(const ProcessOptions& options, dds::ParticipantOptions& participant);
 
 /// Registers --ros2 (for the processes and clients that speak the ROS 2
 /// profile).
@@ -63,7 +78,8 @@ struct Ros2Environment {
 Ros2Environment ros2_environment();
 
 /// Throws the InputError of a bad $MPCG_DDS_VENDOR or $MPCG_DDS_DOMAIN
-/// whose flag was not given, and (--ros2) of a bad ROS_DOMAIN_ID or
+/// whose flag was not given, of a bad --interface or --peers (apply_network),
+/// and (--ros2) of a bad ROS_DOMAIN_ID or
 /// ROS_LOCALHOST_ONLY. make_participant calls it; a launcher that only
 /// forwards the options calls it itself.
 void check_environment(const ProcessOptions& options);
