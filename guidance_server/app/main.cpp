@@ -42,6 +42,15 @@ void refuse_ros2_flags(const CLI::App& app) {
   }
 }
 
+/// ROS 2 odometry is ENU with math headings by convention (REP 103).
+void refuse_nav_frame_flags(const CLI::App& app) {
+  for (const std::string flag : {"nav-frame", "heading", "datum"}) {
+    if (app.count("--" + flag) > 0) {
+      throw InputError(flag, "is for the native topics (ROS 2 odometry is ENU, REP 103)");
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,13 +73,26 @@ int main(int argc, char** argv) {
   app.add_option("--params-file", options.params_file,
                  "--ros2: ROS 2 parameters YAML (scenario keys, per /NS/guidance_server block)")
       ->check(CLI::ExistingFile);
+  std::string nav_frame = "enu", heading = "math", datum;
+  app.add_option("--nav-frame", nav_frame,
+                 "NavState positions: enu (x east, y north, m) | ned (x north, y east, m) | "
+                 "geodetic (x latitude, y longitude, deg WGS84; needs --datum)")
+      ->capture_default_str();
+  app.add_option("--heading", heading,
+                 "NavState psi and r: math (CCW from east, CCW positive) | compass (CW from "
+                 "north, CW positive; the references' r_ref and psi_ref too)")
+      ->capture_default_str();
+  app.add_option("--datum", datum,
+                 "LAT,LON[,ALT]: deg, deg, m; the local frame's origin for --nav-frame geodetic");
   // --config and the mission's settings a Path does not carry (--ros2).
   scenarios::ScenarioOptions scenario_options;
   scenario_options.add_to(app, kRos2MissionKeys);
   CLI11_PARSE(app, argc, argv);
   process::install_stop_handlers();
   try {
+    options.nav_frame = navigation::parse_nav_frame_settings(nav_frame, heading, datum);
     if (options.process.ros2) {
+      refuse_nav_frame_flags(app);
       prepare_ros2(app, options, scenario_options);
       return guidance_server::run_ros2_server(options);
     }

@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include "mpcg/common/input_error.hpp"
+#include "mpcg/navigation/nav_frame.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "server_options.hpp"
 
@@ -57,8 +59,8 @@ class GuidanceServer {
       for (const msg::GuidanceConfig& c : configs_.take()) {
         if (serves(c.vehicle_id)) service_.on_config(c);
       }
-      for (const msg::NavState& nav : navs_.take()) {
-        if (!serves(nav.vehicle_id)) continue;
+      for (msg::NavState nav : navs_.take()) {
+        if (!serves(nav.vehicle_id) || !to_local_frame(nav)) continue;
         if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
           write_estimate(nav.vehicle_id);
           write(*ref);
@@ -81,7 +83,30 @@ class GuidanceServer {
     return options_.vehicle.empty() || vehicle == options_.vehicle;
   }
 
-  void write(const msg::YawRateReference& ref) {
+  /// The input boundary: positions and headings in the local ENU frame
+  /// (--nav-frame, --heading, --datum); false, counted as a rejection, for a
+  /// geodetic position out of range.
+  bool to_local_frame(msg::NavState& nav) {
+    if (frame_.identity()) return true;
+    try {
+      const navigation::LocalPose local = frame_.to_local({nav.x, nav.y, nav.psi, nav.r});
+      nav.x = local.x;
+      nav.y = local.y;
+      nav.psi = local.psi;
+      nav.r = local.r;
+      return true;
+    } catch (const InputError& error) {
+      ++frame_rejections_;
+      frame_problem_ = "NavState." + std::string(error.what());
+      spdlog::warn("guidance_server: {}: {} refused", nav.vehicle_id, frame_problem_);
+      return false;
+    }
+  }
+
+  /// The reference in the navigation's heading convention.
+  void write(msg::YawRateReference ref) {
+    ref.r_ref = frame_.rate_from_local(ref.r_ref);
+    ref.psi_ref = frame_.heading_from_local(ref.psi_ref);
     try {
       references_.write(ref);
     } catch (const std::exception& error) {
@@ -106,7 +131,8 @@ class GuidanceServer {
     service::Counters total = service_.counters();
     const dds::ReaderStatus nav = navs_.status();
     total.rejected += nav.invalid_samples + missions_.status().invalid_samples +
-                      configs_.status().invalid_samples;
+                      configs_.status().invalid_samples + frame_rejections_;
+    if (!frame_problem_.empty()) total.last_problem = frame_problem_;
     total.deadline_misses += nav.deadline_missed;
     const msg::ProcessState state =
         service_.degraded() ? msg::ProcessState::kDegraded : msg::ProcessState::kRunning;
@@ -127,6 +153,9 @@ class GuidanceServer {
   dds::Writer<msg::CurrentEstimate> estimates_;
   process::StatusPublisher status_;
   process::Wakeup wakeup_;
+  navigation::NavFrame frame_{options_.nav_frame};
+  std::uint64_t frame_rejections_ = 0;
+  std::string frame_problem_;
 };
 
 }  // namespace

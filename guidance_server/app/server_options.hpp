@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mpcg/guidance_service/guidance_service.hpp"
+#include "mpcg/navigation/nav_frame.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/scenario/scenario.hpp"
 
@@ -17,6 +18,10 @@ struct ServerOptions {
   double stale_after = -1.0;  ///< < 0: the mode's default (real time 0.5 s, lock-step 2 s)
   double ts = 0.125;
   std::string preset = "mission";  ///< the guidance settings of vehicles without a GuidanceConfig
+  /// How NavState reports positions and headings (--nav-frame, --heading,
+  /// --datum; docs/navigation.md): turned into the local ENU frame on input,
+  /// the references' r_ref and psi_ref back into the heading convention.
+  navigation::NavFrameSettings nav_frame;
 
   // The ROS 2 profile (--ros2, docs/ros2.md).
   std::vector<std::string> namespaces;  ///< the vehicles served, normalized
