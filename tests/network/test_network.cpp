@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -138,6 +139,14 @@ struct VendorPair {
   int domain;
 };
 
+void PrintTo(const VendorPair& pair, std::ostream* out) {
+  *out << pair.echo << " -> " << pair.ask << " on domain " << pair.domain;
+}
+
+std::string pair_name(const ::testing::TestParamInfo<VendorPair>& pair) {
+  return std::string(pair.param.echo) + "_" + pair.param.ask;
+}
+
 class NetworkPair : public ::testing::TestWithParam<VendorPair> {};
 
 // Unicast discovery across the link: each side lists the other; the
@@ -154,11 +163,12 @@ TEST_P(NetworkPair, FindEachOtherAcrossHostsWithInterfaceAndPeers) {
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Vendors, NetworkPair,
-    ::testing::Values(VendorPair{"cyclone", "cyclone", 70}, VendorPair{"fastdds", "fastdds", 71},
-                      VendorPair{"cyclone", "fastdds", 72}, VendorPair{"fastdds", "cyclone", 73}),
-    [](const auto& info) { return std::string(info.param.echo) + "_" + info.param.ask; });
+INSTANTIATE_TEST_SUITE_P(Vendors, NetworkPair,
+                         ::testing::Values(VendorPair{"cyclone", "cyclone", 70},
+                                           VendorPair{"fastdds", "fastdds", 71},
+                                           VendorPair{"cyclone", "fastdds", 72},
+                                           VendorPair{"fastdds", "cyclone", 73}),
+                         pair_name);
 
 // Peers that name nobody: no multicast to fall back on, so the two never
 // meet, though they share the link, the domain and the topics. The same two
@@ -183,7 +193,7 @@ TEST_P(WrongPeers, DoNotMatchWhereMulticastWould) {
 INSTANTIATE_TEST_SUITE_P(Vendors, WrongPeers,
                          ::testing::Values(VendorPair{"cyclone", "cyclone", 74},
                                            VendorPair{"fastdds", "fastdds", 75}),
-                         [](const auto& info) { return std::string(info.param.echo); });
+                         pair_name);
 
 // Two processes on one host (B's vehicle stack) whose peer list names only
 // the other host still find each other: each also announces to its own

@@ -5,6 +5,7 @@
 // compass's sign (clockwise positive). Fixed DDS domains 78 and 79.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "mpcg/common/angles.hpp"
@@ -22,19 +23,27 @@ constexpr double kE2 = kF * (2.0 - kF);
 constexpr double kLat0 = 45.0, kLon0 = 13.0;
 
 /// A Cyclone guidance_server in lock-step on `domain` with `flags`, and a
-/// Fast DDS client that sends one NavState at a time and waits for its
-/// reference (as vehicle_sim does in lock-step).
+/// client on `vendor` that sends one NavState at a time and waits for its
+/// reference (as vehicle_sim does in lock-step). (Two Fast DDS participants
+/// of one process on two domains would get the same participant id.)
 struct Server {
-  Server(int domain, const fs::path& dir, const std::string& name,
+  Server(int domain, const fs::path& dir, const std::string& name, dds::Vendor vendor,
          const std::vector<std::string>& flags)
       : process(name, with_dds(args(flags), domain), (dir / (name + ".log")).string()),
-        participant(dds::make_participant(dds::Vendor::kFastDds, domain)),
+        participant(dds::make_participant(vendor, domain, lockstep_options())),
         missions(participant->create_writer<msg::Mission>()),
         navs(participant->create_writer<msg::NavState>(
             process::stream_qos(*participant, dds::MessageType::kNavState, true))),
         refs(participant->create_reader<msg::YawRateReference>(
             process::stream_qos(*participant, dds::MessageType::kYawRateReference, true))) {
     missions.write(line_mission("asv-1", {{0, 0}, {50, 0}}));
+  }
+
+  /// As the lock-step processes: no deadlines (the server offers none).
+  static dds::ParticipantOptions lockstep_options() {
+    dds::ParticipantOptions options;
+    options.timing.deadline_periods = 0.0;
+    return options;
   }
 
   static std::vector<std::string> args(const std::vector<std::string>& flags) {
@@ -76,21 +85,23 @@ std::pair<double, double> to_geodetic(double east, double north) {
 
 TEST(NavFramesOverDds, GeodeticPositionsAndCompassHeadingsSteerLikeTheLocalFrame) {
   const fs::path dir = scratch("nav-frames");
-  Server local(78, dir, "local", {});
-  Server geo(79, dir, "geodetic",
+  Server local(78, dir, "local", dds::Vendor::kCyclone, {});
+  Server geo(79, dir, "geodetic", dds::Vendor::kFastDds,
              {"--nav-frame", "geodetic", "--heading", "compass", "--datum", "45,13"});
-  double largest = 0.0;
+  double largest = 0.0, worst_d = 0.0, worst_r = 0.0;
+  int inside_bound = 0;  // references the bound did not clamp: they carry the states' numbers
   for (std::uint64_t k = 0; k < 12; ++k) {
-    // 3 m left of the line along east, heading 0.3 rad left of it, turning
-    // right at 0.08 rad/s: the MPC steers back.
+    // 0.4 m left of the line along east and closing, heading a little
+    // right of it, turning right at 0.08 rad/s: the MPC's references run
+    // from the bound through zero to the other side.
     msg::NavState nav;
     nav.vehicle_id = "asv-1";
     nav.seq = k;
     nav.stamp = {static_cast<std::int64_t>(100 + k / 8),
                  static_cast<std::uint32_t>(k % 8) * 125000000u};
     nav.x = 1.0 + 0.06 * static_cast<double>(k);
-    nav.y = 3.0 - 0.02 * static_cast<double>(k);
-    nav.psi = 0.3 - 0.01 * static_cast<double>(k);
+    nav.y = 0.4 - 0.02 * static_cast<double>(k);
+    nav.psi = -0.05 - 0.01 * static_cast<double>(k);
     nav.r = -0.08;
     nav.u = 0.5;
     msg::NavState geodetic = nav;
@@ -106,10 +117,16 @@ TEST(NavFramesOverDds, GeodeticPositionsAndCompassHeadingsSteerLikeTheLocalFrame
     EXPECT_NEAR(b->beta, a->beta, 1e-4) << "seq " << k;
     EXPECT_NEAR(b->r_ref, -a->r_ref, 1e-4) << "seq " << k;
     EXPECT_EQ(b->solver_status, a->solver_status) << "seq " << k;
+    if (std::abs(a->r_ref) > 0.01 && std::abs(a->r_ref) < 0.9 * kRmax) ++inside_bound;
     largest = std::max(largest, std::abs(a->r_ref));
+    worst_d = std::max(worst_d, std::abs(b->d - a->d));
+    worst_r = std::max(worst_r, std::abs(b->r_ref + a->r_ref));
   }
+  std::printf("largest |r_ref| %.4f rad/s; worst |d difference| %.2e m, |r_ref sum| %.2e rad/s\n",
+              largest, worst_d, worst_r);
   // The references are real steering, not zeros that any sign would match.
   EXPECT_GT(largest, 0.05);
+  EXPECT_GE(inside_bound, 6);
   EXPECT_EQ(local.process.stop(), 0);
   EXPECT_EQ(geo.process.stop(), 0);
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
