@@ -100,9 +100,11 @@ class TwoHosts {
 std::vector<std::string> peer(const std::string& role, const std::string& vendor, int domain,
                               const std::string& interface, const std::string& peers,
                               double seconds) {
-  std::vector<std::string> argv = {
-      MPCG_NET_PEER,          role,          "--dds",   vendor,      "--domain",
-      std::to_string(domain), "--interface", interface, "--seconds", std::to_string(seconds)};
+  std::vector<std::string> argv = {MPCG_NET_PEER, role,
+                                   "--dds",       vendor,
+                                   "--domain",    std::to_string(domain),
+                                   "--seconds",   std::to_string(seconds)};
+  if (!interface.empty()) argv.insert(argv.end(), {"--interface", interface});
   if (!peers.empty()) argv.insert(argv.end(), {"--peers", peers});
   return argv;
 }
@@ -116,14 +118,16 @@ struct Exchange {
 /// An echo on host A and an ask on host B; the ask's status and both logs.
 Exchange exchange(const TwoHosts& hosts, const fs::path& dir, const std::string& echo_vendor,
                   const std::string& ask_vendor, int domain, const std::string& peers_of_a,
-                  const std::string& peers_of_b, double ask_seconds) {
+                  const std::string& peers_of_b, double ask_seconds, bool with_interface = true) {
   // A by interface name, B by address: both forms of --interface.
+  const std::string interface_a = with_interface ? hosts.veth_a : "";
+  const std::string interface_b = with_interface ? kAddressB : "";
   ChildProcess echo("echo",
-                    hosts.in_a(peer("echo", echo_vendor, domain, hosts.veth_a, peers_of_a, 30)),
+                    hosts.in_a(peer("echo", echo_vendor, domain, interface_a, peers_of_a, 30)),
                     (dir / "echo.log").string());
-  ChildProcess ask("ask",
-                   hosts.in_b(peer("ask", ask_vendor, domain, kAddressB, peers_of_b, ask_seconds)),
-                   (dir / "ask.log").string());
+  ChildProcess ask(
+      "ask", hosts.in_b(peer("ask", ask_vendor, domain, interface_b, peers_of_b, ask_seconds)),
+      (dir / "ask.log").string());
   Exchange result;
   const std::optional<int> status = ask.wait_for(std::chrono::seconds(30));
   result.ask_status = status ? *status : -1;
@@ -169,6 +173,19 @@ INSTANTIATE_TEST_SUITE_P(Vendors, NetworkPair,
                                            VendorPair{"cyclone", "fastdds", 72},
                                            VendorPair{"fastdds", "cyclone", 73}),
                          pair_name);
+
+// --peers without --interface: the vendor picks the interface (here the
+// namespace's only one besides loopback), discovery is still unicast.
+TEST(Network, PeersAloneSufficeAcrossVendors) {
+  MAKE_TWO_HOSTS_OR_SKIP(hosts);
+  const fs::path dir = scratch("net-peers-alone");
+  for (const auto& [echo, ask] :
+       {std::pair{"cyclone", "fastdds"}, std::pair{"fastdds", "cyclone"}}) {
+    const Exchange result = exchange(hosts, dir, echo, ask, 72, kAddressB, kAddressA, 20.0, false);
+    EXPECT_EQ(result.ask_status, 0) << echo << " -> " << ask << ": " << result.ask_log;
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
 
 // Peers that name nobody: no multicast to fall back on, so the two never
 // meet, though they share the link, the domain and the topics. The same two
