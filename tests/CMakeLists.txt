@@ -46,6 +46,7 @@ mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_gu
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning)
 mpcg_add_unit_test(test_scenario_presets SOURCES unit/test_scenario_presets.cpp LIBS mpcg_scenario)
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp unit/test_current_estimator.cpp
+                   unit/test_nav_frame.cpp
                    LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_simulation)
@@ -97,6 +98,7 @@ mpcg_add_integration_test(test_cli_survey test_cli_survey.cpp
 add_subdirectory(system)  # the DDS processes together (label system)
 add_subdirectory(ros2)  # guidance_server --ros2 against plain ROS 2 nodes (label ros2)
 add_subdirectory(security)  # DDS Security on both vendors (label security)
+add_subdirectory(network)  # two hosts in network namespaces: --interface, --peers (label dds)
 if(MPCG_FUZZ)
   add_subdirectory(fuzz)  # libFuzzer targets (label fuzz; scripts/fuzz.sh)
 endif()
