@@ -90,6 +90,12 @@ mpcg_add_integration_test(test_cli_experiments test_cli_experiments.cpp
 mpcg_add_integration_test(test_cli_survey test_cli_survey.cpp
                           LIBS nlohmann_json::nlohmann_json RUNS_MPCG
                           DEFINITIONS MPCG_MINI_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/integration/data/mini-suite.yaml")
+# The out-of-tree build of the integrator's example, as docs/integration.md
+# writes it down (idlc and cc, a few seconds).
+add_test(NAME nav_feeder_out_of_tree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/nav_feeder_out_of_tree.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/nav-feeder-out-of-tree)
+set_tests_properties(nav_feeder_out_of_tree PROPERTIES LABELS integration TIMEOUT 120)
 
 add_subdirectory(system)  # the DDS processes together (label system)
 add_subdirectory(ros2)  # guidance_server --ros2 against plain ROS 2 nodes (label ros2)

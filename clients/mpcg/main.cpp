@@ -11,9 +11,11 @@
 #include "view_command.hpp"
 #endif
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/process/command_line.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mpcg: model predictive guidance for underactuated marine vehicles"};
+  mpcg::process::prepare_command_line(app, "mpcg");  // before any option: defaults, --version
   app.require_subcommand(1);
   std::vector<mpcg::cli::CommandRunner> commands = {
       mpcg::cli::add_simulate_command(app), mpcg::cli::add_bench_command(app),
@@ -25,15 +27,8 @@ int main(int argc, char** argv) {
       mpcg::cli::add_view_command(app),
 #endif
   };
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    if (error.get_exit_code() == 0) return app.exit(error);  // --help
-
-    std::fprintf(stderr, "mpcg: %s\n", error.what());
-    std::fprintf(stderr, "Run with --help for the list of options.\n");
-    return mpcg::cli::kExitBadInput;
-  }
+  const int parsed = mpcg::process::parse_command_line(app, argc, argv, "mpcg");
+  if (parsed >= 0) return parsed;  // --help, --version, or a bad command line (2)
   try {
     for (const auto& run : commands) {
       const int status = run();

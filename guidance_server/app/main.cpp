@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "mpcg/process/command_line.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/ros2/profile.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
@@ -46,6 +47,7 @@ void refuse_ros2_flags(const CLI::App& app) {
 
 int main(int argc, char** argv) {
   CLI::App app{"guidance_server: model predictive guidance over DDS for a fleet of vehicles"};
+  process::prepare_command_line(app, "guidance_server");  // before any option
   ServerOptions options;
   process::add_process_flags(app, options.process);
   process::add_ros2_flag(app, options.process);
@@ -55,8 +57,9 @@ int main(int argc, char** argv) {
                  "paper's OCP)")
       ->capture_default_str();
   app.add_option("--stale-after", options.stale_after,
-                 "s of wall time without NavState before safe references (default 0.5, "
-                 "lock-step 2)");
+                 "wall time without NavState before safe references [s]")
+      ->check(process::in_range(0.0, 3600.0, "s", true))
+      ->default_str("0.5, lock-step 2");
   app.add_option("--namespace", options.namespaces,
                  "--ros2: a vehicle namespace to serve (repeatable; the vehicle id)");
   app.add_option("--frame-id", options.frame_id, "--ros2: the map frame of odometry and paths")
@@ -67,7 +70,8 @@ int main(int argc, char** argv) {
   // --config and the mission's settings a Path does not carry (--ros2).
   scenarios::ScenarioOptions scenario_options;
   scenario_options.add_to(app, kRos2MissionKeys);
-  CLI11_PARSE(app, argc, argv);
+  const int parsed = process::parse_command_line(app, argc, argv, "guidance_server");
+  if (parsed >= 0) return parsed;  // --help, --version, or a bad command line (2)
   process::install_stop_handlers();
   try {
     if (options.process.ros2) {

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "controller_options.hpp"
+#include "mpcg/process/command_line.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/low_level/low_level_service.hpp"
 #include "mpcg/process/process_options.hpp"
@@ -106,16 +107,17 @@ class Controller {
 
 int main(int argc, char** argv) {
   CLI::App app{"low_level_controller: yaw-rate and surge tracking over DDS"};
+  process::prepare_command_line(app, "low_level_controller");  // before any option
   ControllerOptions options;
   std::string config;
   process::add_process_flags(app, options.process);
   app.add_option("--vehicle", options.vehicle, "serve only this vehicle id (default: every one)");
   app.add_option("--stale-after", options.stale_after,
-                 "s without a reference before a safe hold (real time)")
-      ->capture_default_str();
+                 "time without a reference before a safe hold (real time) [s]")
+      ->check(process::in_range(0.0, 3600.0, "s", true));
   app.add_option("--reference-timeout", options.reference_timeout,
-                 "s of wall time a NavState waits for its reference before a safe hold (lock-step)")
-      ->capture_default_str();
+                 "wall time a NavState waits for its reference before a safe hold (lock-step) [s]")
+      ->check(process::in_range(0.0, 3600.0, "s", true));
   process::add_ros2_flag(app, options.process);
   app.add_option("--namespace", options.namespaces,
                  "--ros2: a vehicle namespace to serve (repeatable): rt/NS/cmd_vel and "
@@ -123,7 +125,8 @@ int main(int argc, char** argv) {
   app.add_option("--config", config,
                  "scenario YAML (the keys of mpcg simulate: vehicle, Ts, rmax-deg, ...)")
       ->check(CLI::ExistingFile);
-  CLI11_PARSE(app, argc, argv);
+  const int parsed = process::parse_command_line(app, argc, argv, "low_level_controller");
+  if (parsed >= 0) return parsed;  // --help, --version, or a bad command line (2)
   process::install_stop_handlers();
   try {
     scenarios::Scenario scenario;

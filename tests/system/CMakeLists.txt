@@ -7,9 +7,10 @@
 # test_system_fault_proxy.cpp uses 215..216 (tests/faults).
 # test_system_arcs.cpp uses the fixed domains 177..179.
 # test_system_ros2.cpp uses the fixed domains 206..208.
+# test_system_nav_feeder.cpp uses the fixed domain 60.
 add_executable(test_system test_system_lockstep.cpp test_system_faults.cpp
                            test_system_vehicle_faults.cpp test_system_fault_proxy.cpp
-                           test_system_arcs.cpp test_system_ros2.cpp)
+                           test_system_arcs.cpp test_system_ros2.cpp test_system_nav_feeder.cpp)
 target_link_libraries(test_system PRIVATE mpcg_process nlohmann_json::nlohmann_json
                                           GTest::gtest_main)
 string(MD5 build_hash "${PROJECT_BINARY_DIR}")

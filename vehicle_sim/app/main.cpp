@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "mpcg/process/command_line.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
@@ -189,6 +190,7 @@ void check_profile_flags(const CLI::App& app, SimOptions& options) {
 
 int main(int argc, char** argv) {
   CLI::App app{"vehicle_sim: a simulated vehicle publishing NavState over DDS"};
+  process::prepare_command_line(app, "vehicle_sim");  // before any option
   SimOptions options;
   process::add_process_flags(app, options.process);
   process::add_ros2_flag(app, options.process);
@@ -203,17 +205,18 @@ int main(int argc, char** argv) {
   scenarios::ScenarioOptions scenario_options;
   scenario_options.add_to(app, kNoiseKeys);
   app.add_option("--command-timeout", options.command_timeout,
-                 "s of wall time without an ActuatorCommand before the safe command (lock-step: 2)")
-      ->capture_default_str();
+                 "wall time without an ActuatorCommand before the safe command (lock-step: 2) [s]")
+      ->check(process::in_range(0.0, 3600.0, "s", true));
   app.add_option("--state-file", options.state_file,
                  "save the state here every step, and resume from it at start if it exists");
   app.add_option("--wait-readers", options.wait_readers,
                  "NavState readers to wait for before the first sample")
-      ->capture_default_str();
+      ->check(process::in_range(0.0, 64.0, ""));
   app.add_option("--republish-ms", options.republish_ms,
-                 "lock-step: republish an unanswered NavState after this many ms")
-      ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+                 "lock-step: republish an unanswered NavState after this long [ms]")
+      ->check(process::in_range(0.0, 60000.0, "ms", true));
+  const int parsed = process::parse_command_line(app, argc, argv, "vehicle_sim");
+  if (parsed >= 0) return parsed;  // --help, --version, or a bad command line (2)
   if (options.process.lockstep && app.count("--command-timeout") == 0) {
     options.command_timeout = kLockstepCommandTimeout;
   }

@@ -1,11 +1,13 @@
 #include "mpcg/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/path/line.hpp"
+#include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/vehicle/kinematic_model.hpp"
 
 namespace mpcg::scenarios {
@@ -27,7 +29,35 @@ mpc::MpcSettings effective_mpc(const Scenario& scenario) {
   return settings;
 }
 
+namespace {
+
+/// Consecutive equal waypoints would make a line of length 0, which the
+/// path would drop unsaid: the user meant something else.
+void refuse_repeated_waypoints(const std::vector<path::Point>& points) {
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (points[i].x == points[i - 1].x && points[i].y == points[i - 1].y) {
+      throw InputError("waypoints", "waypoints[" + std::to_string(i) + "] repeats waypoints[" +
+                                        std::to_string(i - 1) + "] (" +
+                                        std::to_string(points[i].x) + ", " +
+                                        std::to_string(points[i].y) + ")");
+    }
+  }
+}
+
+/// mpc::validate names the MpcSettings' fields (r_max, ipopt.tol,
+/// collocation_degree); a scenario's user knows them by their keys.
+std::string scenario_key(const std::string& mpc_field) {
+  if (mpc_field == "r_max") return "rmax-deg";
+  std::string key = mpc_field.rfind("ipopt.", 0) == 0 ? mpc_field.substr(6) : mpc_field;
+  std::replace(key.begin(), key.end(), '_', '-');
+  return key;
+}
+
+}  // namespace
+
 void validate(const Scenario& s) {
+  check_ranges(s);  // every numeric key against its physical range, by name
+  refuse_repeated_waypoints(s.waypoints);
   mission_path(s);  // throws for fewer than two distinct waypoints or a radius too large
   require_non_negative("switch-distance", s.switch_distance);
   require_finite("d0", s.d0);
@@ -46,7 +76,11 @@ void validate(const Scenario& s) {
   guidance::validate(s.ilos);
   navigation::validate(s.navigation);
   navigation::validate(s.current_estimator);  // also when off: a bad key is refused, not kept
-  mpc::validate(effective_mpc(s));
+  try {
+    mpc::validate(effective_mpc(s));
+  } catch (const InputError& error) {
+    throw InputError(scenario_key(error.field()), error.reason());
+  }
   // The arcs must be flyable at the yaw-rate bound with the current helping at worst.
   path::require_flyable_turns("turn-radius", s.turn_radius,
                               s.U + std::hypot(s.current.x, s.current.y), s.r_max);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <set>
 #include <sstream>
 
 #include "mpcg/common/angles.hpp"
@@ -16,32 +18,74 @@ namespace {
 
 constexpr const char* kPresetKey = "preset";
 
+/// A number as a user would type it: "300", "0.001", "1e+06".
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
+
+/// (low, high] and [low, high] for the table below.
+Range above(double low, double high) {
+  return {low, high, true};
+}
+Range within(double low, double high) {
+  return {low, high, false};
+}
+
+std::string help_text(const std::string& help, const std::string& unit, const Range& range) {
+  return help + (unit.empty() ? "" : " [" + unit + "]") + ", in " + range.text();
+}
+
 // Builders for the table below: `field` gives the setting's place in a
-// Scenario, so each row names a key, its help and where it goes.
+// Scenario (a generic lambda, so it reads a const one too), so each row
+// names a key, its help, unit, range and where it goes.
 template <typename Field>
-SettingSpec number(std::string key, std::string help, Field field) {
-  return {key, std::move(help), false,
-          [key, field](Scenario& s, const std::string& v) { field(s) = parse_number(key, v); }};
+SettingSpec number(std::string key, std::string help, std::string unit, Range range, Field field) {
+  return {key,
+          help_text(help, unit, range),
+          false,
+          [key, field](Scenario& s, const std::string& v) { field(s) = parse_number(key, v); },
+          SettingKind::kNumber,
+          std::move(unit),
+          range,
+          [field](const Scenario& s) { return static_cast<double>(field(s)); }};
 }
 
 /// Given in degrees (per second), kept in radians.
 template <typename Field>
-SettingSpec degrees(std::string key, std::string help, Field field) {
-  return {key, std::move(help), false, [key, field](Scenario& s, const std::string& v) {
+SettingSpec degrees(std::string key, std::string help, std::string unit, Range range,
+                    Field field) {
+  return {key,
+          help_text(help, unit, range),
+          false,
+          [key, field](Scenario& s, const std::string& v) {
             field(s) = deg_to_rad(parse_number(key, v));
-          }};
+          },
+          SettingKind::kNumber,
+          std::move(unit),
+          range,
+          [field](const Scenario& s) { return rad_to_deg(field(s)); }};
 }
 
 template <typename Field>
-SettingSpec integer(std::string key, std::string help, Field field) {
-  return {key, std::move(help), false,
-          [key, field](Scenario& s, const std::string& v) { field(s) = parse_integer(key, v); }};
+SettingSpec integer(std::string key, std::string help, std::string unit, Range range,
+                    Field field) {
+  return {key,
+          help_text(help, unit, range),
+          false,
+          [key, field](Scenario& s, const std::string& v) { field(s) = parse_integer(key, v); },
+          SettingKind::kInteger,
+          std::move(unit),
+          range,
+          [field](const Scenario& s) { return static_cast<double>(field(s)); }};
 }
 
 template <typename Setter>
 SettingSpec custom(std::string key, std::string help, Setter setter, bool is_switch = false) {
   return {key, std::move(help), is_switch,
-          [key, setter](Scenario& s, const std::string& v) { setter(s, key, v); }};
+          [key, setter](Scenario& s, const std::string& v) { setter(s, key, v); },
+          is_switch ? SettingKind::kSwitch : SettingKind::kText};
 }
 
 std::string normalise_key(std::string key) {
@@ -83,6 +127,14 @@ std::string yaml_scalar_text(const std::string& key, const YAML::Node& node) {
 
 }  // namespace
 
+std::string Range::text() const {
+  return (low_open ? "(" : "[") + format_number(low) + ", " + format_number(high) + "]";
+}
+
+bool Range::contains(double value) const {
+  return (low_open ? value > low : value >= low) && value <= high;
+}
+
 std::vector<path::Point> parse_waypoints(const std::string& text) {
   std::vector<path::Point> points;
   std::stringstream list(text);
@@ -99,16 +151,19 @@ std::vector<path::Point> parse_waypoints(const std::string& text) {
 
 const std::vector<SettingSpec>& scenario_settings() {
   // clang-format off
+  // The ranges are physical (docs/scenarios.md, "Ranges"): a marine
+  // vehicle's speeds, rates and distances, a horizon a solve can cover. A
+  // value outside them is a typo or a unit mistake, refused naming the key.
   static const std::vector<SettingSpec> settings = {
       custom(kPresetKey, "guidance settings to start from: mission (the defaults) | paper (the paper's OCP exactly); other settings override it",
              [](Scenario& s, const std::string& k, const std::string& v) { apply_preset(s, parse_preset(v, k)); }),
-      number("Tp", "prediction horizon [s]", [](Scenario& s) -> double& { return s.mpc.Tp; }),
-      integer("Nsteps", "control intervals over the horizon", [](Scenario& s) -> int& { return s.mpc.Nsteps; }),
+      number("Tp", "prediction horizon", "s", above(0, 300), [](auto& s) -> auto& { return s.mpc.Tp; }),
+      integer("Nsteps", "control intervals over the horizon", "", within(1, 200), [](auto& s) -> auto& { return s.mpc.Nsteps; }),
       custom("horizon-mode", "acado (Nsteps intervals of Tp/Nsteps) | control-horizon (Tc = Nsteps*Ts)",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.horizon_mode = mpc::parse_horizon_mode(v, k); }),
-      number("Kd", "weight of d^2", [](Scenario& s) -> double& { return s.mpc.Kd; }),
-      number("Kbeta", "weight of beta^2", [](Scenario& s) -> double& { return s.mpc.Kbeta; }),
-      number("Kdint", "weight of d_int^2", [](Scenario& s) -> double& { return s.mpc.Kdint; }),
+      number("Kd", "weight of d^2", "", within(0, 1e6), [](auto& s) -> auto& { return s.mpc.Kd; }),
+      number("Kbeta", "weight of beta^2", "", within(0, 1e6), [](auto& s) -> auto& { return s.mpc.Kbeta; }),
+      number("Kdint", "weight of d_int^2", "", within(0, 1e6), [](auto& s) -> auto& { return s.mpc.Kdint; }),
       custom("model", "prediction model: linear | sin",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.model = mpc::parse_model(v, k); }),
       custom("path-model", "predict along the path: its curvature ahead in the model (docs/mpc.md)",
@@ -118,76 +173,109 @@ const std::vector<SettingSpec>& scenario_settings() {
                if (v != "on" && v != "off") throw InputError(k, "must be 'on' or 'off', got '" + v + "'");
                s.current_estimation = v == "on";
              }),
-      number("current-estimator-fix-sigma", "current estimator: sigma of a position fix per axis [m]",
-             [](Scenario& s) -> double& { return s.current_estimator.fix_sigma; }),
-      number("current-estimator-current-noise", "current estimator: random walk of the current [m/s/sqrt(s)]",
-             [](Scenario& s) -> double& { return s.current_estimator.filter.current_noise; }),
-      number("current-estimator-initial-current-sigma", "current estimator: prior sigma of the current [m/s]",
-             [](Scenario& s) -> double& { return s.current_estimator.filter.initial_current_sigma; }),
-      number("current-estimator-gate", "current estimator: innovation gate [sigma]",
-             [](Scenario& s) -> double& { return s.current_estimator.filter.gate; }),
-      number("current-estimator-max-gap", "current estimator: a longer gap between samples restarts it [s]",
-             [](Scenario& s) -> double& { return s.current_estimator.max_gap; }),
-      integer("current-estimator-min-samples", "current estimator: fixes before the estimate is reported valid",
-              [](Scenario& s) -> int& { return s.current_estimator.min_samples; }),
-      number("current-estimator-valid-sigma", "current estimator: reported valid below this sigma [m/s]",
-             [](Scenario& s) -> double& { return s.current_estimator.valid_sigma; }),
+      number("current-estimator-fix-sigma", "current estimator: sigma of a position fix per axis", "m", within(0.001, 100),
+             [](auto& s) -> auto& { return s.current_estimator.fix_sigma; }),
+      number("current-estimator-current-noise", "current estimator: random walk of the current", "m/s/sqrt(s)", above(0, 1),
+             [](auto& s) -> auto& { return s.current_estimator.filter.current_noise; }),
+      number("current-estimator-initial-current-sigma", "current estimator: prior sigma of the current", "m/s", above(0, 5),
+             [](auto& s) -> auto& { return s.current_estimator.filter.initial_current_sigma; }),
+      number("current-estimator-gate", "current estimator: innovation gate", "sigma", above(0, 1000),
+             [](auto& s) -> auto& { return s.current_estimator.filter.gate; }),
+      number("current-estimator-max-gap", "current estimator: a longer gap between samples restarts it", "s", above(0, 3600),
+             [](auto& s) -> auto& { return s.current_estimator.max_gap; }),
+      integer("current-estimator-min-samples", "current estimator: fixes before the estimate is reported valid", "", within(2, 100000),
+              [](auto& s) -> auto& { return s.current_estimator.min_samples; }),
+      number("current-estimator-valid-sigma", "current estimator: reported valid below this sigma", "m/s", above(0, 5),
+             [](auto& s) -> auto& { return s.current_estimator.valid_sigma; }),
       custom("no-dint", "leave the integral state d_int out of the model",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); }, true),
-      number("nu-hat", "current estimate across the line fed to the model [m/s]", [](Scenario& s) -> double& { return s.mpc.nu_hat; }),
-      number("d-int-zone", "anti-windup: integrate d into d_int only while |d| < this [m]; 0 = always",
-             [](Scenario& s) -> double& { return s.mpc.d_int_zone; }),
-      integer("collocation-degree", "Radau IIA points per element (1-5)", [](Scenario& s) -> int& { return s.mpc.collocation_degree; }),
-      integer("elements-per-interval", "collocation elements per control interval",
-              [](Scenario& s) -> int& { return s.mpc.elements_per_interval; }),
-      number("tol", "Ipopt tolerance", [](Scenario& s) -> double& { return s.mpc.ipopt.tol; }),
-      integer("max-iter", "Ipopt iteration limit per solve", [](Scenario& s) -> int& { return s.mpc.ipopt.max_iter; }),
-      number("max-solve-time", "wall-time budget per solve [s]", [](Scenario& s) -> double& { return s.mpc.ipopt.max_solve_time; }),
-      number("d0", "initial cross-track error [m]", [](Scenario& s) -> double& { return s.d0; }),
-      number("beta0", "initial heading error [rad] (pi: pointing backwards)", [](Scenario& s) -> double& { return s.beta0; }),
-      number("s0", "initial along-track position [m]", [](Scenario& s) -> double& { return s.s0; }),
-      number("U", "surge speed through the water [m/s]", [](Scenario& s) -> double& { return s.U; }),
-      number("current-x", "current, earth x [m/s]", [](Scenario& s) -> double& { return s.current.x; }),
-      number("current-y", "current, earth y [m/s]", [](Scenario& s) -> double& { return s.current.y; }),
-      degrees("rmax-deg", "yaw-rate bound [deg/s]", [](Scenario& s) -> double& { return s.r_max; }),
-      number("duration", "simulated time [s]", [](Scenario& s) -> double& { return s.duration; }),
-      number("Ts", "guidance sample time [s]", [](Scenario& s) -> double& { return s.Ts; }),
-      number("epsilon", "steady-state zone of the indices [m]", [](Scenario& s) -> double& { return s.epsilon; }),
-      number("switch-distance", "switch legs this far before a line's end [m]", [](Scenario& s) -> double& { return s.switch_distance; }),
-      number("turn-radius", "join the lines by arcs of this radius [m]; 0 = corners", [](Scenario& s) -> double& { return s.turn_radius; }),
-      integer("rk4-substeps", "RK4 steps per sample for the vehicle", [](Scenario& s) -> int& { return s.rk4_substeps; }),
+      number("nu-hat", "current estimate across the line fed to the model", "m/s", within(-5, 5), [](auto& s) -> auto& { return s.mpc.nu_hat; }),
+      number("d-int-zone", "anti-windup: integrate d into d_int only while |d| < this; 0 = always", "m", within(0, 1000),
+             [](auto& s) -> auto& { return s.mpc.d_int_zone; }),
+      integer("collocation-degree", "Radau IIA points per element", "", within(mpc::kMinCollocationDegree, mpc::kMaxCollocationDegree),
+              [](auto& s) -> auto& { return s.mpc.collocation_degree; }),
+      integer("elements-per-interval", "collocation elements per control interval", "", within(1, 100),
+              [](auto& s) -> auto& { return s.mpc.elements_per_interval; }),
+      number("tol", "Ipopt tolerance", "", within(1e-12, 1), [](auto& s) -> auto& { return s.mpc.ipopt.tol; }),
+      integer("max-iter", "Ipopt iteration limit per solve", "", within(1, 100000), [](auto& s) -> auto& { return s.mpc.ipopt.max_iter; }),
+      number("max-solve-time", "wall-time budget per solve", "s", above(0, 60), [](auto& s) -> auto& { return s.mpc.ipopt.max_solve_time; }),
+      number("d0", "initial cross-track error", "m", within(-1000, 1000), [](auto& s) -> auto& { return s.d0; }),
+      number("beta0", "initial heading error (pi: pointing backwards)", "rad", within(-2 * kPi, 2 * kPi), [](auto& s) -> auto& { return s.beta0; }),
+      number("s0", "initial along-track position", "m", within(-10000, 10000), [](auto& s) -> auto& { return s.s0; }),
+      number("U", "surge speed through the water", "m/s", above(0, 10), [](auto& s) -> auto& { return s.U; }),
+      number("current-x", "current, earth x", "m/s", within(-5, 5), [](auto& s) -> auto& { return s.current.x; }),
+      number("current-y", "current, earth y", "m/s", within(-5, 5), [](auto& s) -> auto& { return s.current.y; }),
+      degrees("rmax-deg", "yaw-rate bound", "deg/s", above(0, 180), [](auto& s) -> auto& { return s.r_max; }),
+      number("duration", "simulated time", "s", above(0, 86400), [](auto& s) -> auto& { return s.duration; }),
+      number("Ts", "guidance sample time", "s", within(0.001, 10), [](auto& s) -> auto& { return s.Ts; }),
+      number("epsilon", "steady-state zone of the indices", "m", above(0, 100), [](auto& s) -> auto& { return s.epsilon; }),
+      number("switch-distance", "switch legs this far before a line's end", "m", within(0, 1000), [](auto& s) -> auto& { return s.switch_distance; }),
+      number("turn-radius", "join the lines by arcs of this radius; 0 = corners", "m", within(0, 1000), [](auto& s) -> auto& { return s.turn_radius; }),
+      integer("rk4-substeps", "RK4 steps per sample for the vehicle", "", within(1, 1000), [](auto& s) -> auto& { return s.rk4_substeps; }),
       custom("vehicle", "vehicle model: kinematic | dynamic",
              [](Scenario& s, const std::string& k, const std::string& v) { s.vehicle = parse_vehicle(v, k); }),
-      custom("waypoints", "mission waypoints 'x1,y1;x2,y2;...' [m]",
+      custom("waypoints", "mission waypoints 'x1,y1;x2,y2;...' [m], no two consecutive ones equal",
              [](Scenario& s, const std::string&, const std::string& v) { s.waypoints = parse_waypoints(v); }),
       // Guidance laws and navigation (docs/baselines.md, docs/navigation.md).
       custom("guidance", "guidance law: mpc | lcf | ilos | los",
              [](Scenario& s, const std::string& k, const std::string& v) { s.guidance = guidance::parse_law(v, k); }),
-      degrees("lcf-approach-angle-deg", "LCF approach angle theta_a [deg]", [](Scenario& s) -> double& { return s.lcf.approach_angle; }),
-      number("lcf-k-delta", "LCF approach-angle slope k_delta [1/m]", [](Scenario& s) -> double& { return s.lcf.k_delta; }),
-      number("lcf-k-target", "LCF virtual-target gain k1 [1/s]", [](Scenario& s) -> double& { return s.lcf.k_target; }),
-      number("los-lookahead", "(I)LOS lookahead distance Delta [m]", [](Scenario& s) -> double& { return s.ilos.lookahead; }),
-      number("ilos-sigma", "ILOS integral gain sigma [m/s]", [](Scenario& s) -> double& { return s.ilos.sigma; }),
+      degrees("lcf-approach-angle-deg", "LCF approach angle theta_a", "deg", above(0, 90), [](auto& s) -> auto& { return s.lcf.approach_angle; }),
+      number("lcf-k-delta", "LCF approach-angle slope k_delta", "1/m", above(0, 100), [](auto& s) -> auto& { return s.lcf.k_delta; }),
+      number("lcf-k-target", "LCF virtual-target gain k1", "1/s", above(0, 100), [](auto& s) -> auto& { return s.lcf.k_target; }),
+      number("los-lookahead", "(I)LOS lookahead distance Delta", "m", above(0, 1000), [](auto& s) -> auto& { return s.ilos.lookahead; }),
+      number("ilos-sigma", "ILOS integral gain sigma", "m/s", within(0, 10), [](auto& s) -> auto& { return s.ilos.sigma; }),
       custom("navigation", "position source: ideal | gps | usbl (through the navigation filter)",
              [](Scenario& s, const std::string& k, const std::string& v) { s.navigation.sensor = navigation::parse_sensor(v, k); }),
-      custom("seed", "seed of the sensor noise", [](Scenario& s, const std::string& k, const std::string& v) {
+      custom("seed", "seed of the sensor noise, a whole number >= 0", [](Scenario& s, const std::string& k, const std::string& v) {
                const double seed = parse_number(k, v);
                if (seed < 0.0 || seed != std::floor(seed) || seed > 9007199254740992.0)
                  throw InputError(k, "expected a whole number >= 0, got '" + v + "'");
                s.navigation.seed = static_cast<std::uint64_t>(seed);
              }),
       // White Gaussian noise on what the sensors report (default 0: off).
-      number("position-noise", "noise on the reported position, sigma per axis [m]",
-             [](Scenario& s) -> double& { return s.navigation.position_sigma; }),
-      degrees("heading-noise-deg", "noise on the reported heading, sigma [deg]",
-              [](Scenario& s) -> double& { return s.navigation.heading_sigma; }),
-      degrees("yaw-rate-noise-deg", "noise on the reported yaw rate, sigma [deg/s]",
-              [](Scenario& s) -> double& { return s.navigation.yaw_rate_sigma; }),
-      number("surge-noise", "noise on the reported surge speed, sigma [m/s]",
-             [](Scenario& s) -> double& { return s.navigation.surge_sigma; }),
+      number("position-noise", "noise on the reported position, sigma per axis", "m", within(0, 100),
+             [](auto& s) -> auto& { return s.navigation.position_sigma; }),
+      degrees("heading-noise-deg", "noise on the reported heading, sigma", "deg", within(0, 180),
+              [](auto& s) -> auto& { return s.navigation.heading_sigma; }),
+      degrees("yaw-rate-noise-deg", "noise on the reported yaw rate, sigma", "deg/s", within(0, 180),
+              [](auto& s) -> auto& { return s.navigation.yaw_rate_sigma; }),
+      number("surge-noise", "noise on the reported surge speed, sigma", "m/s", within(0, 10),
+             [](auto& s) -> auto& { return s.navigation.surge_sigma; }),
   };
   // clang-format on
   return settings;
+}
+
+void check_ranges(const Scenario& scenario) {
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (!spec.range) continue;
+    const double value = spec.value(scenario);
+    if (!spec.range->contains(value)) {
+      throw InputError(spec.key, "must be in " + spec.range->text() +
+                                     (spec.unit.empty() ? "" : " " + spec.unit) + ", got " +
+                                     format_number(value));
+    }
+  }
+}
+
+std::string default_text(const SettingSpec& spec, const Scenario& s) {
+  if (spec.value) return format_number(spec.value(s));
+  if (spec.key == kPresetKey) return to_string(s.preset);
+  if (spec.key == "horizon-mode") return mpc::to_string(s.mpc.horizon_mode);
+  if (spec.key == "model") return mpc::to_string(s.mpc.model);
+  if (spec.key == "current-estimation") return s.current_estimation ? "on" : "off";
+  if (spec.key == "vehicle") return to_string(s.vehicle);
+  if (spec.key == "guidance") return guidance::to_string(s.guidance);
+  if (spec.key == "navigation") return navigation::to_string(s.navigation.sensor);
+  if (spec.key == "seed") return std::to_string(s.navigation.seed);
+  if (spec.key == "waypoints") {
+    std::string text;
+    for (const path::Point& p : s.waypoints) {
+      text += (text.empty() ? "" : ";") + format_number(p.x) + "," + format_number(p.y);
+    }
+    return text;
+  }
+  return "";  // switches: off unless given
 }
 
 namespace {
@@ -200,9 +288,19 @@ void apply_settings(Scenario& scenario, const YAML::Node& settings, const std::s
   if (settings.IsNull()) return;  // an empty file changes nothing
   if (!settings.IsMap()) throw InputError("config", source + ": expected a mapping of settings");
   std::vector<std::pair<const SettingSpec*, std::string>> entries;
+  // yaml-cpp keeps every pair of a mapping and a lookup finds one of them:
+  // a key given twice is a mistake whichever was meant.
+  std::map<std::string, int> seen;  // key -> its line, from 1
   for (const auto& entry : settings) {
     const std::string key =
         normalise_key(scalar_text(entry.first, "config", "a setting's name must be plain text"));
+    const int line = entry.first.Mark().line + 1;
+    if (const auto first = seen.find(key); first != seen.end()) {
+      throw InputError(key, "given twice in " + source + " (lines " +
+                                std::to_string(first->second) + " and " + std::to_string(line) +
+                                ")");
+    }
+    seen.emplace(key, line);
     const SettingSpec* spec = find_setting(key);
     if (spec == nullptr) {
       // `"": 1` has no key to name: report it under the file's field.
@@ -244,18 +342,27 @@ void apply_preset_and_config(Scenario& scenario, const std::string& preset,
   }
 }
 
-void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& only) {
+void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& only,
+                             const Scenario& shown) {
   command_ = &command;
   command.add_option("--config", config_file_, "YAML file with any of the settings below")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->type_name("FILE");
   for (const SettingSpec& spec : scenario_settings()) {
     if (!only.empty() && std::find(only.begin(), only.end(), spec.key) == only.end()) continue;
     registered_.push_back(spec.key);
     if (spec.is_switch) {
       command.add_flag("--" + spec.key, switches_[spec.key], spec.help);
-    } else {
-      command.add_option("--" + spec.key, values_[spec.key], spec.help);
+      continue;
     }
+    // The values are kept as text (the table parses them, so a flag and a
+    // YAML key give the same message); the help shows what they are.
+    const char* type = spec.kind == SettingKind::kNumber    ? "NUMBER"
+                       : spec.kind == SettingKind::kInteger ? "INT"
+                                                            : "TEXT";
+    command.add_option("--" + spec.key, values_[spec.key], spec.help)
+        ->type_name(type)
+        ->default_str(default_text(spec, shown));
   }
 }
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,22 +17,56 @@
 
 namespace mpcg::scenarios {
 
+/// What a setting's value is: it decides the help's placeholder and how
+/// the value is read.
+enum class SettingKind { kText, kNumber, kInteger, kSwitch };
+
+/// The physical range of a numeric setting, in the flag's unit (deg/s for
+/// rmax-deg): low..high, both included unless `low_open` (then low < v).
+/// One table of them (scenario_settings), checked by validate() whatever
+/// set the value: a flag, a YAML key, a tuning config or a preset.
+struct Range {
+  double low;
+  double high;
+  bool low_open = false;
+  /// "(0, 300]" or "[1, 200]".
+  std::string text() const;
+  bool contains(double value) const;
+};
+
 struct SettingSpec {
   std::string key;  ///< flag name without "--", YAML key
   std::string help;
   bool is_switch;  ///< a flag without a value on the command line (true/false in YAML)
   std::function<void(Scenario&, const std::string&)> apply;
+  SettingKind kind = SettingKind::kText;
+  /// Numeric settings: the unit of the value as given ("s", "deg/s"; "" for none),
+  /// its range and the value of a scenario in that unit.
+  std::string unit;
+  std::optional<Range> range;
+  std::function<double(const Scenario&)> value;
 };
 
 /// Every scenario setting, in help order.
 const std::vector<SettingSpec>& scenario_settings();
+
+/// Throws mpcg::InputError naming the key of the first numeric setting of
+/// `scenario` outside its range ("Tp: must be in (0, 300] s, got 1e+06").
+void check_ranges(const Scenario& scenario);
+
+/// A setting's default as its flag would take it ("15", "20", "mpc",
+/// "0,0;0,100"); "" for a switch.
+std::string default_text(const SettingSpec& spec, const Scenario& scenario);
 
 /// Collects scenario settings from the command line and a --config file.
 class ScenarioOptions {
  public:
   /// Registers --config and every setting's flag on `command` (or only the
   /// settings named in `only`, for a process that takes a few of them).
-  void add_to(CLI::App& command, const std::vector<std::string>& only = {});
+  /// The help shows each setting's unit, range and its value in `shown`
+  /// (the defaults the command builds from).
+  void add_to(CLI::App& command, const std::vector<std::string>& only = {},
+              const Scenario& shown = preset_scenario());
   /// The scenario: `defaults` (the mission preset unless the command says
   /// otherwise), then the preset named by --preset or the config file, then
   /// the config file's other keys, then the other flags given. Throws
