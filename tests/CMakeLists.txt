@@ -45,6 +45,10 @@ endif()
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning)
 mpcg_add_unit_test(test_scenario_presets SOURCES unit/test_scenario_presets.cpp LIBS mpcg_scenario)
+# Issue 16 items 7-8: the scenario ranges, YAML duplicates, --help and suggestions.
+mpcg_add_unit_test(test_cli_inputs SOURCES unit/test_cli_inputs.cpp
+                   LIBS mpcg_scenario mpcg_process_runtime)
+target_compile_definitions(test_cli_inputs PRIVATE MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp unit/test_current_estimator.cpp
                    LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
@@ -81,6 +85,10 @@ gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults T
 # Integration: the closed loop, the command line, the paper's experiments.
 mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simulation)
 mpcg_add_integration_test(test_cli test_cli.cpp LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
+# Issue 16 items 7-8 as a user meets them; runs the four binaries.
+mpcg_add_integration_test(test_cli_inputs test_cli_inputs.cpp RUNS_MPCG
+                          DEFINITIONS MPCG_VERSION="${PROJECT_VERSION}")
+add_dependencies(test_cli_inputs guidance_server low_level_controller vehicle_sim)
 mpcg_add_integration_test(test_estimate_wire test_estimate_wire.cpp
                           LIBS mpcg_guidance_service mpcg_simulation)
 mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simulation

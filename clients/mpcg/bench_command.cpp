@@ -52,18 +52,44 @@ nlohmann::json bench_cell(scenarios::Scenario scenario, int repeat, int& failure
   return cell;
 }
 
-int run_bench(const BenchOptions& options, const scenarios::Scenario& base) {
+scenarios::Scenario cell_scenario(const scenarios::Scenario& base, const std::string& model,
+                                  double tp, int nsteps) {
+  scenarios::Scenario scenario = base;
+  scenario.mpc.model = mpc::parse_model(model, "models");
+  scenario.mpc.Tp = tp;
+  scenario.mpc.Nsteps = nsteps;
+  return scenario;
+}
+
+/// Every cell checked before the first run, so a bad grid value stops the
+/// bench at once, named by its flag (--Tp-list, --Nsteps-list).
+void check_grid(const BenchOptions& options, const scenarios::Scenario& base) {
   if (options.repeat < 1) throw InputError("repeat", "must be >= 1");
+  for (const std::string& model : options.models) {
+    for (double tp : options.tp_values) {
+      for (int nsteps : options.nsteps_values) {
+        try {
+          scenarios::validate(cell_scenario(base, model, tp, nsteps));
+        } catch (const InputError& error) {
+          const std::string field = error.field() == "Tp"       ? "Tp-list"
+                                    : error.field() == "Nsteps" ? "Nsteps-list"
+                                                                : error.field();
+          throw InputError(field, error.reason());
+        }
+      }
+    }
+  }
+}
+
+int run_bench(const BenchOptions& options, const scenarios::Scenario& base) {
+  check_grid(options, base);
   nlohmann::json cells = nlohmann::json::array();
   std::printf("%-7s %6s %7s %10s %10s %10s %9s\n", "model", "Tp[s]", "Nsteps", "median[ms]",
               "p95[ms]", "max[ms]", "failures");
   for (const std::string& model : options.models) {
     for (double tp : options.tp_values) {
       for (int nsteps : options.nsteps_values) {
-        scenarios::Scenario scenario = base;
-        scenario.mpc.model = mpc::parse_model(model, "models");
-        scenario.mpc.Tp = tp;
-        scenario.mpc.Nsteps = nsteps;
+        const scenarios::Scenario scenario = cell_scenario(base, model, tp, nsteps);
         int failures = 0;
         nlohmann::json cell = bench_cell(scenario, options.repeat, failures);
         cell["model"] = model;
@@ -99,13 +125,11 @@ CommandRunner add_bench_command(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   auto scenario = std::make_shared<scenarios::ScenarioOptions>();
   scenario->add_to(*command);
-  command->add_option("--Tp-list", options->tp_values, "prediction horizons [s]")
-      ->capture_default_str();
-  command->add_option("--Nsteps-list", options->nsteps_values, "control intervals")
-      ->capture_default_str();
-  command->add_option("--models", options->models, "prediction models")->capture_default_str();
-  command->add_option("--repeat", options->repeat, "closed-loop runs per cell")
-      ->capture_default_str();
+  command->add_option("--Tp-list", options->tp_values, "prediction horizons [s], Tp's range");
+  command->add_option("--Nsteps-list", options->nsteps_values,
+                      "control intervals, Nsteps's range");
+  command->add_option("--models", options->models, "prediction models: linear | sin");
+  command->add_option("--repeat", options->repeat, "closed-loop runs per cell, >= 1");
   command->add_option("--json", options->json_file, "write the distributions to this JSON file");
   return [command, options, scenario]() {
     if (!command->parsed()) return -1;

@@ -62,11 +62,22 @@ void apply_setting(scenarios::Scenario& scenario, const std::string& key,
   }
 }
 
+/// --surge is the scenario's U: refused outside U's range, naming --surge.
+void check_surge(double surge) {
+  for (const scenarios::SettingSpec& spec : scenarios::scenario_settings()) {
+    if (spec.key == "U" && !spec.range->contains(surge)) {
+      throw InputError("surge", "must be in " + spec.range->text() + " " + spec.unit + ", got " +
+                                    std::to_string(surge));
+    }
+  }
+}
+
 /// The scenario the mission comes from: the config's, else the default
 /// lawnmower's at --surge; --waypoints and --turn-radius on top. Checked as
 /// `mpcg simulate` checks it, so a radius the bound cannot fly (with the
 /// scenario's current) is refused naming turn-radius.
 scenarios::Scenario mission_scenario(const MissionOptions& o) {
+  check_surge(o.surge);
   scenarios::Scenario scenario = scenarios::preset_scenario();  // as `mpcg simulate`
   if (o.config.empty()) {
     scenario = default_lawnmower_scenario();
@@ -231,7 +242,9 @@ scenarios::Scenario default_lawnmower_scenario() {
 
 CommandRunner add_mission_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
-      "mission", "Publish a mission (default: the 4-leg lawnmower) and stay up for late joiners");
+      "mission",
+      "Publish a mission (default: the lawnmower of 4 survey legs joined by 3 semicircle turns) "
+      "and stay up for late joiners");
   auto o = std::make_shared<MissionOptions>();
   process::add_process_flags(*command, o->process);
   process::add_ros2_flag(*command, o->process);
@@ -251,16 +264,16 @@ CommandRunner add_mission_command(CLI::App& app) {
   command->add_option("--preset", o->preset,
                       "guidance settings to start from: mission (default) | paper (the paper's "
                       "OCP); overrides the config's preset");
-  command->add_option("--surge", o->surge, "surge speed [m/s] (without --config)")
-      ->capture_default_str();
-  command->add_option("--mission-id", o->mission_id, "a new id starts a new mission")
-      ->capture_default_str();
+  command->add_option("--surge", o->surge, "surge speed [m/s] (without --config), U's range");
+  command->add_option("--mission-id", o->mission_id, "a new id starts a new mission");
   command->add_option("--guidance", o->guidance,
-                      "guidance law: mpc | lcf | ilos (default: the config's, else mpc)");
+                      "guidance law: mpc | lcf | ilos | los (default: the config's, else mpc)");
   command->add_option("--turn-radius", o->turn_radius,
                       "join the lines by arcs of this radius [m]; 0 = corners (default: the "
                       "config's; the lawnmower's is half its spacing)");
-  command->add_option("--exit-after", o->exit_after, "exit after this many s (default: never)");
+  command
+      ->add_option("--exit-after", o->exit_after, "exit after this long [s]; < 0: never")
+      ->default_str("never");
   return [command, o]() {
     if (!command->parsed()) return -1;
     process::install_stop_handlers();

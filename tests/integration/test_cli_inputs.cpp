@@ -1,0 +1,112 @@
+// Issue 16, items 7 and 8, as a user meets them: the binaries' exit
+// statuses and messages for values out of range, duplicate YAML keys,
+// mistyped subcommands and flags, --version and --help.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "support/run_mpcg.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using mpcg::test::Outcome;
+using mpcg::test::run_mpcg;
+
+/// Another binary of the build (guidance_server, ...), beside mpcg.
+Outcome run_binary(const std::string& name, const std::string& arguments) {
+  const std::string path = (fs::path(MPCG_BINARY).parent_path() / name).string();
+  const std::string command = path + " " + arguments + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) outcome.output += buffer;
+  const int raw = pclose(pipe);
+  outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return outcome;
+}
+
+bool contains(const Outcome& outcome, const std::string& text) {
+  return outcome.output.find(text) != std::string::npos;
+}
+
+TEST(CliInputs, SimulateRefusesValuesOutOfTheirRange) {
+  // Each ran before, its solves failing, and exited 0.
+  for (const auto& [flag, value, message] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"--rmax-deg", "1e9", "rmax-deg: must be in (0, 180] deg/s, got 1000000000"},
+           {"--U", "1000", "U: must be in (0, 10] m/s, got 1000"},
+           {"--d0", "1e9", "d0: must be in [-1000, 1000] m, got 1000000000"},
+           {"--Tp", "1e6", "Tp: must be in (0, 300] s, got 1000000"}}) {
+    const Outcome outcome = run_mpcg("simulate --duration 1 --out /nonexistent/never " + flag +
+                                     " " + value);
+    EXPECT_EQ(outcome.status, 2) << flag << ": " << outcome.output;
+    EXPECT_TRUE(contains(outcome, message)) << outcome.output;
+  }
+}
+
+TEST(CliInputs, MessagesNameTheFlagNotTheInternalKey) {
+  const Outcome outcome = run_mpcg("simulate --collocation-degree 9 --out /nonexistent/never");
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_TRUE(contains(outcome, "collocation-degree: must be in [1, 5], got 9")) << outcome.output;
+  EXPECT_FALSE(contains(outcome, "collocation_degree")) << outcome.output;
+}
+
+TEST(CliInputs, ADuplicateYamlKeyIsRefused) {
+  const fs::path file = fs::temp_directory_path() / "mpcg_test_cli_inputs_duplicate.yaml";
+  std::ofstream(file) << "Tp: 10\nNsteps: 5\nTp: 20\n";
+  const Outcome outcome = run_mpcg("simulate --out /nonexistent/never --config " + file.string());
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_TRUE(contains(outcome, "Tp: given twice in " + file.string() + " (lines 1 and 3)"))
+      << outcome.output;
+  fs::remove(file);
+}
+
+TEST(CliInputs, ARepeatedWaypointIsRefused) {
+  const Outcome outcome =
+      run_mpcg("simulate --out /nonexistent/never --waypoints '0,0;20,0;20,0;20,20'");
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_TRUE(contains(outcome, "waypoints: waypoints[2] repeats waypoints[1]")) << outcome.output;
+}
+
+TEST(CliInputs, GuidanceServerRefusesANegativeStaleAfter) {
+  const Outcome outcome = run_binary("guidance_server", "--stale-after -1");
+  EXPECT_EQ(outcome.status, 2) << outcome.output;
+  EXPECT_TRUE(contains(outcome, "--stale-after: must be in (0, 3600] s, got -1")) << outcome.output;
+}
+
+TEST(CliInputs, AMistypedSubcommandOrFlagGetsASuggestion) {
+  const Outcome subcommand = run_mpcg("simulat");
+  EXPECT_EQ(subcommand.status, 2);
+  EXPECT_TRUE(contains(subcommand, "simulat: did you mean simulate?")) << subcommand.output;
+  const Outcome flag = run_mpcg("simulate --Tpp 30");
+  EXPECT_EQ(flag.status, 2);
+  EXPECT_TRUE(contains(flag, "--Tpp: did you mean --Tp?")) << flag.output;
+  const Outcome server = run_binary("guidance_server", "--stale-aftr 1");
+  EXPECT_EQ(server.status, 2);
+  EXPECT_TRUE(contains(server, "--stale-aftr: did you mean --stale-after?")) << server.output;
+}
+
+TEST(CliInputs, EveryBinaryPrintsItsVersion) {
+  for (const std::string name : {"mpcg", "guidance_server", "low_level_controller", "vehicle_sim"}) {
+    const Outcome outcome = run_binary(name, "--version");
+    EXPECT_EQ(outcome.status, 0) << name << ": " << outcome.output;
+    EXPECT_EQ(outcome.output, name + " " + MPCG_VERSION + "\n");
+  }
+}
+
+TEST(CliInputs, HelpShowsNumbersWithTheirDefaultsAndUnits) {
+  const Outcome outcome = run_mpcg("simulate --help");
+  EXPECT_EQ(outcome.status, 0);
+  EXPECT_TRUE(contains(outcome, "--Tp NUMBER [15]")) << outcome.output;
+  EXPECT_TRUE(contains(outcome, "--U NUMBER [0.5]")) << outcome.output;
+  EXPECT_TRUE(contains(outcome, "surge speed through the water [m/s], in (0, 10]"));
+  EXPECT_FALSE(contains(outcome, "--Tp TEXT")) << outcome.output;
+  EXPECT_FALSE(contains(outcome, "--d0 TEXT")) << outcome.output;
+}
+
+}  // namespace
