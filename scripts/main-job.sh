@@ -2,13 +2,16 @@
 # The main job, in three parts:
 # 1. the DDS system: mission client, guidance_server, low_level_controller,
 #    vehicle_sim and a recorder as separate processes on Cyclone DDS
-#    (loopback), in lock-step simulation time, flying the default 4-leg
-#    lawnmower (4 legs of 20 m, 5 m apart, semicircle turns) with the
-#    defaults (the mission preset); prints the indices per segment and
-#    writes out/system-lawnmower/log.csv and summary.json;
-# 2. the paper's in-process closed-loop simulation (section IV, Fig. 2a/2b,
-#    --preset paper) at Tp = 30 s, Nsteps = 10, for d0 = 0 and 5 m; prints
-#    the indices and writes out/paper-d0-*/;
+#    (loopback), in lock-step simulation time, flying the default
+#    lawnmower (4 survey legs of 20 m, 5 m apart, joined by 3 semicircle
+#    turns: 10 segments) with the defaults (the mission preset); prints the
+#    indices per segment and writes out/system-lawnmower/log.csv and
+#    summary.json;
+# 2. the paper's in-process closed-loop simulation (section IV, --preset
+#    paper) at Tp = 30 s, Nsteps = 10, for d0 = 0 and 5 m; prints the
+#    indices and writes out/paper-d0-*/ (log.csv, summary.json; no figure:
+#    the paper's Fig. 2a/2b are drawn from a tuning, `mpcg tune` then
+#    `mpcg tune plot`, docs/results.md);
 # 3. the survey benchmark (below).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/common/angles.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
@@ -66,10 +67,14 @@ CommandRunner add_simulate_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("runs/simulate");
   options->add_to(*command);
   command->add_option("--out", *out, "output directory for log.csv and summary.json")
-      ->capture_default_str();
+      ->type_name("DIR");
   return [command, options, out]() {
     if (!command->parsed()) return -1;
     const scenarios::Scenario scenario = options->build();
+    // Refused before the run, by its flag, not as a filesystem error after it.
+    if (std::filesystem::exists(*out) && !std::filesystem::is_directory(*out)) {
+      throw InputError("out", "'" + *out + "' is a file, not a directory");
+    }
     const simulation::RunResult result = simulation::run_closed_loop(scenario);
     simulation::write_run(*out, scenario, result);
     print_report(scenario, result, *out);

@@ -73,6 +73,16 @@ TEST(CliInputs, ARepeatedWaypointIsRefused) {
   EXPECT_TRUE(contains(outcome, "waypoints: waypoints[2] repeats waypoints[1]")) << outcome.output;
 }
 
+TEST(CliInputs, SimulateOutNamingAFileIsRefusedByTheFlag) {
+  const fs::path file = fs::temp_directory_path() / "mpcg_test_cli_inputs_out_file";
+  std::ofstream(file) << "not a directory\n";
+  const Outcome outcome = run_mpcg("simulate --duration 1 --out " + file.string());
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_TRUE(contains(outcome, "out: '" + file.string() + "' is a file, not a directory"))
+      << outcome.output;
+  fs::remove(file);
+}
+
 TEST(CliInputs, GuidanceServerRefusesANegativeStaleAfter) {
   const Outcome outcome = run_binary("guidance_server", "--stale-after -1");
   EXPECT_EQ(outcome.status, 2) << outcome.output;
