@@ -46,9 +46,9 @@ mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_gu
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning)
 mpcg_add_unit_test(test_scenario_presets SOURCES unit/test_scenario_presets.cpp LIBS mpcg_scenario)
 # Issue 16 items 7-8: the scenario ranges, YAML duplicates, --help and suggestions.
-mpcg_add_unit_test(test_cli_inputs SOURCES unit/test_cli_inputs.cpp
+mpcg_add_unit_test(test_cli_ranges SOURCES unit/test_cli_ranges.cpp
                    LIBS mpcg_scenario mpcg_process_runtime)
-target_compile_definitions(test_cli_inputs PRIVATE MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_cli_ranges PRIVATE MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp unit/test_current_estimator.cpp
                    LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
@@ -87,7 +87,8 @@ mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simula
 mpcg_add_integration_test(test_cli test_cli.cpp LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
 # Issue 16 items 7-8 as a user meets them; runs the four binaries.
 mpcg_add_integration_test(test_cli_inputs test_cli_inputs.cpp RUNS_MPCG
-                          DEFINITIONS MPCG_VERSION="${PROJECT_VERSION}")
+                          DEFINITIONS MPCG_VERSION="${PROJECT_VERSION}"
+                                      MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_inputs guidance_server low_level_controller vehicle_sim)
 mpcg_add_integration_test(test_estimate_wire test_estimate_wire.cpp
                           LIBS mpcg_guidance_service mpcg_simulation)

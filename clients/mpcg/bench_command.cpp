@@ -126,8 +126,7 @@ CommandRunner add_bench_command(CLI::App& app) {
   auto scenario = std::make_shared<scenarios::ScenarioOptions>();
   scenario->add_to(*command);
   command->add_option("--Tp-list", options->tp_values, "prediction horizons [s], Tp's range");
-  command->add_option("--Nsteps-list", options->nsteps_values,
-                      "control intervals, Nsteps's range");
+  command->add_option("--Nsteps-list", options->nsteps_values, "control intervals, Nsteps's range");
   command->add_option("--models", options->models, "prediction models: linear | sin");
   command->add_option("--repeat", options->repeat, "closed-loop runs per cell, >= 1");
   command->add_option("--json", options->json_file, "write the distributions to this JSON file");

@@ -271,8 +271,7 @@ CommandRunner add_mission_command(CLI::App& app) {
   command->add_option("--turn-radius", o->turn_radius,
                       "join the lines by arcs of this radius [m]; 0 = corners (default: the "
                       "config's; the lawnmower's is half its spacing)");
-  command
-      ->add_option("--exit-after", o->exit_after, "exit after this long [s]; < 0: never")
+  command->add_option("--exit-after", o->exit_after, "exit after this long [s]; < 0: never")
       ->default_str("never");
   return [command, o]() {
     if (!command->parsed()) return -1;

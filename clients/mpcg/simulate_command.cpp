@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "mpcg/common/input_error.hpp"
 #include "mpcg/common/angles.hpp"
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
 

@@ -5,8 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "mpcg/process/command_line.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/process/command_line.hpp"
 #include "mpcg/ros2/profile.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "server_options.hpp"

@@ -11,9 +11,9 @@
 #include <cstdio>
 
 #include "controller_options.hpp"
-#include "mpcg/process/command_line.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/low_level/low_level_service.hpp"
+#include "mpcg/process/command_line.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/ros2/profile.hpp"

@@ -5,7 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "support/run_mpcg.hpp"
 
@@ -42,8 +46,8 @@ TEST(CliInputs, SimulateRefusesValuesOutOfTheirRange) {
            {"--U", "1000", "U: must be in (0, 10] m/s, got 1000"},
            {"--d0", "1e9", "d0: must be in [-1000, 1000] m, got 1000000000"},
            {"--Tp", "1e6", "Tp: must be in (0, 300] s, got 1000000"}}) {
-    const Outcome outcome = run_mpcg("simulate --duration 1 --out /nonexistent/never " + flag +
-                                     " " + value);
+    const Outcome outcome =
+        run_mpcg("simulate --duration 1 --out /nonexistent/never " + flag + " " + value);
     EXPECT_EQ(outcome.status, 2) << flag << ": " << outcome.output;
     EXPECT_TRUE(contains(outcome, message)) << outcome.output;
   }
@@ -102,7 +106,8 @@ TEST(CliInputs, AMistypedSubcommandOrFlagGetsASuggestion) {
 }
 
 TEST(CliInputs, EveryBinaryPrintsItsVersion) {
-  for (const std::string name : {"mpcg", "guidance_server", "low_level_controller", "vehicle_sim"}) {
+  for (const std::string name :
+       {"mpcg", "guidance_server", "low_level_controller", "vehicle_sim"}) {
     const Outcome outcome = run_binary(name, "--version");
     EXPECT_EQ(outcome.status, 0) << name << ": " << outcome.output;
     EXPECT_EQ(outcome.output, name + " " + MPCG_VERSION + "\n");
@@ -112,11 +117,44 @@ TEST(CliInputs, EveryBinaryPrintsItsVersion) {
 TEST(CliInputs, HelpShowsNumbersWithTheirDefaultsAndUnits) {
   const Outcome outcome = run_mpcg("simulate --help");
   EXPECT_EQ(outcome.status, 0);
-  EXPECT_TRUE(contains(outcome, "--Tp NUMBER [15]")) << outcome.output;
-  EXPECT_TRUE(contains(outcome, "--U NUMBER [0.5]")) << outcome.output;
+  EXPECT_TRUE(contains(outcome, "--Tp NUMBER=15")) << outcome.output;
+  EXPECT_TRUE(contains(outcome, "--U NUMBER=0.5")) << outcome.output;
   EXPECT_TRUE(contains(outcome, "surge speed through the water [m/s], in (0, 10]"));
   EXPECT_FALSE(contains(outcome, "--Tp TEXT")) << outcome.output;
   EXPECT_FALSE(contains(outcome, "--d0 TEXT")) << outcome.output;
+}
+
+// Item 9: a number the README's synopses show ("[--repeat 10]") is the
+// program's default (before: "[--Tp 30] [--Kd 1]" under a Tp 15, Kd 2 preset,
+// "evaluate [--rmax-deg 12]" with a default of 0, and no default in --help).
+TEST(CliInputs, ReadmeSynopsisNumbersAreTheDefaults) {
+  std::ifstream file(std::string(MPCG_SOURCE_DIR) + "/README.md");
+  const std::regex synopsis(R"(^    build/bin/mpcg (\w+)(.*)$)");
+  const std::regex example(R"(\[--([A-Za-z-]+) ([0-9.]+)\])");
+  int checked = 0;
+  for (std::string line; std::getline(file, line);) {
+    std::smatch command;
+    if (!std::regex_match(line, command, synopsis)) continue;
+    const std::string rest = command[2];
+    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), example);
+         it != std::sregex_iterator(); ++it) {
+      const std::string flag = (*it)[1];
+      const std::string value = (*it)[2];
+      const Outcome help = run_mpcg(command[1].str() + " --help");
+      const std::regex shown("--" + flag + R"( [A-Z]+=)" + value + R"(\b)");
+      EXPECT_TRUE(std::regex_search(help.output, shown))
+          << "README: mpcg " << command[1] << " [--" << flag << " " << value << "]";
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 1);
+}
+
+TEST(CliInputs, MissionTakesEveryGuidanceLawTheReadmeNames) {
+  const Outcome help = run_mpcg("mission --help");
+  EXPECT_TRUE(contains(help, "mpc | lcf | ilos | los")) << help.output;
+  // The default mission as the README says it: survey legs and turns.
+  EXPECT_TRUE(contains(help, "4 survey legs joined by 3 semicircle turns")) << help.output;
 }
 
 }  // namespace

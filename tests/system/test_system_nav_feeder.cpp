@@ -38,18 +38,19 @@ TEST(NavFeeder, FirstSampleIsAnswered) {
   const fs::path dir = scratch("feeder-first");
   ChildProcess server("guidance", with_dds({bin("guidance_server")}, kFeederDomain),
                       (dir / "guidance.log").string());
-  ChildProcess mission(
-      "mission", with_dds({bin("mpcg"), "mission", "--waypoints", "0,0;50,0"}, kFeederDomain),
-      (dir / "mission.log").string());
+  ChildProcess mission("mission",
+                       with_dds({bin("mpcg"), "mission", "--waypoints", "0,0;50,0"}, kFeederDomain),
+                       (dir / "mission.log").string());
   // The server has the mission, so every sample from the first on is answered.
   ASSERT_TRUE(wait_for_text(dir / "guidance.log", "vehicle 'asv-1': mission 1", 30s))
       << file_text(dir / "guidance.log");
 
   const int samples = 24;  // 3 s of NavState
-  ASSERT_EQ(run("feeder", {bin("nav_feeder"), std::to_string(kFeederDomain), "asv-1",
-                           std::to_string(samples)},
-                dir / "feeder.log", 60s),
-            0)
+  ASSERT_EQ(
+      run("feeder",
+          {bin("nav_feeder"), std::to_string(kFeederDomain), "asv-1", std::to_string(samples)},
+          dir / "feeder.log", 60s),
+      0)
       << file_text(dir / "feeder.log");
   const std::string feeder = file_text(dir / "feeder.log");
   // Before: seq 0 was written before discovery and lost.

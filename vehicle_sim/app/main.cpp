@@ -19,8 +19,8 @@
 #include <cstdio>
 #include <thread>
 
-#include "mpcg/process/command_line.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/process/command_line.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/scenario/scenario_config.hpp"

@@ -54,8 +54,7 @@ SettingSpec number(std::string key, std::string help, std::string unit, Range ra
 
 /// Given in degrees (per second), kept in radians.
 template <typename Field>
-SettingSpec degrees(std::string key, std::string help, std::string unit, Range range,
-                    Field field) {
+SettingSpec degrees(std::string key, std::string help, std::string unit, Range range, Field field) {
   return {key,
           help_text(help, unit, range),
           false,
@@ -69,8 +68,7 @@ SettingSpec degrees(std::string key, std::string help, std::string unit, Range r
 }
 
 template <typename Field>
-SettingSpec integer(std::string key, std::string help, std::string unit, Range range,
-                    Field field) {
+SettingSpec integer(std::string key, std::string help, std::string unit, Range range, Field field) {
   return {key,
           help_text(help, unit, range),
           false,
@@ -86,6 +84,12 @@ SettingSpec custom(std::string key, std::string help, Setter setter, bool is_swi
   return {key, std::move(help), is_switch,
           [key, setter](Scenario& s, const std::string& v) { setter(s, key, v); },
           is_switch ? SettingKind::kSwitch : SettingKind::kText};
+}
+
+/// A custom setting whose value is a number all the same (the help's placeholder).
+SettingSpec with_kind(SettingSpec spec, SettingKind kind) {
+  spec.kind = kind;
+  return spec;
 }
 
 std::string normalise_key(std::string key) {
@@ -226,12 +230,12 @@ const std::vector<SettingSpec>& scenario_settings() {
       number("ilos-sigma", "ILOS integral gain sigma", "m/s", within(0, 10), [](auto& s) -> auto& { return s.ilos.sigma; }),
       custom("navigation", "position source: ideal | gps | usbl (through the navigation filter)",
              [](Scenario& s, const std::string& k, const std::string& v) { s.navigation.sensor = navigation::parse_sensor(v, k); }),
-      custom("seed", "seed of the sensor noise, a whole number >= 0", [](Scenario& s, const std::string& k, const std::string& v) {
+      with_kind(custom("seed", "seed of the sensor noise, a whole number >= 0", [](Scenario& s, const std::string& k, const std::string& v) {
                const double seed = parse_number(k, v);
                if (seed < 0.0 || seed != std::floor(seed) || seed > 9007199254740992.0)
                  throw InputError(k, "expected a whole number >= 0, got '" + v + "'");
                s.navigation.seed = static_cast<std::uint64_t>(seed);
-             }),
+             }), SettingKind::kInteger),
       // White Gaussian noise on what the sensors report (default 0: off).
       number("position-noise", "noise on the reported position, sigma per axis", "m", within(0, 100),
              [](auto& s) -> auto& { return s.navigation.position_sigma; }),
@@ -346,8 +350,7 @@ void ScenarioOptions::add_to(CLI::App& command, const std::vector<std::string>& 
                              const Scenario& shown) {
   command_ = &command;
   command.add_option("--config", config_file_, "YAML file with any of the settings below")
-      ->check(CLI::ExistingFile)
-      ->type_name("FILE");
+      ->check(CLI::ExistingFile);
   for (const SettingSpec& spec : scenario_settings()) {
     if (!only.empty() && std::find(only.begin(), only.end(), spec.key) == only.end()) continue;
     registered_.push_back(spec.key);

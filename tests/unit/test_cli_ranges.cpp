@@ -65,9 +65,10 @@ TEST(ScenarioRanges, OutOfRangeFlagsAreRefusedNamingTheKey) {
   EXPECT_EQ(field_of([] { from_flags({"--Ts", "100"}); }), "Ts");
   EXPECT_EQ(field_of([] { from_flags({"--duration", "1e7"}); }), "duration");
   EXPECT_EQ(field_of([] { from_flags({"--max-iter", "1000000"}); }), "max-iter");
-  EXPECT_EQ(message_of([] { from_flags({"--U", "1000"}); }),
-            "U: must be in (0, 10] m/s, got 1000");
-  EXPECT_EQ(message_of([] { from_flags({"--rmax-deg", "1e9"}); }),
+  EXPECT_EQ(message_of([] { from_flags({"--U", "1000"}); }), "U: must be in (0, 10] m/s, got 1000");
+  EXPECT_EQ(message_of([] {
+              from_flags({"--rmax-deg", "1e9"});
+            }),
             "rmax-deg: must be in (0, 180] deg/s, got 1000000000");
 }
 
@@ -81,10 +82,14 @@ TEST(ScenarioRanges, TheSameRangesHoldInYaml) {
 }
 
 TEST(ScenarioRanges, MessagesUseTheKeyNotTheMpcField) {
-  EXPECT_EQ(message_of([] { from_flags({"--collocation-degree", "9"}); }),
+  EXPECT_EQ(message_of([] {
+              from_flags({"--collocation-degree", "9"});
+            }),
             "collocation-degree: must be in [1, 5], got 9");
   // The product check is mpc::validate's; its field is renamed to the key.
-  EXPECT_EQ(field_of([] { from_flags({"--Nsteps", "200", "--elements-per-interval", "10"}); }),
+  EXPECT_EQ(field_of([] {
+              from_flags({"--Nsteps", "200", "--elements-per-interval", "10"});
+            }),
             "elements-per-interval");
 }
 
@@ -112,8 +117,9 @@ TEST(ScenarioYaml, ADuplicateKeyIsRefusedNamingIt) {
 
 TEST(ScenarioWaypoints, ARepeatedWaypointIsRefused) {
   EXPECT_EQ(field_of([] { from_flags({"--waypoints", "0,0;10,0;10,0;20,0"}); }), "waypoints");
-  EXPECT_NE(message_of([] { from_yaml("waypoints: [[0, 0], [0, 0], [0, 50]]\n"); })
-                .find("waypoints[1] repeats waypoints[0]"),
+  EXPECT_NE(message_of([] {
+              from_yaml("waypoints: [[0, 0], [0, 0], [0, 50]]\n");
+            }).find("waypoints[1] repeats waypoints[0]"),
             std::string::npos);
   // Equal but not consecutive: a closed loop is a mission.
   EXPECT_NO_THROW(from_flags({"--waypoints", "0,0;50,0;50,20;0,0"}));
@@ -125,9 +131,9 @@ TEST(CommandLineHelp, NumbersShowTheirTypeDefaultUnitAndRange) {
   ScenarioOptions options;
   options.add_to(app);
   const std::string help = app.help();
-  EXPECT_NE(help.find("--Tp NUMBER [15]"), std::string::npos) << help;
-  EXPECT_NE(help.find("--Nsteps INT [10]"), std::string::npos);
-  EXPECT_NE(help.find("--rmax-deg NUMBER [20]"), std::string::npos);
+  EXPECT_NE(help.find("--Tp NUMBER=15"), std::string::npos) << help;
+  EXPECT_NE(help.find("--Nsteps INT=10"), std::string::npos);
+  EXPECT_NE(help.find("--rmax-deg NUMBER=20"), std::string::npos);
   EXPECT_NE(help.find("prediction horizon [s], in (0, 300]"), std::string::npos);
   EXPECT_EQ(help.find("--Tp TEXT"), std::string::npos);
 }
