@@ -67,7 +67,7 @@ void check_surge(double surge) {
   for (const scenarios::SettingSpec& spec : scenarios::scenario_settings()) {
     if (spec.key == "U" && !spec.range->contains(surge)) {
       throw InputError("surge", "must be in " + spec.range->text() + " " + spec.unit + ", got " +
-                                    std::to_string(surge));
+                                    scenarios::format_number(surge));
     }
   }
 }

@@ -141,7 +141,8 @@ TEST(CliInputs, ReadmeSynopsisNumbersAreTheDefaults) {
       const std::string flag = (*it)[1];
       const std::string value = (*it)[2];
       const Outcome help = run_mpcg(command[1].str() + " --help");
-      const std::regex shown("--" + flag + R"( [A-Z]+=)" + value + R"(\b)");
+      // "--repeat INT=10", "--port INT:INT in [0 - 65535]=8080".
+      const std::regex shown("--" + flag + R"( [A-Z][^=\n]*=)" + value + R"(\b)");
       EXPECT_TRUE(std::regex_search(help.output, shown))
           << "README: mpcg " << command[1] << " [--" << flag << " " << value << "]";
       ++checked;

@@ -37,9 +37,8 @@ void refuse_repeated_waypoints(const std::vector<path::Point>& points) {
   for (std::size_t i = 1; i < points.size(); ++i) {
     if (points[i].x == points[i - 1].x && points[i].y == points[i - 1].y) {
       throw InputError("waypoints", "waypoints[" + std::to_string(i) + "] repeats waypoints[" +
-                                        std::to_string(i - 1) + "] (" +
-                                        std::to_string(points[i].x) + ", " +
-                                        std::to_string(points[i].y) + ")");
+                                        std::to_string(i - 1) + "] (" + format_number(points[i].x) +
+                                        ", " + format_number(points[i].y) + ")");
     }
   }
 }

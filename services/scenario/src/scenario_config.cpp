@@ -18,13 +18,6 @@ namespace {
 
 constexpr const char* kPresetKey = "preset";
 
-/// A number as a user would type it: "300", "0.001", "1e+06".
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
-
 /// (low, high] and [low, high] for the table below.
 Range above(double low, double high) {
   return {low, high, true};
@@ -130,6 +123,12 @@ std::string yaml_scalar_text(const std::string& key, const YAML::Node& node) {
 }
 
 }  // namespace
+
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
 
 std::string Range::text() const {
   return (low_open ? "(" : "[") + format_number(low) + ", " + format_number(high) + "]";

@@ -50,6 +50,9 @@ struct SettingSpec {
 /// Every scenario setting, in help order.
 const std::vector<SettingSpec>& scenario_settings();
 
+/// A number as a user would type it, for messages: "300", "0.001", "1e+06".
+std::string format_number(double value);
+
 /// Throws mpcg::InputError naming the key of the first numeric setting of
 /// `scenario` outside its range ("Tp: must be in (0, 300] s, got 1e+06").
 void check_ranges(const Scenario& scenario);
