@@ -74,9 +74,14 @@ SettingSpec integer(std::string key, std::string help, std::string unit, Range r
 
 template <typename Setter>
 SettingSpec custom(std::string key, std::string help, Setter setter, bool is_switch = false) {
-  return {key, std::move(help), is_switch,
+  return {key,
+          std::move(help),
+          is_switch,
           [key, setter](Scenario& s, const std::string& v) { setter(s, key, v); },
-          is_switch ? SettingKind::kSwitch : SettingKind::kText};
+          is_switch ? SettingKind::kSwitch : SettingKind::kText,
+          "",  // no unit, range or numeric value: checked by `setter` itself
+          std::nullopt,
+          nullptr};
 }
 
 /// A custom setting whose value is a number all the same (the help's placeholder).
