@@ -45,6 +45,10 @@ endif()
 mpcg_add_unit_test(test_guidance SOURCES unit/test_mpc_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_tuning SOURCES unit/test_tuning.cpp LIBS mpcg_tuning)
 mpcg_add_unit_test(test_scenario_presets SOURCES unit/test_scenario_presets.cpp LIBS mpcg_scenario)
+# Issue 16 items 7-8: the scenario ranges, YAML duplicates, --help and suggestions.
+mpcg_add_unit_test(test_cli_ranges SOURCES unit/test_cli_ranges.cpp
+                   LIBS mpcg_scenario mpcg_process_runtime)
+target_compile_definitions(test_cli_ranges PRIVATE MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp unit/test_current_estimator.cpp
                    unit/test_nav_frame.cpp
                    LIBS mpcg_navigation)
@@ -85,6 +89,11 @@ mpcg_add_integration_test(test_closed_loop test_closed_loop.cpp LIBS mpcg_simula
 mpcg_add_integration_test(test_cli test_cli.cpp LIBS nlohmann_json::nlohmann_json RUNS_MPCG)
 mpcg_add_integration_test(test_cli_plot test_cli_plot.cpp LIBS nlohmann_json::nlohmann_json
                           RUNS_MPCG)
+# Issue 16 items 7-8 as a user meets them; runs the four binaries.
+mpcg_add_integration_test(test_cli_inputs test_cli_inputs.cpp RUNS_MPCG
+                          DEFINITIONS MPCG_VERSION="${PROJECT_VERSION}"
+                                      MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_inputs guidance_server low_level_controller vehicle_sim)
 mpcg_add_integration_test(test_estimate_wire test_estimate_wire.cpp
                           LIBS mpcg_guidance_service mpcg_simulation)
 mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simulation
@@ -94,6 +103,12 @@ mpcg_add_integration_test(test_cli_experiments test_cli_experiments.cpp
 mpcg_add_integration_test(test_cli_survey test_cli_survey.cpp
                           LIBS nlohmann_json::nlohmann_json RUNS_MPCG
                           DEFINITIONS MPCG_MINI_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/integration/data/mini-suite.yaml")
+# The out-of-tree build of the integrator's example, as docs/integration.md
+# writes it down (idlc and cc, a few seconds).
+add_test(NAME nav_feeder_out_of_tree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/nav_feeder_out_of_tree.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/nav-feeder-out-of-tree)
+set_tests_properties(nav_feeder_out_of_tree PROPERTIES LABELS integration TIMEOUT 120)
 
 add_subdirectory(system)  # the DDS processes together (label system)
 add_subdirectory(ros2)  # guidance_server --ros2 against plain ROS 2 nodes (label ros2)
