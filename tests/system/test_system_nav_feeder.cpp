@@ -1,6 +1,6 @@
 // The integrator's example, clients/examples/nav_feeder.c, against a real
 // guidance_server (docs/integration.md): its first sample is answered and
-// its stamps agree with its seq. Domain 60 (fixed, see CMakeLists.txt).
+// its stamps agree with its seq. Domain 219 (fixed, see CMakeLists.txt).
 #include <chrono>
 #include <thread>
 
@@ -12,7 +12,7 @@ namespace {
 using namespace std::chrono_literals;
 using process::ChildProcess;
 
-constexpr int kFeederDomain = 60;
+constexpr int kFeederDomain = 219;
 
 /// Waits until `file` contains `text`, at most `timeout`.
 bool wait_for_text(const fs::path& file, const std::string& text, std::chrono::seconds timeout) {

@@ -3,7 +3,7 @@
 // marks a NavState whose seq jumps instead of losing the log, launch,
 // record, compare and tune check their inputs and --out before anything
 // starts, and an interrupted tuning resumes to the same tables.
-// DDS domains 40..41 (fixed; see CMakeLists.txt).
+// DDS domains 217..218 (fixed; see CMakeLists.txt).
 #include <signal.h>
 
 #include <chrono>
@@ -16,8 +16,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr int kKillDomain = 40;
-constexpr int kSeqJumpDomain = 41;
+constexpr int kKillDomain = 217;
+constexpr int kSeqJumpDomain = 218;
 
 /// The pid of the child of `parent` whose command line holds `word` as one
 /// argument (the recorder under a launch), or -1.
