@@ -257,7 +257,8 @@ class Ros2GuidanceServer {
         v.reported_status = v.reference->solver_status;
       }
     }
-    array.status.insert(array.status.begin(), ros2::process_status(total, service_.degraded()));
+    array.status.insert(array.status.begin(), ros2::process_status(total, service_.degraded(),
+                                                                participant_->event_totals()));
     try {
       diagnostics_.write(array);
     } catch (const std::exception& error) {

@@ -22,6 +22,7 @@ static_assert(mpcg_MAX_HORIZON_POINTS == msg::kMaxHorizonPoints);
 static_assert(sizeof(mpcg_NavState::vehicle_id) == msg::kVehicleIdMax + 1);
 static_assert(sizeof(mpcg_Status::process) == msg::kProcessNameMax + 1);
 static_assert(sizeof(mpcg_Status::text) == msg::kStatusTextMax + 1);
+static_assert(sizeof(mpcg_Status::incompatible_qos_last) == msg::kStatusQosLastMax + 1);
 static_assert(same_text(mpcg_TOPIC_NAV_STATE, kTopicNavState));
 static_assert(same_text(mpcg_TOPIC_MISSION, kTopicMission));
 static_assert(same_text(mpcg_TOPIC_GUIDANCE_CONFIG, kTopicGuidanceConfig));

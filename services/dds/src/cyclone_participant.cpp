@@ -25,6 +25,23 @@ std::string describe(dds_return_t rc) {
   throw DdsError("Cyclone DDS: " + what + ": " + describe(rc));
 }
 
+/// Cyclone's policy ids beyond the DDS specification's 22.
+std::string policy_name(std::uint32_t id) {
+  static_assert(DDS_RELIABILITY_QOS_POLICY_ID == 11 && DDS_DEADLINE_QOS_POLICY_ID == 4 &&
+                    DDS_DURABILITYSERVICE_QOS_POLICY_ID == 22,
+                "Cyclone numbers the policies as the DDS specification does");
+  switch (static_cast<dds_qos_policy_id_t>(id)) {
+    case DDS_PROPERTY_QOS_POLICY_ID:
+      return "property";
+    case DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID:
+      return "type_consistency_enforcement";
+    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID:
+      return "data_representation";
+    default:
+      return qos_policy_name(id);
+  }
+}
+
 dds_duration_t to_duration(double seconds) {
   if (seconds <= 0.0) return DDS_INFINITY;
   return static_cast<dds_duration_t>(seconds * 1e9);
@@ -191,11 +208,15 @@ class CycloneWriter final : public WriterBackend {
 
   CycloneWriter(std::shared_ptr<CycloneParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : WriterBackend(topic), participant_(std::move(participant)) {
+      : WriterBackend(topic, participant->event_sink()), participant_(std::move(participant)) {
     const dds_entity_t t =
         participant_->topic(MessageTraits<Msg>::kType, topic, CycloneType<Msg>::descriptor());
     const QosPtr qos = make_qos(profile, true);
-    writer_ = dds_create_writer(participant_->handle(), t, qos.get(), nullptr);
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_offered_incompatible_qos(listener, &CycloneWriter::on_incompatible_qos);
+    dds_lset_liveliness_lost(listener, &CycloneWriter::on_liveliness_lost);
+    writer_ = dds_create_writer(participant_->handle(), t, qos.get(), listener);
+    dds_delete_listener(listener);
     if (writer_ < 0) fail("cannot create a writer on '" + topic + "'", writer_);
   }
 
@@ -241,6 +262,17 @@ class CycloneWriter final : public WriterBackend {
   }
 
  private:
+  static void on_incompatible_qos(dds_entity_t /*writer*/,
+                                  const dds_offered_incompatible_qos_status_t status, void* arg) {
+    static_cast<CycloneWriter*>(arg)->offered_incompatible_qos(policy_name(status.last_policy_id),
+                                                               status.total_count);
+  }
+
+  static void on_liveliness_lost(dds_entity_t /*writer*/, const dds_liveliness_lost_status_t status,
+                                 void* arg) {
+    static_cast<CycloneWriter*>(arg)->liveliness_lost(status.total_count);
+  }
+
   std::shared_ptr<CycloneParticipant> participant_;
   dds_entity_t writer_ = 0;
 };
@@ -254,7 +286,7 @@ class CycloneReader final : public ReaderBackend {
 
   CycloneReader(std::shared_ptr<CycloneParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : ReaderBackend(topic),
+      : ReaderBackend(topic, participant->event_sink()),
         participant_(std::move(participant)),
         batch_(static_cast<std::size_t>(profile.max_instances) *
                static_cast<std::size_t>(profile.history_depth)) {
@@ -264,6 +296,7 @@ class CycloneReader final : public ReaderBackend {
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_data_available(listener, &CycloneReader::on_data_available);
     dds_lset_liveliness_changed(listener, &CycloneReader::on_liveliness_changed);
+    dds_lset_requested_incompatible_qos(listener, &CycloneReader::on_incompatible_qos);
     reader_ = dds_create_reader(participant_->handle(), t, qos.get(), listener);
     dds_delete_listener(listener);
     if (reader_ < 0) fail("cannot create a reader on '" + topic + "'", reader_);
@@ -348,6 +381,12 @@ class CycloneReader final : public ReaderBackend {
                                     const dds_liveliness_changed_status_t status, void* arg) {
     static_cast<CycloneReader*>(arg)->liveliness_changed(status.alive_count,
                                                          status.not_alive_count_change);
+  }
+
+  static void on_incompatible_qos(dds_entity_t /*reader*/,
+                                  const dds_requested_incompatible_qos_status_t status, void* arg) {
+    static_cast<CycloneReader*>(arg)->requested_incompatible_qos(
+        policy_name(status.last_policy_id), status.total_count);
   }
 
   std::shared_ptr<CycloneParticipant> participant_;

@@ -22,6 +22,8 @@ static_assert(std::decay_t<decltype(::mpcg::NavState().vehicle_id())>::max_size 
               msg::kVehicleIdMax);
 static_assert(std::decay_t<decltype(::mpcg::Status().process())>::max_size == msg::kProcessNameMax);
 static_assert(std::decay_t<decltype(::mpcg::Status().text())>::max_size == msg::kStatusTextMax);
+static_assert(std::decay_t<decltype(::mpcg::Status().incompatible_qos_last())>::max_size ==
+              msg::kStatusQosLastMax);
 static_assert(::mpcg::NAV_SOURCE_FILTER == static_cast<std::uint32_t>(msg::NavSource::kFilter));
 static_assert(::mpcg::MISSION_KIND_LAWNMOWER ==
               static_cast<std::uint32_t>(msg::MissionKind::kLawnmower));

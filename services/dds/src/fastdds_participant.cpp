@@ -12,6 +12,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -49,6 +50,23 @@ std::uint64_t count(Count value) {
 
 [[noreturn]] void fail(const std::string& what) {
   throw DdsError("Fast DDS: " + what);
+}
+
+/// Fast DDS's policy ids beyond the DDS specification's 22.
+std::string policy_name(fdds::QosPolicyId_t id) {
+  static_assert(fdds::RELIABILITY_QOS_POLICY_ID == 11 && fdds::DEADLINE_QOS_POLICY_ID == 4 &&
+                    fdds::DURABILITYSERVICE_QOS_POLICY_ID == 22,
+                "Fast DDS numbers the policies as the DDS specification does");
+  switch (id) {
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "data_representation";
+    case fdds::TYPECONSISTENCYENFORCEMENT_QOS_POLICY_ID:
+      return "type_consistency_enforcement";
+    case fdds::DISABLEPOSITIVEACKS_QOS_POLICY_ID:
+      return "disable_positive_acks";
+    default:
+      return qos_policy_name(static_cast<std::uint32_t>(id));
+  }
 }
 
 frtps::Duration_t to_duration(double seconds) {
@@ -279,10 +297,12 @@ class FastDdsWriter final : public WriterBackend {
 
   FastDdsWriter(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : WriterBackend(topic), participant_(std::move(participant)) {
+      : WriterBackend(topic, participant->event_sink()),
+        participant_(std::move(participant)),
+        listener_(*this) {
     fdds::Topic* t = participant_->template topic<Msg>(topic);
     writer_ = participant_->publisher()->create_datawriter(
-        t, writer_qos(participant_->publisher(), profile), nullptr);
+        t, writer_qos(participant_->publisher(), profile), &listener_);
     if (writer_ == nullptr) fail("cannot create a writer on '" + topic + "'");
   }
 
@@ -330,7 +350,24 @@ class FastDdsWriter final : public WriterBackend {
   }
 
  private:
+  class Listener final : public fdds::DataWriterListener {
+   public:
+    explicit Listener(FastDdsWriter& owner) : owner_(owner) {}
+    void on_offered_incompatible_qos(fdds::DataWriter* /*writer*/,
+                                     const fdds::OfferedIncompatibleQosStatus& status) override {
+      owner_.offered_incompatible_qos(policy_name(status.last_policy_id), count(status.total_count));
+    }
+    void on_liveliness_lost(fdds::DataWriter* /*writer*/,
+                            const fdds::LivelinessLostStatus& status) override {
+      owner_.liveliness_lost(count(status.total_count));
+    }
+
+   private:
+    FastDdsWriter& owner_;
+  };
+
   std::shared_ptr<FastDdsParticipant> participant_;
+  Listener listener_;
   fdds::DataWriter* writer_ = nullptr;
 };
 
@@ -343,7 +380,9 @@ class FastDdsReader final : public ReaderBackend {
 
   FastDdsReader(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : ReaderBackend(topic), participant_(std::move(participant)), listener_(*this) {
+      : ReaderBackend(topic, participant->event_sink()),
+        participant_(std::move(participant)),
+        listener_(*this) {
     fdds::Topic* t = participant_->template topic<Msg>(topic);
     reader_ = participant_->subscriber()->create_datareader(
         t, reader_qos(participant_->subscriber(), profile), &listener_);
@@ -421,6 +460,11 @@ class FastDdsReader final : public ReaderBackend {
                                const fdds::LivelinessChangedStatus& status) override {
       owner_.liveliness_changed(static_cast<std::uint32_t>(std::max(0, status.alive_count)),
                                 status.not_alive_count_change);
+    }
+    void on_requested_incompatible_qos(
+        fdds::DataReader* /*reader*/, const fdds::RequestedIncompatibleQosStatus& status) override {
+      owner_.requested_incompatible_qos(policy_name(status.last_policy_id),
+                                        count(status.total_count));
     }
 
    private:

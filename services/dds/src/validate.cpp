@@ -88,6 +88,7 @@ void validate_bounds(const msg::Status& s) {
   check_time("Status.stamp", s.stamp);
   check_enum("Status.state", s.state, msg::ProcessState::kFailed);
   check_string("Status.text", s.text, msg::kStatusTextMax);
+  check_string("Status.incompatible_qos_last", s.incompatible_qos_last, msg::kStatusQosLastMax);
 }
 
 namespace {

@@ -115,7 +115,20 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
     participant.security =
         dds::SecurityFiles::from_directory(options.secure, identity, vendor, "secure");
   }
-  return dds::make_participant(vendor, domain, participant);
+  auto made = dds::make_participant(vendor, domain, participant);
+  made->set_event_handler(log_dds_event(name));
+  return made;
+}
+
+dds::DdsEventHandler log_dds_event(const std::string& name) {
+  return [name](const dds::DdsEvent& event) {
+    // Incompatible QoS means no data will flow: a warning. Liveliness
+    // loss is a peer leaving, also the normal end of a run.
+    const bool incompatible = event.kind == dds::DdsEvent::Kind::kRequestedIncompatibleQos ||
+                              event.kind == dds::DdsEvent::Kind::kOfferedIncompatibleQos;
+    spdlog::log(incompatible ? spdlog::level::warn : spdlog::level::info, "{}: {}", name,
+                dds::describe(event));
+  };
 }
 
 dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType type,
@@ -172,7 +185,9 @@ msg::Time wall_time() {
 }
 
 StatusPublisher::StatusPublisher(dds::Participant& participant, std::string process)
-    : writer_(participant.create_writer<msg::Status>()), process_(std::move(process)) {}
+    : participant_(participant),
+      writer_(participant.create_writer<msg::Status>()),
+      process_(std::move(process)) {}
 
 bool StatusPublisher::due() const {
   return monotonic_seconds() - last_ >= 1.0;
@@ -196,6 +211,14 @@ void StatusPublisher::publish(const std::string& vehicle_id, const service::Coun
   status.published = counters.published;
   status.received = counters.received;
   status.text = counters.last_problem.substr(0, msg::kStatusTextMax);
+  const dds::DdsEventTotals events = participant_.event_totals();
+  status.incompatible_qos = events.incompatible_qos;
+  status.incompatible_qos_last =
+      events.incompatible_qos == 0
+          ? ""
+          : (events.last_incompatible_topic + " " + events.last_incompatible_policy)
+                .substr(0, msg::kStatusQosLastMax);
+  status.liveliness_lost = events.liveliness_lost;
   try {
     writer_.write(status);
   } catch (const std::exception& error) {

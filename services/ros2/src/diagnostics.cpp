@@ -99,14 +99,23 @@ DiagnosticStatus vehicle_status(const VehicleHealth& health) {
   return status;
 }
 
-DiagnosticStatus process_status(const service::Counters& total, bool degraded) {
+DiagnosticStatus process_status(const service::Counters& total, bool degraded,
+                                const dds::DdsEventTotals& events) {
   DiagnosticStatus status;
   status.name = kGuidanceDiagnosticName;
   status.hardware_id = kGuidanceDiagnosticName;
-  status.level =
-      static_cast<std::uint8_t>(degraded ? DiagnosticLevel::kWarn : DiagnosticLevel::kOk);
-  status.message = degraded ? "a vehicle is on a fallback" : "running";
+  const bool incompatible = events.incompatible_qos > 0;
+  status.level = static_cast<std::uint8_t>(degraded || incompatible ? DiagnosticLevel::kWarn
+                                                                    : DiagnosticLevel::kOk);
+  status.message = degraded       ? "a vehicle is on a fallback"
+                   : incompatible ? "incompatible QoS: " + events.last_incompatible_topic + " " +
+                                        events.last_incompatible_policy
+                                  : "running";
   add_counters(status, total);
+  add(status, "incompatible_qos", std::to_string(events.incompatible_qos));
+  add(status, "incompatible_qos_last",
+      incompatible ? events.last_incompatible_topic + " " + events.last_incompatible_policy : "");
+  add(status, "liveliness_lost", std::to_string(events.liveliness_lost));
   return status;
 }
 

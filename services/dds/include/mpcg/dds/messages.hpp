@@ -327,11 +327,17 @@ struct Status {
   std::uint64_t published = 0;  ///< samples written
   std::uint64_t received = 0;   ///< samples accepted
   std::string text;             ///< at most kStatusTextMax characters
+  // The process's DDS events so far, over all its readers and writers
+  // (dds::DdsEventTotals), in each of its Status messages.
+  std::uint64_t incompatible_qos = 0;  ///< peers refused for QoS, requested + offered
+  std::string incompatible_qos_last;   ///< "TOPIC POLICY", at most kStatusQosLastMax
+  std::uint64_t liveliness_lost = 0;   ///< peers' writers that stopped being alive
 };
+inline constexpr std::size_t kStatusQosLastMax = 64;
 // clang-format off
 #define MPCG_MSG_STATUS_FIELDS(X) X(vehicle_id) X(process) X(stamp) X(state) \
   X(rejected_messages) X(deadline_misses) X(solver_failures) X(published) X(received) \
-  X(text)
+  X(text) X(incompatible_qos) X(incompatible_qos_last) X(liveliness_lost)
 // clang-format on
 MPCG_MSG_CHECK_FIELDS(Status, MPCG_MSG_STATUS_FIELDS);
 

@@ -245,6 +245,15 @@ class Participant : public std::enable_shared_from_this<Participant> {
   /// The per-topic profile from options().timing.
   QosProfile default_qos(MessageType type) const { return dds::default_qos(type, options_.timing); }
 
+  /// Calls `handler` for every incompatible-QoS and liveliness-lost event
+  /// of this participant's readers and writers, made before or after (on a
+  /// middleware thread: keep it short). Empty: none. Counted either way.
+  void set_event_handler(DdsEventHandler handler) { events_->set_handler(std::move(handler)); }
+  /// The events so far, over all readers and writers.
+  DdsEventTotals event_totals() const { return events_->totals(); }
+  /// Internal: where the vendors' entities report their events.
+  const std::shared_ptr<detail::EventSink>& event_sink() const { return events_; }
+
   /// On the type's default topic with its default QoS.
   template <class T>
   Writer<T> create_writer() {
@@ -292,6 +301,7 @@ class Participant : public std::enable_shared_from_this<Participant> {
  private:
   int domain_id_;
   ParticipantOptions options_;
+  std::shared_ptr<detail::EventSink> events_ = std::make_shared<detail::EventSink>();
 };
 
 /// Creates a participant of `vendor` on `domain_id` (0..kMaxDomainId).

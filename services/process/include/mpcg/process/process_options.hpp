@@ -95,8 +95,14 @@ std::string identity_name(const std::string& participant_name);
 /// Applies --log-level and returns the participant the options ask for.
 /// Lock-step switches the wall-clock deadlines off (QosTiming); --secure
 /// turns DDS Security on (InputError("secure") naming a missing file).
+/// Its DDS events are logged (log_dds_event(name)).
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
                                                    const std::string& name);
+
+/// The handler that logs each DDS event in one line, "NAME: incompatible
+/// QoS on TOPIC: ... (policy P, N so far)" (a warning), liveliness losses
+/// at info. A client that reports events itself chains it.
+dds::DdsEventHandler log_dds_event(const std::string& name);
 
 /// The profile of a streaming topic (NavState, YawRateReference,
 /// ActuatorCommand) for writers, and for readers that must see every sample
@@ -124,7 +130,8 @@ auto optional_entity(const std::string& topic, Make&& make) -> decltype(make()) 
 /// The wall clock as a message time (real-time stamps).
 msg::Time wall_time();
 
-/// Publishes a Status about once a second.
+/// Publishes a Status about once a second, with the participant's DDS
+/// event totals (incompatible QoS, liveliness lost).
 class StatusPublisher {
  public:
   StatusPublisher(dds::Participant& participant, std::string process);
@@ -136,6 +143,7 @@ class StatusPublisher {
   void mark_published();
 
  private:
+  dds::Participant& participant_;  // outlives this: the writer keeps it alive
   dds::Writer<msg::Status> writer_;
   std::string process_;
   double last_ = -1e9;

@@ -10,6 +10,7 @@
 
 #include "mpcg/dds/messages.hpp"
 #include "mpcg/dds/ros2_messages.hpp"
+#include "mpcg/dds/status.hpp"
 #include "mpcg/service/counters.hpp"
 
 namespace mpcg::ros2 {
@@ -36,8 +37,11 @@ msg::ros2::DiagnosticLevel level_of(msg::SolverStatus status);
 /// fallback or stale odometry, else OK; the message says what the vehicle
 /// does ("line 3", "mission complete", "no mission", or the fault).
 msg::ros2::DiagnosticStatus vehicle_status(const VehicleHealth& health);
-/// The process's entry: the totals, level WARN while `degraded`.
-msg::ros2::DiagnosticStatus process_status(const service::Counters& total, bool degraded);
+/// The process's entry: the totals and the participant's DDS `events`
+/// (incompatible_qos, incompatible_qos_last, liveliness_lost), level WARN
+/// while `degraded` or after an incompatible QoS.
+msg::ros2::DiagnosticStatus process_status(const service::Counters& total, bool degraded,
+                                           const dds::DdsEventTotals& events = {});
 
 /// "ok", "warn", "error", "stale" for a DiagnosticStatus.level, else "unknown".
 const char* level_name(std::uint8_t level);
