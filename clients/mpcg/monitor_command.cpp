@@ -40,12 +40,12 @@ constexpr int kIncompatibleQosExit = 3;
 
 // Freshness bounds (s of the monitor's clock since the last sample arrived).
 /// NavState and YawRateReference: 8 samples at Ts = 0.125 s.
-constexpr double kStaleStream = 1.0;
+constexpr double kStaleStreamAge = 1.0;
 /// Status (about 1 Hz) and /diagnostics: 3 samples, the Status deadline.
-constexpr double kStaleStatus = 3.0;
+constexpr double kStaleStatusAge = 3.0;
 /// No NavState or no reference (or, --ros2, no diagnostics) for this long:
 /// the vehicle, or its guidance, is gone.
-constexpr double kLost = 5.0;
+constexpr double kLostAge = 5.0;
 
 struct MonitorOptions {
   process::ProcessOptions process;
@@ -89,11 +89,6 @@ const char* state_word(Freshness f) {
   return f == Freshness::kOk ? "ok" : f == Freshness::kStale ? "STALE" : "LOST";
 }
 
-/// A stream never seen counts as old as the vehicle's first sighting.
-double age_or(const std::optional<double>& age, double since_first) {
-  return age.value_or(since_first);
-}
-
 /// One vehicle as the monitor has seen it.
 struct VehicleTrack {
   double first_seen = 0.0;
@@ -102,15 +97,19 @@ struct VehicleTrack {
   Latest<msg::Status> status;  // guidance_server's, of this vehicle
   Latest<msg::CurrentEstimate> estimate;
 
-  /// Lost: no NavState or no reference for kLost; stale: either older than
-  /// kStaleStream or the Status older than kStaleStatus.
+  /// Lost: no NavState or no reference for kLostAge (never one: since the
+  /// vehicle appeared); stale: either older than kStaleStreamAge, the Status
+  /// older than kStaleStatusAge, or one of the three not seen yet.
   Freshness freshness(double now) const {
     const double since_first = now - first_seen;
-    const double nav_age = age_or(nav.age(now), since_first);
-    const double ref_age = age_or(reference.age(now), since_first);
-    const double status_age = age_or(status.age(now), since_first);
-    if (nav_age > kLost || ref_age > kLost) return Freshness::kLost;
-    if (nav_age > kStaleStream || ref_age > kStaleStream || status_age > kStaleStatus) {
+    const auto nav_age = nav.age(now);
+    const auto ref_age = reference.age(now);
+    const auto status_age = status.age(now);
+    if (nav_age.value_or(since_first) > kLostAge || ref_age.value_or(since_first) > kLostAge) {
+      return Freshness::kLost;
+    }
+    if (!nav_age || !ref_age || !status_age || *nav_age > kStaleStreamAge ||
+        *ref_age > kStaleStreamAge || *status_age > kStaleStatusAge) {
       return Freshness::kStale;
     }
     return Freshness::kOk;
@@ -139,10 +138,9 @@ void print_text(double t, const std::string& id, const VehicleTrack& v) {
   const msg::Status* status = v.status.value ? &*v.status.value : nullptr;
   std::printf("%8.1f s  %-12s ", t, id.c_str());
   if (r != nullptr) {
-    std::printf(
-        "line %2d  d %+8.3f m  beta %+8.2f deg  r_ref %+7.2f deg/s  solve %6.2f ms  %-18s ",
-        r->active_line, r->d, rad_to_deg(r->beta), rad_to_deg(r->r_ref), r->solve_time * 1e3,
-        msg::to_string(r->solver_status));
+    std::printf("line %2d  d %+8.3f m  beta %+8.2f deg  r_ref %+7.2f deg/s  solve %6.2f ms  %-18s ",
+                r->active_line, r->d, rad_to_deg(r->beta), rad_to_deg(r->r_ref),
+                r->solve_time * 1e3, msg::to_string(r->solver_status));
   } else {
     std::printf("line n/a  (no reference yet)  ");
   }
@@ -175,23 +173,23 @@ void print_json(double t, const std::string& id, const VehicleTrack& v) {
   const double now = t;
   const msg::YawRateReference* r = v.reference.value ? &*v.reference.value : nullptr;
   const msg::Status* status = v.status.value ? &*v.status.value : nullptr;
-  nlohmann::json line = {{"t", t},
-                         {"vehicle", id},
-                         {"seq", field_json(r, &msg::YawRateReference::seq)},
-                         {"line", field_json(r, &msg::YawRateReference::active_line)},
-                         {"d", field_json(r, &msg::YawRateReference::d)},
-                         {"beta", field_json(r, &msg::YawRateReference::beta)},
-                         {"r_ref", field_json(r, &msg::YawRateReference::r_ref)},
-                         {"u_ref", field_json(r, &msg::YawRateReference::u_ref)},
-                         {"solve_time", field_json(r, &msg::YawRateReference::solve_time)},
-                         {"iterations", field_json(r, &msg::YawRateReference::iterations)},
-                         {"status", r ? nlohmann::json(msg::to_string(r->solver_status))
-                                      : nlohmann::json()},
-                         {"complete", r != nullptr && r->mission_complete},
-                         {"state", to_string(v.freshness(now))},
-                         {"age_nav", age_json(v.nav.age(now))},
-                         {"age_reference", age_json(v.reference.age(now))},
-                         {"age_status", age_json(v.status.age(now))}};
+  nlohmann::json line = {
+      {"t", t},
+      {"vehicle", id},
+      {"seq", field_json(r, &msg::YawRateReference::seq)},
+      {"line", field_json(r, &msg::YawRateReference::active_line)},
+      {"d", field_json(r, &msg::YawRateReference::d)},
+      {"beta", field_json(r, &msg::YawRateReference::beta)},
+      {"r_ref", field_json(r, &msg::YawRateReference::r_ref)},
+      {"u_ref", field_json(r, &msg::YawRateReference::u_ref)},
+      {"solve_time", field_json(r, &msg::YawRateReference::solve_time)},
+      {"iterations", field_json(r, &msg::YawRateReference::iterations)},
+      {"status", r ? nlohmann::json(msg::to_string(r->solver_status)) : nlohmann::json()},
+      {"complete", r != nullptr && r->mission_complete},
+      {"state", to_string(v.freshness(now))},
+      {"age_nav", age_json(v.nav.age(now))},
+      {"age_reference", age_json(v.reference.age(now))},
+      {"age_status", age_json(v.status.age(now))}};
   // No Status yet (it comes about once a second): null, not a made-up 0.
   const auto counter = [&](std::uint64_t msg::Status::*field) {
     return status ? nlohmann::json(status->*field) : nlohmann::json();
@@ -217,10 +215,10 @@ void print_process(double t, const msg::Status& s, double age, bool json) {
     std::printf("%s\n", line.dump().c_str());
     return;
   }
-  std::printf("%8.1f s  %-12s incompatible QoS %llu (last %s)  liveliness lost %llu  status %.1f s\n",
-              t, s.process.c_str(), static_cast<unsigned long long>(s.incompatible_qos),
-              s.incompatible_qos_last.c_str(), static_cast<unsigned long long>(s.liveliness_lost),
-              age);
+  std::printf(
+      "%8.1f s  %-12s incompatible QoS %llu (last %s)  liveliness lost %llu  status %.1f s\n", t,
+      s.process.c_str(), static_cast<unsigned long long>(s.incompatible_qos),
+      s.incompatible_qos_last.c_str(), static_cast<unsigned long long>(s.liveliness_lost), age);
 }
 
 /// The monitor's own DDS events, queued by the middleware's threads and
@@ -306,8 +304,8 @@ struct Diagnostic {
 
   Freshness freshness(double now) const {
     const double age = now - at;
-    if (age > kLost) return Freshness::kLost;
-    return age > kStaleStatus ? Freshness::kStale : Freshness::kOk;
+    if (age > kLostAge) return Freshness::kLost;
+    return age > kStaleStatusAge ? Freshness::kStale : Freshness::kOk;
   }
 };
 

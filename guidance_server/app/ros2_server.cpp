@@ -258,7 +258,7 @@ class Ros2GuidanceServer {
       }
     }
     array.status.insert(array.status.begin(), ros2::process_status(total, service_.degraded(),
-                                                                participant_->event_totals()));
+                                                                   participant_->event_totals()));
     try {
       diagnostics_.write(array);
     } catch (const std::exception& error) {

@@ -24,3 +24,18 @@ target_include_directories(test_system PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # s
 mpcg_set_warnings(test_system)
 set_target_properties(test_system PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_system DISCOVERY_TIMEOUT 60 PROPERTIES LABELS system TIMEOUT 300)
+
+# test_system_health.cpp: QoS mismatches and the monitor's staleness, on
+# both vendors, fixed domains 50..55. Its best-effort NavState writer is a
+# plain Cyclone C / plain Fast DDS participant (plain_nav_writer.hpp), not
+# mpcg_dds's layer, hence the generated types and the vendors' libraries.
+add_executable(test_system_health test_system_health.cpp)
+target_link_libraries(test_system_health PRIVATE mpcg_process mpcg_idl_cyclone mpcg_idl_fastdds
+                                                 nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_system_health PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
+                                                      MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_system_health mpcg guidance_server)
+target_include_directories(test_system_health PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/, ros2/
+mpcg_set_warnings(test_system_health)
+set_target_properties(test_system_health PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_system_health DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)

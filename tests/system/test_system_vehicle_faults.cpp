@@ -369,21 +369,20 @@ TEST(GuidanceConfigSolverLimits, BadToleranceRejectedMaxIterApplied) {
 }
 
 // One `mpcg monitor` line, text mode: "  t s  id  line L  d D m  beta B deg
-// r_ref R deg/s  solve S ms  STATUS  deadline misses N".
+// r_ref R deg/s  solve S ms  STATUS  deadline misses N|n/a  ...".
 struct TextLine {
   double t, d, beta_deg, r_ref_deg, solve_ms;
-  char vehicle[64], status[32];
+  char vehicle[64], status[32], misses[32];
   int line;
-  unsigned long long misses;
 };
 
 std::optional<TextLine> parse_text_line(const std::string& text) {
   TextLine l{};
   const int n = std::sscanf(text.c_str(),
                             " %lf s %63s line %d d %lf m beta %lf deg r_ref %lf deg/s solve %lf "
-                            "ms %31s deadline misses %llu",
+                            "ms %31s deadline misses %31s",
                             &l.t, l.vehicle, &l.line, &l.d, &l.beta_deg, &l.r_ref_deg, &l.solve_ms,
-                            l.status, &l.misses);
+                            l.status, l.misses);
   if (n != 9) return std::nullopt;
   return l;
 }
@@ -411,6 +410,8 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
     if (line.rfind('[', 0) == 0) continue;  // its log (stderr), not its output
     SCOPED_TRACE(line);
     const nlohmann::json l = nlohmann::json::parse(line);  // every line is JSON
+    // DDS events, and a vehicle seen before its first reference (n/a).
+    if (!l.contains("vehicle") || l.at("r_ref").is_null()) continue;
     ++lines;
     EXPECT_EQ(l.at("vehicle"), "asv-1");
     EXPECT_LE(std::abs(l.at("r_ref").get<double>()), kRmax * (1 + 1e-12));
@@ -437,6 +438,7 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
   std::stringstream text_out(file_text(dir / "monitor-text.log"));
   for (std::string line; std::getline(text_out, line);) {
     if (line.rfind('[', 0) == 0) continue;
+    if (line.find("(no reference yet)") != std::string::npos) continue;
     SCOPED_TRACE(line);
     const std::optional<TextLine> l = parse_text_line(line);
     ASSERT_TRUE(l.has_value());

@@ -7,15 +7,29 @@ namespace mpcg::dds {
 
 std::string qos_policy_name(std::uint32_t id) {
   // The DDS specification's QosPolicyId_t, which both vendors keep.
-  static const char* const kNames[] = {
-      "invalid",           "user_data",          "durability",
-      "presentation",      "deadline",           "latency_budget",
-      "ownership",         "ownership_strength", "liveliness",
-      "time_based_filter", "partition",          "reliability",
-      "destination_order", "history",            "resource_limits",
-      "entity_factory",    "writer_data_lifecycle", "reader_data_lifecycle",
-      "topic_data",        "group_data",         "transport_priority",
-      "lifespan",          "durability_service"};
+  static const char* const kNames[] = {"invalid",
+                                       "user_data",
+                                       "durability",
+                                       "presentation",
+                                       "deadline",
+                                       "latency_budget",
+                                       "ownership",
+                                       "ownership_strength",
+                                       "liveliness",
+                                       "time_based_filter",
+                                       "partition",
+                                       "reliability",
+                                       "destination_order",
+                                       "history",
+                                       "resource_limits",
+                                       "entity_factory",
+                                       "writer_data_lifecycle",
+                                       "reader_data_lifecycle",
+                                       "topic_data",
+                                       "group_data",
+                                       "transport_priority",
+                                       "lifespan",
+                                       "durability_service"};
   if (id < sizeof(kNames) / sizeof(kNames[0])) return kNames[id];
   return "policy " + std::to_string(id);
 }

@@ -385,8 +385,8 @@ class CycloneReader final : public ReaderBackend {
 
   static void on_incompatible_qos(dds_entity_t /*reader*/,
                                   const dds_requested_incompatible_qos_status_t status, void* arg) {
-    static_cast<CycloneReader*>(arg)->requested_incompatible_qos(
-        policy_name(status.last_policy_id), status.total_count);
+    static_cast<CycloneReader*>(arg)->requested_incompatible_qos(policy_name(status.last_policy_id),
+                                                                 status.total_count);
   }
 
   std::shared_ptr<CycloneParticipant> participant_;

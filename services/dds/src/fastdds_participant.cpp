@@ -355,7 +355,8 @@ class FastDdsWriter final : public WriterBackend {
     explicit Listener(FastDdsWriter& owner) : owner_(owner) {}
     void on_offered_incompatible_qos(fdds::DataWriter* /*writer*/,
                                      const fdds::OfferedIncompatibleQosStatus& status) override {
-      owner_.offered_incompatible_qos(policy_name(status.last_policy_id), count(status.total_count));
+      owner_.offered_incompatible_qos(policy_name(status.last_policy_id),
+                                      count(status.total_count));
     }
     void on_liveliness_lost(fdds::DataWriter* /*writer*/,
                             const fdds::LivelinessLostStatus& status) override {

@@ -55,8 +55,8 @@ struct DdsEvent {
   };
   Kind kind = Kind::kRequestedIncompatibleQos;
   std::string topic;
-  std::string policy;             ///< incompatible QoS: the policy (qos_policy_name)
-  std::uint64_t total = 0;        ///< events of this kind on this entity so far
+  std::string policy;               ///< incompatible QoS: the policy (qos_policy_name)
+  std::uint64_t total = 0;          ///< events of this kind on this entity so far
   std::uint32_t alive_writers = 0;  ///< kLivelinessLost: writers still alive
 };
 
