@@ -1,12 +1,14 @@
 # tests/dds: the publish/subscribe layer on each vendor and across vendors,
-# loopback only. Each test uses its own DDS domain (ids 100..199, see
+# loopback only. Each test uses its own DDS domain (ids 100..199, and
+# 56..59 for test_dds_health.cpp, see
 # docs/dds.md), so ctest -j runs them side by side.
 add_executable(test_dds
   test_dds_basics.cpp
   test_dds_roundtrip.cpp
   test_dds_cross_vendor.cpp
   test_dds_events.cpp
-  test_dds_ros2.cpp)
+  test_dds_ros2.cpp
+  test_dds_health.cpp)
 target_link_libraries(test_dds PRIVATE mpcg_dds GTest::gtest_main)
 mpcg_set_warnings(test_dds)
 set_target_properties(test_dds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

@@ -214,6 +214,9 @@ inline msg::Status sample_status(const std::string& vehicle = "auv-1",
   s.published = 6000000000ull;
   s.received = 7;
   s.text = "NavState stale for 0.5 s; holding a safe reference";
+  s.incompatible_qos = 8;
+  s.incompatible_qos_last = "mpcg/nav_state reliability";
+  s.liveliness_lost = 9;
   return s;
 }
 

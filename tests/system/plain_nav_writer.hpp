@@ -39,8 +39,11 @@ class PlainNavWriter {
 class PlainCycloneNavWriter final : public PlainNavWriter {
  public:
   explicit PlainCycloneNavWriter(int domain) {
+    // One domain per id and process: if this process has one already (the
+    // test's own observer), it has this configuration; share it.
     domain_ = dds_create_domain(static_cast<dds_domainid_t>(domain),
                                 dds::cyclone_loopback_config().c_str());
+    if (domain_ == DDS_RETCODE_PRECONDITION_NOT_MET) domain_ = 0;
     check(domain_, "create domain");
     participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
     check(participant_, "create participant");
@@ -57,7 +60,7 @@ class PlainCycloneNavWriter final : public PlainNavWriter {
     dds_delete_qos(qos);
     check(writer_, "create writer");
   }
-  ~PlainCycloneNavWriter() override { dds_delete(domain_); }
+  ~PlainCycloneNavWriter() override { dds_delete(domain_ > 0 ? domain_ : participant_); }
 
   void write(const std::string& vehicle, std::uint64_t seq) override {
     mpcg_NavState state{};

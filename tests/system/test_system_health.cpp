@@ -32,6 +32,10 @@ struct VendorCase {
   int domain_offset;  // 0 or 1: each case its own domain
 };
 
+void PrintTo(const VendorCase& value, std::ostream* out) {
+  *out << value.name;
+}
+
 class Health : public ::testing::TestWithParam<VendorCase> {
  protected:
   int domain(int base) const { return base + GetParam().domain_offset; }
@@ -108,8 +112,9 @@ TEST_P(Health, BestEffortNavStateIsLoggedAndCounted) {
 }
 
 // `mpcg monitor` without --lockstep beside a lock-step guidance_server: its
-// readers request wall-clock deadlines the lock-step writers do not offer.
-// It says so (policy deadline, with the hint) and exits 3.
+// reference reader requests a wall-clock deadline the lock-step writer does
+// not offer. It says so (policy deadline, with the hint), shows the
+// server's Status count of the same mismatch, and exits 3.
 TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
   const int d = domain(52);
   const fs::path dir = scratch(std::string("health-lockstep-") + GetParam().name);
@@ -122,20 +127,29 @@ TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
   EXPECT_EQ(json.wait_for(20s), std::optional<int>(3)) << file_text(dir / "monitor-json.log");
   EXPECT_EQ(text.wait_for(20s), std::optional<int>(3)) << file_text(dir / "monitor-text.log");
 
-  std::size_t deadline_events = 0;
+  std::size_t deadline_events = 0, server_lines = 0;
   for (const nlohmann::json& l : json_lines(dir / "monitor-json.log")) {
+    SCOPED_TRACE(l.dump());
+    if (l.value("process", "") == "guidance_server") {
+      // The server's side of it: its reference writer refused the monitor.
+      EXPECT_GE(l.at("incompatible_qos").get<int>(), 1);
+      EXPECT_EQ(l.at("incompatible_qos_last"), "mpcg/yaw_rate_reference deadline");
+      ++server_lines;
+    }
     if (l.value("event", "") != "incompatible_qos") continue;
-    EXPECT_EQ(l.at("policy"), "deadline") << l.dump();
+    // The YawRateReference reader (Status keeps its 3 s deadline in
+    // lock-step; nobody writes NavState here).
+    EXPECT_EQ(l.at("topic"), "mpcg/yaw_rate_reference");
+    EXPECT_EQ(l.at("policy"), "deadline");
     EXPECT_NE(l.at("hint").get<std::string>().find("--lockstep"), std::string::npos);
     ++deadline_events;
   }
-  // Its Status and YawRateReference readers at least (NavState: nobody
-  // writes it here).
-  EXPECT_GE(deadline_events, 2u) << file_text(dir / "monitor-json.log");
+  EXPECT_EQ(deadline_events, 1u) << file_text(dir / "monitor-json.log");
+  EXPECT_GE(server_lines, 1u) << file_text(dir / "monitor-json.log");
   const std::string out = file_text(dir / "monitor-text.log");
-  EXPECT_NE(out.find("incompatible QoS on mpcg/status"), std::string::npos) << out;
   EXPECT_NE(out.find("incompatible QoS on mpcg/yaw_rate_reference"), std::string::npos) << out;
   EXPECT_NE(out.find("policy deadline"), std::string::npos) << out;
+  EXPECT_NE(out.find("run with --lockstep"), std::string::npos) << out;
   EXPECT_EQ(server.stop(), 0);
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
@@ -274,7 +288,9 @@ TEST_P(Health, MonitorShowsNaThenOkThenStaleThenLost) {
 INSTANTIATE_TEST_SUITE_P(Vendors, Health,
                          ::testing::Values(VendorCase{"cyclone", dds::Vendor::kCyclone, 0},
                                            VendorCase{"fastdds", dds::Vendor::kFastDds, 1}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<VendorCase>& p) {
+                           return std::string(p.param.name);
+                         });
 
 }  // namespace
 }  // namespace mpcg::system_test
