@@ -246,9 +246,11 @@ class Ros2GuidanceServer {
     msg::ros2::DiagnosticArray array;
     array.header.stamp = ros2::to_ros(process::wall_time());
     service::Counters total = service_.counters();
+    const dds::DdsEventTotals events = participant_->event_totals();
     for (Vehicle& v : vehicles_) {
-      ros2::VehicleHealth health{v.id, vehicle_counters(v), v.mission_id, v.reference,
-                                 service_.current_estimate(v.id)};
+      ros2::VehicleHealth health{
+          v.id,  vehicle_counters(v), v.mission_id, v.reference, service_.current_estimate(v.id),
+          events};
       array.status.push_back(ros2::vehicle_status(health));
       total.rejected += v.rejected.rejected + v.reader_invalid;
       if (v.reference) {

@@ -227,6 +227,27 @@ TEST(Ros2Diagnostics, AVehicleReportsItsStateAndCounters) {
             static_cast<std::uint8_t>(msg::ros2::DiagnosticLevel::kWarn));
 }
 
+TEST(Ros2Diagnostics, IncompatibleQosIsCountedAndWarned) {
+  EXPECT_EQ(value_of(process_status({}, false), "incompatible_qos"), "0");
+  EXPECT_EQ(process_status({}, false).level,
+            static_cast<std::uint8_t>(msg::ros2::DiagnosticLevel::kOk));
+  dds::DdsEventTotals events;
+  events.incompatible_qos = 2;
+  events.last_incompatible_topic = "rt/asv1/odom";
+  events.last_incompatible_policy = "reliability";
+  events.liveliness_lost = 1;
+  const msg::ros2::DiagnosticStatus status = process_status({}, false, events);
+  EXPECT_EQ(status.level, static_cast<std::uint8_t>(msg::ros2::DiagnosticLevel::kWarn));
+  EXPECT_EQ(status.message, "incompatible QoS: rt/asv1/odom reliability");
+  EXPECT_EQ(value_of(status, "incompatible_qos"), "2");
+  EXPECT_EQ(value_of(status, "incompatible_qos_last"), "rt/asv1/odom reliability");
+  EXPECT_EQ(value_of(status, "liveliness_lost"), "1");
+  VehicleHealth health;
+  health.vehicle_id = "asv1";
+  health.events = events;
+  EXPECT_EQ(value_of(vehicle_status(health), "incompatible_qos"), "2");
+}
+
 TEST(Ros2Parameters, BlocksApplyFromTheWildcardToTheNamespace) {
   const std::filesystem::path dir = test::fresh_directory("mpcg-", "ros2_parameters");
   const std::filesystem::path file = dir / "params.yaml";

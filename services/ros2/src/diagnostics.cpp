@@ -30,6 +30,15 @@ void add(DiagnosticStatus& status, const std::string& key, const std::string& va
   status.values.push_back({key, value.substr(0, msg::ros2::kMaxStringLength)});
 }
 
+void add_events(DiagnosticStatus& status, const dds::DdsEventTotals& events) {
+  add(status, "incompatible_qos", std::to_string(events.incompatible_qos));
+  add(status, "incompatible_qos_last",
+      events.incompatible_qos > 0
+          ? events.last_incompatible_topic + " " + events.last_incompatible_policy
+          : "");
+  add(status, "liveliness_lost", std::to_string(events.liveliness_lost));
+}
+
 void add_counters(DiagnosticStatus& status, const service::Counters& counters) {
   add(status, "deadline_misses", std::to_string(counters.deadline_misses));
   add(status, "rejected_messages", std::to_string(counters.rejected));
@@ -88,6 +97,7 @@ DiagnosticStatus vehicle_status(const VehicleHealth& health) {
   add(status, "iterations", std::to_string(ref != nullptr ? ref->iterations : 0));
   add(status, "last_stamp", ref != nullptr ? seconds(ref->stamp) : "0");
   add_counters(status, health.counters);
+  add_events(status, health.events);
   if (health.estimate) {
     const msg::CurrentEstimate& e = *health.estimate;
     add(status, "current_x", number(e.nu_x));
@@ -112,10 +122,7 @@ DiagnosticStatus process_status(const service::Counters& total, bool degraded,
                                         events.last_incompatible_policy
                                   : "running";
   add_counters(status, total);
-  add(status, "incompatible_qos", std::to_string(events.incompatible_qos));
-  add(status, "incompatible_qos_last",
-      incompatible ? events.last_incompatible_topic + " " + events.last_incompatible_policy : "");
-  add(status, "liveliness_lost", std::to_string(events.liveliness_lost));
+  add_events(status, events);
   return status;
 }
 

@@ -27,6 +27,8 @@ struct VehicleHealth {
   std::uint32_t mission_id = 0;                    ///< 0: no mission yet
   std::optional<msg::YawRateReference> reference;  ///< the last one published
   std::optional<msg::CurrentEstimate> estimate;    ///< while estimating
+  /// The process's DDS events (the same in every entry, as in Status).
+  dds::DdsEventTotals events;
 };
 
 /// The level a reference's status gives a vehicle: ERROR for kFailed, WARN
