@@ -92,6 +92,7 @@ const char* state_word(Freshness f) {
 /// One vehicle as the monitor has seen it.
 struct VehicleTrack {
   double first_seen = 0.0;
+  bool nav_watched = true;  // false: NavState not readable here (permissions)
   Latest<msg::NavState> nav;
   Latest<msg::YawRateReference> reference;
   Latest<msg::Status> status;  // guidance_server's, of this vehicle
@@ -102,7 +103,7 @@ struct VehicleTrack {
   /// older than kStaleStatusAge, or one of the three not seen yet.
   Freshness freshness(double now) const {
     const double since_first = now - first_seen;
-    const auto nav_age = nav.age(now);
+    const auto nav_age = nav_watched ? nav.age(now) : std::optional<double>(0.0);
     const auto ref_age = reference.age(now);
     const auto status_age = status.age(now);
     if (nav_age.value_or(since_first) > kLostAge || ref_age.value_or(since_first) > kLostAge) {
@@ -387,7 +388,8 @@ class NativeMonitor {
       : o_(o),
         participant_(process::make_participant(o.process, "mpcg-monitor")),
         events_(watch_events(*participant_)),
-        navs_(participant_->create_reader<msg::NavState>()),
+        navs_(process::optional_entity(
+            dds::kTopicNavState, [&] { return participant_->create_reader<msg::NavState>(); })),
         refs_(participant_->create_reader<msg::YawRateReference>()),
         statuses_(participant_->create_reader<msg::Status>()),
         estimates_(process::optional_entity(dds::kTopicCurrentEstimate, [&] {
@@ -411,25 +413,28 @@ class NativeMonitor {
  private:
   VehicleTrack& track(const std::string& id, double now) {
     auto [it, added] = vehicles_.try_emplace(id);
-    if (added) it->second.first_seen = now;
+    if (added) {
+      it->second.first_seen = now;
+      it->second.nav_watched = static_cast<bool>(navs_);
+    }
     return it->second;
   }
 
   void take_all() {
     const double now = process::monotonic_seconds() - start_;
-    for (auto& n : navs_.take()) track(n.vehicle_id, now).nav.update(n, now);
+    if (navs_) {
+      for (auto& n : navs_.take()) track(n.vehicle_id, now).nav.update(n, now);
+    }
     for (auto& r : refs_.take()) track(r.vehicle_id, now).reference.update(r, now);
     if (estimates_) {
       for (auto& e : estimates_.take()) track(e.vehicle_id, now).estimate.update(e, now);
     }
     for (auto& s : statuses_.take()) {
       if (s.incompatible_qos > 0) processes_[s.process].update(s, now);
-      // guidance_server's per-vehicle Status; a vehicle is not made up from
-      // the Status of a process that merely knows its name.
+      // guidance_server's per-vehicle Status (not another process's, which
+      // may merely know the name).
       if (s.process != "guidance_server" || s.vehicle_id.empty()) continue;
-      auto found = vehicles_.find(s.vehicle_id);
-      if (found == vehicles_.end()) found = vehicles_.try_emplace(s.vehicle_id).first;
-      found->second.status.update(s, now);
+      track(s.vehicle_id, now).status.update(s, now);
     }
   }
 
