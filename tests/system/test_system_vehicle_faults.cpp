@@ -400,11 +400,12 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
                     with_dds({bin("mpcg"), "monitor", "--lockstep", "--duration", "300"}, domain),
                     (dir / "monitor-text.log").string());
   ASSERT_EQ(launch(dir / "run", domain, config), 0) << file_text(dir / "run.out");
-  std::this_thread::sleep_for(1500ms);  // one more line after the end
+  std::this_thread::sleep_for(2500ms);  // two more lines after the end
   EXPECT_EQ(json.stop(), 0);
   EXPECT_EQ(text.stop(), 0);
 
   std::size_t lines = 0, solving = 0, complete = 0;
+  nlohmann::json last;
   std::stringstream json_out(file_text(dir / "monitor-json.log"));
   for (std::string line; std::getline(json_out, line);) {
     if (line.rfind('[', 0) == 0) continue;  // its log (stderr), not its output
@@ -429,7 +430,12 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
       EXPECT_GE(l.at("iterations").get<int>(), 0);
     }
     complete += l.at("complete").get<bool>() ? 1 : 0;
+    last = l;
   }
+  // After the end the last reference is not shown as fresh: its age grows
+  // past the 1 s bound and the vehicle is stale.
+  EXPECT_EQ(last.value("state", ""), "stale") << last.dump();
+  EXPECT_GT(last.value("age_reference", 0.0), 1.0) << last.dump();
   EXPECT_GE(lines, 2u);
   EXPECT_GE(solving, 1u) << "no line while the vehicle was under way";
   EXPECT_GE(complete, 1u) << "no line after the mission was complete";
