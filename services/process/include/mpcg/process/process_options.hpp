@@ -101,7 +101,8 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
 
 /// The handler that logs each DDS event in one line, "NAME: incompatible
 /// QoS on TOPIC: ... (policy P, N so far)" (a warning), liveliness losses
-/// at info. A client that reports events itself chains it.
+/// at info. A client that shows the events itself replaces it
+/// (Participant::set_event_handler), as mpcg monitor does.
 dds::DdsEventHandler log_dds_event(const std::string& name);
 
 /// The profile of a streaming topic (NavState, YawRateReference,
