@@ -369,21 +369,20 @@ TEST(GuidanceConfigSolverLimits, BadToleranceRejectedMaxIterApplied) {
 }
 
 // One `mpcg monitor` line, text mode: "  t s  id  line L  d D m  beta B deg
-// r_ref R deg/s  solve S ms  STATUS  deadline misses N".
+// r_ref R deg/s  solve S ms  STATUS  deadline misses N|n/a  ...".
 struct TextLine {
   double t, d, beta_deg, r_ref_deg, solve_ms;
-  char vehicle[64], status[32];
+  char vehicle[64], status[32], misses[32];
   int line;
-  unsigned long long misses;
 };
 
 std::optional<TextLine> parse_text_line(const std::string& text) {
   TextLine l{};
   const int n = std::sscanf(text.c_str(),
                             " %lf s %63s line %d d %lf m beta %lf deg r_ref %lf deg/s solve %lf "
-                            "ms %31s deadline misses %llu",
+                            "ms %31s deadline misses %31s",
                             &l.t, l.vehicle, &l.line, &l.d, &l.beta_deg, &l.r_ref_deg, &l.solve_ms,
-                            l.status, &l.misses);
+                            l.status, l.misses);
   if (n != 9) return std::nullopt;
   return l;
 }
@@ -401,16 +400,19 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
                     with_dds({bin("mpcg"), "monitor", "--lockstep", "--duration", "300"}, domain),
                     (dir / "monitor-text.log").string());
   ASSERT_EQ(launch(dir / "run", domain, config), 0) << file_text(dir / "run.out");
-  std::this_thread::sleep_for(1500ms);  // one more line after the end
+  std::this_thread::sleep_for(2500ms);  // two more lines after the end
   EXPECT_EQ(json.stop(), 0);
   EXPECT_EQ(text.stop(), 0);
 
   std::size_t lines = 0, solving = 0, complete = 0;
+  nlohmann::json last;
   std::stringstream json_out(file_text(dir / "monitor-json.log"));
   for (std::string line; std::getline(json_out, line);) {
     if (line.rfind('[', 0) == 0) continue;  // its log (stderr), not its output
     SCOPED_TRACE(line);
     const nlohmann::json l = nlohmann::json::parse(line);  // every line is JSON
+    // DDS events, and a vehicle seen before its first reference (n/a).
+    if (!l.contains("vehicle") || l.at("r_ref").is_null()) continue;
     ++lines;
     EXPECT_EQ(l.at("vehicle"), "asv-1");
     EXPECT_LE(std::abs(l.at("r_ref").get<double>()), kRmax * (1 + 1e-12));
@@ -428,7 +430,12 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
       EXPECT_GE(l.at("iterations").get<int>(), 0);
     }
     complete += l.at("complete").get<bool>() ? 1 : 0;
+    last = l;
   }
+  // After the end the last reference is not shown as fresh: its age grows
+  // past the 1 s bound and the vehicle is stale.
+  EXPECT_EQ(last.value("state", ""), "stale") << last.dump();
+  EXPECT_GT(last.value("age_reference", 0.0), 1.0) << last.dump();
   EXPECT_GE(lines, 2u);
   EXPECT_GE(solving, 1u) << "no line while the vehicle was under way";
   EXPECT_GE(complete, 1u) << "no line after the mission was complete";
@@ -437,6 +444,7 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
   std::stringstream text_out(file_text(dir / "monitor-text.log"));
   for (std::string line; std::getline(text_out, line);) {
     if (line.rfind('[', 0) == 0) continue;
+    if (line.find("(no reference yet)") != std::string::npos) continue;
     SCOPED_TRACE(line);
     const std::optional<TextLine> l = parse_text_line(line);
     ASSERT_TRUE(l.has_value());
