@@ -1,8 +1,8 @@
 // Incompatible QoS as events and counts, on each vendor pair: a best-effort
 // writer of a topic whose reader requires reliable. Both sides count it
 // with the policy's name, hand it to their participant's handler and sum it
-// in the participant's totals. Domains 56..59 (56 + pair index): outside
-// the 100..199 of the other tests/dds suites (docs/dds.md).
+// in the participant's totals. Domains 196..199 (196 + pair index): the
+// end of tests/dds's 100..199 that no other suite uses (docs/dds.md).
 #include <gtest/gtest.h>
 
 #include <mutex>
@@ -14,7 +14,7 @@
 namespace mpcg::dds::test {
 namespace {
 
-constexpr int kDomainBase = 56;
+constexpr int kDomainBase = 196;
 
 /// The events a participant's handler got.
 class EventLog {

@@ -2,9 +2,9 @@
 // mismatches logged, counted and shown instead of failing silently, and
 // `mpcg monitor` telling a dead guidance from a live one (ages, stale,
 // lost, n/a before data). Each case runs on Cyclone and on Fast DDS.
-// Fixed domains 50..55, one per case: outside tests/dds (100..199) and the
-// other fixed system domains; the hashed bases of test_system (10..89) may
-// meet them only when both suites run at once on one host.
+// Fixed domains 8-9, 228-229 and 225-226, one per case: outside tests/dds,
+// the other fixed system domains and the hashed bases of test_system
+// (10..89), docs/dds.md.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -78,7 +78,7 @@ std::unique_ptr<PlainNavWriter> plain_writer(dds::Vendor vendor, int domain) {
 // (reliable reader): the server logs the mismatch naming topic and policy and
 // counts it in its Status.
 TEST_P(Health, BestEffortNavStateIsLoggedAndCounted) {
-  const int d = domain(50);
+  const int d = domain(8);
   const fs::path dir = scratch(std::string("health-best-effort-") + GetParam().name);
   ChildProcess server("guidance", args({bin("guidance_server")}, d),
                       (dir / "guidance.log").string());
@@ -116,7 +116,7 @@ TEST_P(Health, BestEffortNavStateIsLoggedAndCounted) {
 // not offer. It says so (policy deadline, with the hint), shows the
 // server's Status count of the same mismatch, and exits 3.
 TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
-  const int d = domain(52);
+  const int d = domain(228);
   const fs::path dir = scratch(std::string("health-lockstep-") + GetParam().name);
   ChildProcess server("guidance", args({bin("guidance_server"), "--lockstep"}, d),
                       (dir / "guidance.log").string());
@@ -205,7 +205,7 @@ std::vector<nlohmann::json> vehicle_lines(const fs::path& log, const std::string
 // within 3.5 s and lost within 8 s, the reference's age growing, while the
 // NavState stays fresh.
 TEST_P(Health, MonitorShowsNaThenOkThenStaleThenLost) {
-  const int d = domain(54);
+  const int d = domain(225);
   const std::string vehicle = "asv-h";
   const fs::path dir = scratch(std::string("health-stale-") + GetParam().name);
   const fs::path log = dir / "monitor.log";

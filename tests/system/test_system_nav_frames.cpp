@@ -2,7 +2,7 @@
 // compass headings (--nav-frame geodetic --heading compass --datum ...)
 // steers like one fed the same states in the local frame: the same
 // cross-track error and heading error, and the yaw-rate reference with the
-// compass's sign (clockwise positive). Fixed DDS domains 226 and 227.
+// compass's sign (clockwise positive). Fixed DDS domains 227 and 231.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -85,8 +85,8 @@ std::pair<double, double> to_geodetic(double east, double north) {
 
 TEST(NavFramesOverDds, GeodeticPositionsAndCompassHeadingsSteerLikeTheLocalFrame) {
   const fs::path dir = scratch("nav-frames");
-  Server local(226, dir, "local", dds::Vendor::kCyclone, {});
-  Server geo(227, dir, "geodetic", dds::Vendor::kFastDds,
+  Server local(227, dir, "local", dds::Vendor::kCyclone, {});
+  Server geo(231, dir, "geodetic", dds::Vendor::kFastDds,
              {"--nav-frame", "geodetic", "--heading", "compass", "--datum", "45,13"});
   double largest = 0.0, worst_d = 0.0, worst_r = 0.0;
   int inside_bound = 0;  // references the bound did not clamp: they carry the states' numbers
@@ -135,7 +135,7 @@ TEST(NavFramesOverDds, GeodeticPositionsAndCompassHeadingsSteerLikeTheLocalFrame
 TEST(NavFramesOverDds, GeodeticWithoutADatumExitsTwoNamingIt) {
   const fs::path dir = scratch("nav-frames-refused");
   const int status =
-      run("refused", {bin("guidance_server"), "--domain", "226", "--nav-frame", "geodetic"},
+      run("refused", {bin("guidance_server"), "--domain", "227", "--nav-frame", "geodetic"},
           dir / "refused.log", std::chrono::seconds(30));
   EXPECT_EQ(status, 2);
   EXPECT_NE(file_text(dir / "refused.log").find("datum: geodetic positions need"),
