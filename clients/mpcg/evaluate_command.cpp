@@ -9,6 +9,7 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "plot_command.hpp"
 
 namespace mpcg::cli {
 
@@ -19,6 +20,7 @@ struct EvaluateOptions {
   std::string json_file;
   double epsilon = 0.1;
   double rmax_deg = 0.0;
+  bool plot = false;
 };
 
 std::string cell(const std::optional<double>& value) {
@@ -76,6 +78,7 @@ int run_evaluate(const EvaluateOptions& options) {
     simulation::write_file_atomically(options.json_file, out.dump(2) + "\n");
     std::printf("wrote %s\n", options.json_file.c_str());
   }
+  plot_if_asked(options.plot, options.log);
   return 0;
 }
 
@@ -87,6 +90,7 @@ CommandRunner add_evaluate_command(CLI::App& app) {
   auto options = std::make_shared<EvaluateOptions>();
   command->add_option("log", options->log, "log.csv")->required()->check(CLI::ExistingFile);
   command->add_option("--json", options->json_file, "also write the indices to this JSON file");
+  add_plot_flag(*command, options->plot);
   command->add_option("--epsilon", options->epsilon, "steady-state zone [m]")
       ->capture_default_str();
   command

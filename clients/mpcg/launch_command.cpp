@@ -27,6 +27,7 @@
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/ros2/profile.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "plot_command.hpp"
 #include "system_commands.hpp"
 
 namespace mpcg::cli {
@@ -40,6 +41,7 @@ struct LaunchOptions {
   process::ProcessOptions process;
   std::string dds_mission, dds_guidance, dds_controller, dds_vehicle, dds_recorder;
   std::string vehicle = "asv-1";
+  bool plot = false;  // --plot: the run's figures beside its log
   std::string config;
   std::string preset;  // passed to the mission and the recorder; "" keeps the config's
   std::string out = "runs/launch";
@@ -56,7 +58,8 @@ std::string write_default_scenario(const fs::path& out) {
   const scenarios::Scenario scenario = default_lawnmower_scenario();
   const fs::path file = out / "scenario.yaml";
   std::ofstream yaml(file);
-  yaml << "# mpcg launch's default: mpcg simulate's defaults on the 4-leg lawnmower\n";
+  yaml << "# mpcg launch's default: mpcg simulate's defaults on the lawnmower (4 survey legs, 3 "
+          "turns)\n";
   yaml << "duration: " << scenario.duration << "\nwaypoints: [";
   for (std::size_t i = 0; i < scenario.waypoints.size(); ++i) {
     yaml << (i ? ", " : "") << "[" << scenario.waypoints[i].x << ", " << scenario.waypoints[i].y
@@ -406,13 +409,15 @@ CommandRunner add_launch_command(CLI::App& app) {
   command->add_option("--vehicle", o->vehicle, "vehicle id")->capture_default_str();
   command
       ->add_option("--config", o->config,
-                   "scenario YAML (default: simulate's defaults on the 4-leg lawnmower)")
+                   "scenario YAML (default: simulate's defaults on the lawnmower of 4 survey legs "
+                   "and 3 turns)")
       ->check(CLI::ExistingFile);
   command->add_option("--preset", o->preset,
                       "guidance settings to start from: mission (default) | paper (the paper's "
                       "OCP); overrides the config's preset");
   command->add_option("--out", o->out, "run directory: log.csv, summary.json, *.log")
       ->capture_default_str();
+  add_plot_flag(*command, o->plot);
   command->add_option("--timeout", o->timeout, "s of wall time before giving up")
       ->capture_default_str();
   command->add_option("--duration", o->duration,
@@ -426,7 +431,9 @@ CommandRunner add_launch_command(CLI::App& app) {
     check_profile_flags(*command, *o);
     process::install_stop_handlers();
     Launch launch(*o);
-    return launch.run();
+    const int status = launch.run();
+    plot_if_asked(o->plot, std::filesystem::path(o->out) / "log.csv");
+    return status;
   };
 }
 

@@ -97,6 +97,18 @@ bool plot_run(const fs::path& log, const fs::path& out, const std::string& field
   return drawn;
 }
 
+void add_plot_flag(CLI::App& command, bool& plot) {
+  command.add_flag("--plot", plot,
+                   "also draw the run's figures beside its log (path, d and beta, r against the "
+                   "bound, solver: mpcg plot)");
+}
+
+void plot_if_asked(bool plot, const fs::path& log) {
+  // A run that ended early (a mission not complete, a timeout) is worth
+  // its figures too; one that wrote no log has none.
+  if (plot && fs::is_regular_file(log)) plot_run(log, log.parent_path(), "--plot");
+}
+
 CommandRunner add_plot_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "plot", "Figures of one run: path, d and beta, r and r_ref against the bound, solver");

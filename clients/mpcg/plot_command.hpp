@@ -20,6 +20,13 @@ namespace mpcg::cli {
 bool plot_run(const std::filesystem::path& log, const std::filesystem::path& out,
               const std::string& field);
 
+/// --plot on a command that writes a run: draw its figures beside its log.
+void add_plot_flag(CLI::App& command, bool& plot);
+/// What a command with --plot does once its run ended: plot_run of `log`
+/// into its directory, if the run wrote one. A missing matplotlib is said,
+/// and is not the run's failure.
+void plot_if_asked(bool plot, const std::filesystem::path& log);
+
 CommandRunner add_plot_command(CLI::App& app);
 
 }  // namespace mpcg::cli

@@ -27,6 +27,7 @@
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "plot_command.hpp"
 #include "record_options.hpp"
 #include "system_commands.hpp"
 
@@ -553,6 +554,7 @@ CommandRunner add_record_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("--timeout", o->timeout, "give up after this many s of wall time")
       ->capture_default_str();
+  add_plot_flag(*command, o->plot);
   return [command, o]() {
     if (!command->parsed()) return -1;
     // Every value before anything starts or is written (exit 2 naming it).
@@ -566,7 +568,9 @@ CommandRunner add_record_command(CLI::App& app) {
       if (o->frame_id.empty()) throw InputError("frame-id", "must not be empty");
       simulation::prepare_run_directory(o->out, "out");
       process::install_stop_handlers();
-      return run_ros2_record(*o);
+      const int status = run_ros2_record(*o);
+      plot_if_asked(o->plot, std::filesystem::path(o->out) / "log.csv");
+      return status;
     }
     for (const std::string name : {"namespace", "frame-id"}) {
       if (command->count("--" + name) > 0) throw InputError(name, "needs --ros2");
@@ -574,7 +578,9 @@ CommandRunner add_record_command(CLI::App& app) {
     simulation::prepare_run_directory(o->out, "out");
     process::install_stop_handlers();
     Recorder recorder(*o);
-    return recorder.run();
+    const int status = recorder.run();
+    plot_if_asked(o->plot, std::filesystem::path(o->out) / "log.csv");
+    return status;
   };
 }
 

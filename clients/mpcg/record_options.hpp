@@ -17,6 +17,7 @@ struct RecordOptions {
   std::string out = "runs/record";
   double duration = 120.0;  // s of the run's own time
   bool until_complete = false;
+  bool plot = false;                    // --plot: the run's figures beside its log
   double timeout = 900.0;               // s of wall time, whatever happens
   std::string ros2_namespace = "asv1";  // --ros2: the vehicle's namespace and id
   std::string frame_id = ros2::kDefaultMapFrame;

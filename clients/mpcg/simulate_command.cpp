@@ -8,6 +8,7 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "plot_command.hpp"
 
 namespace mpcg::cli {
 
@@ -68,7 +69,9 @@ CommandRunner add_simulate_command(CLI::App& app) {
   options->add_to(*command);
   command->add_option("--out", *out, "output directory for log.csv and summary.json")
       ->type_name("DIR");
-  return [command, options, out]() {
+  auto plot = std::make_shared<bool>(false);
+  add_plot_flag(*command, *plot);
+  return [command, options, out, plot]() {
     if (!command->parsed()) return -1;
     const scenarios::Scenario scenario = options->build();
     // Refused before the run, by its flag, not as a filesystem error after it.
@@ -78,6 +81,7 @@ CommandRunner add_simulate_command(CLI::App& app) {
     const simulation::RunResult result = simulation::run_closed_loop(scenario);
     simulation::write_run(*out, scenario, result);
     print_report(scenario, result, *out);
+    plot_if_asked(*plot, std::filesystem::path(*out) / "log.csv");
     return 0;
   };
 }

@@ -68,6 +68,23 @@ TEST_F(PlotOfARun, ALogFileAndNoOutGoBesideTheLog) {
   EXPECT_DOUBLE_EQ(drawn["figures"]["yaw_rate.png"]["bound_deg"][0].get<double>(), 20.0);
 }
 
+// --plot on the commands that write or read a run: the same figures.
+TEST_F(PlotOfARun, SimulateAndEvaluateDrawTheFiguresWithPlot) {
+  const fs::path out = fresh_directory("simulate_plot");
+  const Outcome simulated = run_mpcg("simulate --duration 5 --plot --out " + out.string());
+  ASSERT_EQ(simulated.status, 0) << simulated.output;
+  const nlohmann::json drawn = nlohmann::json::parse(std::ifstream(out / "plot.json"));
+  EXPECT_EQ(drawn["rows"], 41);  // 0 .. 5 s every 0.125 s
+  EXPECT_GT(fs::file_size(out / "path.png"), 10000u);
+
+  const fs::path copy = fresh_directory("evaluate_plot");
+  fs::copy_file(run_ / "log.csv", copy / "log.csv");
+  const Outcome evaluated = run_mpcg("evaluate --plot " + (copy / "log.csv").string());
+  ASSERT_EQ(evaluated.status, 0) << evaluated.output;
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(copy / "plot.json"))["rows"], 241);
+  EXPECT_TRUE(fs::is_regular_file(copy / "solver.png"));
+}
+
 TEST_F(PlotOfARun, BadInputIsRefusedNamingItAndWritesNothing) {
   const fs::path dir = fresh_directory("bad");
   std::ofstream(dir / "notes.md") << "# not a log\n";
