@@ -5,7 +5,6 @@ and Fig. 6 (the baselines' actual yaw rate with the bounds).
 
 Usage: compare_plots.py DIR   (DIR holds compare.json and one log.csv per scheme)
 """
-import csv
 import json
 import math
 import os
@@ -16,22 +15,9 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
+from log_csv import read_log  # noqa: E402  (beside this script)
+
 COLOURS = {"mpc": "tab:red", "lcf": "tab:blue", "ilos": "tab:green", "los": "tab:purple"}
-
-
-def read_log(path):
-    columns = {}
-    with open(path, newline="") as handle:
-        for row in csv.DictReader(handle):
-            for key, value in row.items():
-                columns.setdefault(key, []).append(value)
-    numeric = {}
-    for key, values in columns.items():
-        try:
-            numeric[key] = [float(v) for v in values]
-        except ValueError:
-            pass  # text columns (solver status) are not plotted
-    return numeric
 
 
 def plot_paths(directory, compare, logs):

@@ -11,7 +11,6 @@ recomputes an arc), the yaw-rate bound and a title. The script writes
 path.png, errors.png, yaw_rate.png and solver.png into OUT_DIR, and
 plot.json: for each figure, the series it drew and their point counts.
 """
-import csv
 import json
 import math
 import os
@@ -22,20 +21,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_log(path):
-    columns = {}
-    with open(path, newline="") as handle:
-        for row in csv.DictReader(handle):
-            for key, value in row.items():
-                columns.setdefault(key, []).append(value)
-    numeric = {}
-    for key, values in columns.items():
-        try:
-            numeric[key] = [float(v) for v in values]
-        except (TypeError, ValueError):
-            pass  # text columns (solver status, marks) are not plotted
-    return numeric
+from log_csv import read_log  # noqa: E402  (beside this script)
 
 
 def save(fig, out, name, drawn, series):

@@ -9,7 +9,6 @@ there (written by `mpcg tune` / `mpcg tune plot`), and optionally the output of
 Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -20,14 +19,9 @@ import matplotlib
 matplotlib.use("Agg")  # no display needed
 import matplotlib.pyplot as plt  # noqa: E402
 
+from log_csv import read_log  # noqa: E402  (beside this script)
+
 TRIANGLE_EVERY_S = 5.0  # heading triangles along the paths, as in the paper's figures
-
-
-def read_log(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    cols = {k: [float(r[k]) for r in rows] for k in ("t", "x", "y", "psi", "r", "r_ref", "d")}
-    return cols
 
 
 def read_runs(figures):

@@ -23,15 +23,7 @@ using mpcg::test::run_mpcg;
 /// Another binary of the build (guidance_server, ...), beside mpcg.
 Outcome run_binary(const std::string& name, const std::string& arguments) {
   const std::string path = (fs::path(MPCG_BINARY).parent_path() / name).string();
-  const std::string command = path + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) outcome.output += buffer;
-  const int raw = pclose(pipe);
-  outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return outcome;
+  return mpcg::test::run_binary_with_environment(path, "", arguments);
 }
 
 bool contains(const Outcome& outcome, const std::string& text) {

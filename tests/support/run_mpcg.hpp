@@ -14,12 +14,13 @@ struct Outcome {
   std::string output;  ///< stdout and stderr together
 };
 
-/// `arguments` go through the shell: quote what it must not split.
-/// `environment` ("NAME=value ...", each followed by a space) is set for
-/// this run only.
-inline Outcome run_mpcg_with_environment(const std::string& environment,
-                                         const std::string& arguments) {
-  const std::string command = environment + std::string(MPCG_BINARY) + " " + arguments + " 2>&1";
+/// `binary` with `arguments`, through the shell: quote what it must not
+/// split. `environment` ("NAME=value ...", each followed by a space) is set
+/// for this run only.
+inline Outcome run_binary_with_environment(const std::string& binary,
+                                           const std::string& environment,
+                                           const std::string& arguments) {
+  const std::string command = environment + binary + " " + arguments + " 2>&1";
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return outcome;
@@ -28,6 +29,11 @@ inline Outcome run_mpcg_with_environment(const std::string& environment,
   const int raw = pclose(pipe);
   outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return outcome;
+}
+
+inline Outcome run_mpcg_with_environment(const std::string& environment,
+                                         const std::string& arguments) {
+  return run_binary_with_environment(MPCG_BINARY, environment, arguments);
 }
 
 inline Outcome run_mpcg(const std::string& arguments) {

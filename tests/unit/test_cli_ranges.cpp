@@ -16,21 +16,12 @@
 #include "mpcg/process/command_line.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "support/field_of.hpp"
+#include "support/scenario_flags.hpp"
 
 namespace mpcg::scenarios {
 namespace {
 
 using test::field_of;
-
-// `mpcg simulate ARGS...` through ScenarioOptions, as the commands parse them.
-Scenario from_flags(std::vector<std::string> args) {
-  CLI::App app;
-  ScenarioOptions options;
-  options.add_to(app);
-  std::reverse(args.begin(), args.end());  // CLI11 takes them last first
-  app.parse(args);
-  return options.build();
-}
 
 Scenario from_yaml(const std::string& text) {
   Scenario scenario = preset_scenario();
@@ -57,17 +48,23 @@ TEST(ScenarioRanges, EveryPresetAndExperimentIsInRange) {
 
 // The values of the issue: each was accepted before (9 of 9 solves failing).
 TEST(ScenarioRanges, OutOfRangeFlagsAreRefusedNamingTheKey) {
-  EXPECT_EQ(field_of([] { from_flags({"--rmax-deg", "1e9"}); }), "rmax-deg");
-  EXPECT_EQ(field_of([] { from_flags({"--U", "1000"}); }), "U");
-  EXPECT_EQ(field_of([] { from_flags({"--d0", "1e9"}); }), "d0");
-  EXPECT_EQ(field_of([] { from_flags({"--Tp", "1000"}); }), "Tp");  // <= 3600 passed before
-  EXPECT_EQ(field_of([] { from_flags({"--current-x", "50"}); }), "current-x");
-  EXPECT_EQ(field_of([] { from_flags({"--Ts", "100"}); }), "Ts");
-  EXPECT_EQ(field_of([] { from_flags({"--duration", "1e7"}); }), "duration");
-  EXPECT_EQ(field_of([] { from_flags({"--max-iter", "1000000"}); }), "max-iter");
-  EXPECT_EQ(message_of([] { from_flags({"--U", "1000"}); }), "U: must be in (0, 10] m/s, got 1000");
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--rmax-deg", "1e9"}); }), "rmax-deg");
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--U", "1000"}); }), "U");
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--d0", "1e9"}); }), "d0");
+  EXPECT_EQ(field_of([] {
+              test::scenario_from_flags({"--Tp", "1000"});
+            }),
+            "Tp");  // <= 3600 passed before
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--current-x", "50"}); }), "current-x");
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--Ts", "100"}); }), "Ts");
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--duration", "1e7"}); }), "duration");
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--max-iter", "1000000"}); }), "max-iter");
   EXPECT_EQ(message_of([] {
-              from_flags({"--rmax-deg", "1e9"});
+              test::scenario_from_flags({"--U", "1000"});
+            }),
+            "U: must be in (0, 10] m/s, got 1000");
+  EXPECT_EQ(message_of([] {
+              test::scenario_from_flags({"--rmax-deg", "1e9"});
             }),
             "rmax-deg: must be in (0, 180] deg/s, got 1000000000");
 }
@@ -83,12 +80,12 @@ TEST(ScenarioRanges, TheSameRangesHoldInYaml) {
 
 TEST(ScenarioRanges, MessagesUseTheKeyNotTheMpcField) {
   EXPECT_EQ(message_of([] {
-              from_flags({"--collocation-degree", "9"});
+              test::scenario_from_flags({"--collocation-degree", "9"});
             }),
             "collocation-degree: must be in [1, 5], got 9");
   // The product check is mpc::validate's; its field is renamed to the key.
   EXPECT_EQ(field_of([] {
-              from_flags({"--Nsteps", "200", "--elements-per-interval", "10"});
+              test::scenario_from_flags({"--Nsteps", "200", "--elements-per-interval", "10"});
             }),
             "elements-per-interval");
 }
@@ -116,13 +113,16 @@ TEST(ScenarioYaml, ADuplicateKeyIsRefusedNamingIt) {
 }
 
 TEST(ScenarioWaypoints, ARepeatedWaypointIsRefused) {
-  EXPECT_EQ(field_of([] { from_flags({"--waypoints", "0,0;10,0;10,0;20,0"}); }), "waypoints");
+  EXPECT_EQ(field_of([] {
+              test::scenario_from_flags({"--waypoints", "0,0;10,0;10,0;20,0"});
+            }),
+            "waypoints");
   EXPECT_NE(message_of([] {
               from_yaml("waypoints: [[0, 0], [0, 0], [0, 50]]\n");
             }).find("waypoints[1] repeats waypoints[0]"),
             std::string::npos);
   // Equal but not consecutive: a closed loop is a mission.
-  EXPECT_NO_THROW(from_flags({"--waypoints", "0,0;50,0;50,20;0,0"}));
+  EXPECT_NO_THROW(test::scenario_from_flags({"--waypoints", "0,0;50,0;50,20;0,0"}));
 }
 
 TEST(CommandLineHelp, NumbersShowTheirTypeDefaultUnitAndRange) {

@@ -10,6 +10,7 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "support/field_of.hpp"
+#include "support/scenario_flags.hpp"
 
 namespace mpcg::scenarios {
 namespace {
@@ -20,16 +21,6 @@ Scenario from_yaml(const std::string& text) {
   Scenario scenario = preset_scenario();
   apply_yaml_node(scenario, YAML::Load(text), "test.yaml");
   return scenario;
-}
-
-// `mpcg ARGS...` through ScenarioOptions, as the commands parse them.
-Scenario from_flags(std::vector<std::string> args) {
-  CLI::App app;
-  ScenarioOptions options;
-  options.add_to(app);
-  std::reverse(args.begin(), args.end());  // CLI11 takes them last first
-  app.parse(args);
-  return options.build();
 }
 
 class TempYaml {
@@ -63,7 +54,7 @@ TEST(Preset, ThePaperPresetIsTheDefaultConstructedScenario) {
 }
 
 TEST(Preset, TheMissionPresetIsWhatACommandStartsFrom) {
-  const Scenario mission = from_flags({});
+  const Scenario mission = test::scenario_from_flags({});
   EXPECT_EQ(mission.preset, Preset::kMission);
   EXPECT_TRUE(mission.mpc.path_model);
   EXPECT_TRUE(mission.current_estimation);
@@ -82,20 +73,21 @@ TEST(Preset, APresetKeyAppliesFirstWhateverItsPlaceInTheFile) {
 
 TEST(Preset, TheFlagOverridesTheFilesPresetAndTheFilesOtherKeysStillApply) {
   const TempYaml file("preset: mission\nKbeta: 0.5\n");
-  const Scenario s = from_flags({"--config", file.path(), "--preset", "paper", "--Kd", "2"});
+  const Scenario s =
+      test::scenario_from_flags({"--config", file.path(), "--preset", "paper", "--Kd", "2"});
   EXPECT_EQ(s.preset, Preset::kPaper);
   EXPECT_FALSE(s.current_estimation);
   EXPECT_EQ(s.mpc.Kbeta, 0.5);
   EXPECT_EQ(s.mpc.Kd, 2.0);
-  const Scenario from_file = from_flags({"--config", file.path()});
+  const Scenario from_file = test::scenario_from_flags({"--config", file.path()});
   EXPECT_EQ(from_file.preset, Preset::kMission);
 }
 
 TEST(Preset, BadPresetsAndEstimatorSettingsAreNamed) {
   EXPECT_EQ(field_of([] { from_yaml("preset: fast\n"); }), "preset");
-  EXPECT_EQ(field_of([] { from_flags({"--preset", "best"}); }), "preset");
+  EXPECT_EQ(field_of([] { test::scenario_from_flags({"--preset", "best"}); }), "preset");
   const auto bad = [](const std::string& key, const std::string& value) {
-    return field_of([&] { from_flags({"--" + key, value}); });
+    return field_of([&] { test::scenario_from_flags({"--" + key, value}); });
   };
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"current-estimator-fix-sigma", "0"},
@@ -111,7 +103,8 @@ TEST(Preset, BadPresetsAndEstimatorSettingsAreNamed) {
   }
   // Refused with estimation off too: a bad key is never kept.
   EXPECT_EQ(field_of([] {
-              from_flags({"--current-estimation", "off", "--current-estimator-min-samples", "0"});
+              test::scenario_from_flags(
+                  {"--current-estimation", "off", "--current-estimator-min-samples", "0"});
             }),
             "current-estimator-min-samples");
 }
