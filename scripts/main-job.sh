@@ -16,6 +16,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
+# The job's own run directories, afresh: launch, record, compare and tune
+# refuse an --out that holds a previous run's results.
+rm -rf out/system-lawnmower out/paper-d0-0 out/paper-d0-5 out/survey
 # A domain of its own, so the job does not meet a test run on this host.
 ./build/bin/mpcg launch --lockstep --dds cyclone --domain "${MPCG_DDS_DOMAIN:-99}" \
   --out out/system-lawnmower
