@@ -25,9 +25,11 @@ struct SimOptions {
 };
 
 /// In lock-step the first samples should reach every subscriber: waits for
-/// options.wait_readers readers of `out` and a writer of `in`, then a little
-/// more so they match us too (docs/dds.md). Real time: at once. False on
-/// stop or after options.start_timeout.
+/// options.wait_readers readers of `out` and a writer of `in`, then
+/// kMatchBackGrace more so they match us too (docs/dds.md): a reader that
+/// our writer has matched but that has not matched it yet drops what it is
+/// sent, and a volatile reader never gets it back. Real time: at once.
+/// False on stop or after options.start_timeout.
 template <class Writer, class Reader>
 bool wait_for_peers(const SimOptions& options, const Writer& out, const Reader& in) {
   if (!options.process.lockstep) return true;  // real time: the vehicle runs regardless
@@ -42,7 +44,11 @@ bool wait_for_peers(const SimOptions& options, const Writer& out, const Reader& 
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // With unicast discovery (peers, no multicast: the vendors' files of
+  // docker/) a Cyclone reader was seen to match a Fast DDS writer well
+  // after 300 ms, losing the run's first 30-45 s of lock-step samples.
+  constexpr auto kMatchBackGrace = std::chrono::milliseconds(2000);
+  std::this_thread::sleep_for(kMatchBackGrace);
   return true;
 }
 
