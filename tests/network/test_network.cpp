@@ -51,9 +51,9 @@ class TwoHosts {
     const std::vector<std::string> steps = {
         "ip netns add " + a_,
         "ip netns add " + b_,
-        // Both ends made inside their namespaces: the host never sees them,
-        // so no participant of another test on this host can pick them up.
-        "ip -n " + a_ + " link add " + veth_a + " type veth peer name " + veth_b + " netns " + b_,
+        "ip link add " + veth_a + " type veth peer name " + veth_b,
+        "ip link set " + veth_a + " netns " + a_,
+        "ip link set " + veth_b + " netns " + b_,
         "ip -n " + a_ + " addr add " + kAddressA + "/24 dev " + veth_a,
         "ip -n " + b_ + " addr add " + kAddressB + "/24 dev " + veth_b,
         "ip -n " + a_ + " link set " + veth_a + " up",
