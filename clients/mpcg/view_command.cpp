@@ -48,6 +48,7 @@ struct ViewOptions {
   std::string frame_id = ros2::kDefaultMapFrame;
   std::string preset;
   std::string config;
+  view::Ros2ViewSettings ros2;  // from the scenario, by check_view_options
 };
 
 // Keep-last 16 best effort: a burst survives a busy viewer, and a reliable
@@ -123,7 +124,7 @@ dds::QosProfile ros2_watch_qos(process::Ros2Topic topic) {
 int run_live_ros2(const ViewOptions& o) {
   yield_to_guidance();
   view::Fleet fleet;
-  view::Ros2Feed feed(fleet, ros2_settings(o));
+  view::Ros2Feed feed(fleet, o.ros2);
   view::ViewServer server(&fleet, nullptr, o.web);
   const int port = server.start(o.bind, o.port);
   auto participant = process::make_participant(o.process, "mpcg-view");
@@ -217,7 +218,7 @@ void check_view_options(const CLI::App& command, ViewOptions& o) {
   for (std::string& ns : o.namespaces) ns = ros2::normalize_namespace(ns, "--namespace");
   if (o.frame_id.empty()) throw InputError("--frame-id", "must not be empty");
   process::ros2_environment();  // a bad ROS_DOMAIN_ID or ROS_LOCALHOST_ONLY
-  ros2_settings(o);             // a bad --config or --preset
+  o.ros2 = ros2_settings(o);    // a bad --config or --preset: refused here
 }
 
 }  // namespace
