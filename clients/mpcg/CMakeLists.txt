@@ -18,7 +18,7 @@ set_source_files_properties(tune_command.cpp PROPERTIES COMPILE_DEFINITIONS
 # The commands that talk to the DDS system: kept out of mpcg_cli so that
 # the in-process commands and their tests do not link the middleware.
 add_library(mpcg_system_cli mission_command.cpp record_command.cpp monitor_command.cpp
-                            launch_command.cpp ros2_record.cpp)
+                            launch_command.cpp ros2_record.cpp record_log.cpp)
 target_link_libraries(mpcg_system_cli PUBLIC mpcg_cli mpcg_process mpcg_checks mpcg_ros2
                                       nlohmann_json::nlohmann_json)
 mpcg_set_warnings(mpcg_system_cli)

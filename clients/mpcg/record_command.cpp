@@ -28,6 +28,7 @@
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
 #include "plot_command.hpp"
+#include "record_log.hpp"
 #include "record_options.hpp"
 #include "system_commands.hpp"
 
@@ -90,7 +91,7 @@ struct Pending {
 
 class Recorder {
  public:
-  explicit Recorder(const RecordOptions& o) : o_(o) {
+  explicit Recorder(const RecordOptions& o) : o_(o), log_(o.out) {
     scenarios::apply_preset_and_config(scenario_, o.preset, o.config);
     participant_ = process::make_participant(o.process, "mpcg-record");
     using dds::MessageType;
@@ -213,7 +214,7 @@ class Recorder {
     const Entry& e = p.entry;
     const bool answered = e.ref && e.command && (!saw_estimate_ || e.estimate);
     // The header waits for the GuidanceConfig (are the estimate columns in?).
-    if (answered && (writer_ || config_)) return true;
+    if (answered && (log_.begun() || config_)) return true;
     if (waited <= kRowGrace) return false;
     // In lock-step the vehicle waits for this sample's command: until it
     // moves on, waiting loses nothing.
@@ -228,7 +229,7 @@ class Recorder {
       wrote = write_row(pending_.front().entry) || wrote;
       pending_.pop_front();
     }
-    if (wrote) writer_->flush();
+    if (wrote) log_.flush();
   }
 
   void open_writer() {
@@ -239,14 +240,12 @@ class Recorder {
       } catch (const std::exception&) {
       }
     }
-    estimate_columns_ = saw_estimate_ || estimating.value_or(false);
-    writer_.emplace(log_file(), estimate_columns_, true);
+    log_.begin(saw_estimate_ || estimating.value_or(false));
   }
 
-  std::filesystem::path log_file() const { return std::filesystem::path(o_.out) / "log.csv"; }
-
-  /// The marks of a row (LogRow::note) against the rows written before it.
-  std::string marks(std::uint64_t seq, double t, bool guided) const {
+  /// The seq marks of a row (LogRow::note) against the rows written before
+  /// it; RecordLog adds time_back and no_guidance.
+  std::string seq_marks(std::uint64_t seq) const {
     std::string note;
     const auto add = [&note](const char* mark) {
       note += (note.empty() ? "" : "+") + std::string(mark);
@@ -258,8 +257,6 @@ class Recorder {
     } else if (last_seq_ && seq > *last_seq_ + 1 && written_.count(seq - 1) == 0) {
       add("seq_gap");
     }
-    if (last_t_ && !(t > *last_t_)) add("time_back");
-    if (!guided) add("no_guidance");
     return note;
   }
 
@@ -274,21 +271,17 @@ class Recorder {
       finished_ = true;
       return false;
     }
-    if (!writer_) open_writer();
-    if (e.estimate && !estimate_columns_ && !warned_estimate_) {
+    if (!log_.begun()) open_writer();
+    if (e.estimate && !log_.estimate_columns() && !warned_estimate_) {
       spdlog::warn(
           "mpcg record: current estimates came after log.csv was begun without their columns");
       warned_estimate_ = true;
     }
-    simulation::LogRow r = row(e, t);
     const std::uint64_t seq = e.nav->seq;
-    r.note = marks(seq, t, e.ref || e.command);
-    count_marks(r.note);
-    writer_->write(
-        r);  // A repeated seq is out of the sequence: the next row is judged by the one before.
+    log_.write(row(e, t), seq_marks(seq), e.ref || e.command);
+    // A repeated seq is out of the sequence: the next row is judged by the one before.
     if (written_.count(seq) == 0) last_seq_ = seq;
     remember(seq, e.nav->stamp);
-    last_t_ = last_t_ ? std::max(*last_t_, t) : t;
     if (e.ref) {
       ++answered_;
       if (e.ref->solver_status == msg::SolverStatus::kFailed ||
@@ -304,15 +297,6 @@ class Recorder {
     return true;
   }
 
-  void count_marks(const std::string& note) {
-    if (!note.empty()) ++marked_rows_;
-    std::size_t begin = 0;
-    while (begin < note.size()) {
-      const std::size_t end = std::min(note.find('+', begin), note.size());
-      ++marked_[note.substr(begin, end - begin)];
-      begin = end + 1;
-    }
-  }
   void remember(std::uint64_t seq, const msg::Time& stamp) {
     if (!written_.emplace(seq, stamp).second) return;
     written_order_.push_back(seq);
@@ -327,18 +311,17 @@ class Recorder {
     const double now = process::monotonic_seconds();
     if (now - last_progress_ < kProgressEvery) return;
     last_progress_ = now;
-    const std::size_t rows = writer_ ? writer_->rows() : 0;
+    const std::size_t rows = log_.rows();
+    const std::optional<double> last_t = log_.last_t();
     std::fprintf(stderr,
                  "mpcg record: %zu rows (t = %s s), line %d, %zu answered, %zu solver failures, "
                  "%zu marked\n",
-                 rows, last_t_ ? std::to_string(*last_t_).c_str() : "n/a", line_, answered_,
-                 solver_failures_, marked_rows());
+                 rows, last_t ? std::to_string(*last_t).c_str() : "n/a", line_, answered_,
+                 solver_failures_, log_.marked_rows());
   }
 
-  std::size_t marked_rows() const { return marked_rows_; }
-
-  // The Status part of summary.json.
-  void add_statuses(nlohmann::json& summary) const {
+  // summary.json's "processes" and their deadline misses in all.
+  std::pair<nlohmann::json, std::uint64_t> statuses() const {
     nlohmann::json processes = nlohmann::json::array();
     std::uint64_t deadline_misses = 0;
     for (const auto& [key, st] : last_status_) {
@@ -354,8 +337,7 @@ class Recorder {
       // The server's per-vehicle status repeats part of its process-wide one.
       if (st.vehicle_id.empty()) deadline_misses += st.deadline_misses;
     }
-    summary["processes"] = processes;
-    summary["deadline_misses_total"] = deadline_misses;
+    return {processes, deadline_misses};
   }
 
   scenarios::Scenario scenario() const {
@@ -450,38 +432,15 @@ class Recorder {
 
   // summary.json from log.csv read back, as `mpcg evaluate` reads it.
   int finish(double wall_s) {
-    std::filesystem::create_directories(o_.out);
-    if (!writer_) open_writer();  // no row: a log.csv of its header
-    writer_->flush();
-    const std::size_t written = writer_->rows();
-    writer_.reset();
-    simulation::SkippedRows skipped;
-    const scenarios::Scenario s = scenario();
-    simulation::RunResult result;
-    result.log = simulation::usable_rows(simulation::read_log_csv(log_file()), &skipped);
-    for (const simulation::LogRow& r : result.log) {
-      result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(r.r_ref));
-    }
-    result.mission_complete = mission_complete_;
-    result.legs = simulation::evaluate_legs(result.log, {s.epsilon, s.r_max});
-    result.solver = simulation::solver_statistics(result.log);
-    result.wall_s = wall_s;
-    nlohmann::json summary = simulation::summary_json(s, result);
-    nlohmann::json marked = nlohmann::json::object();
-    for (const auto& [mark, count] : marked_) marked[mark] = count;
-    summary["rows"] = {{"written", written},
-                       {"used", result.log.size()},
-                       {"skipped_no_guidance", skipped.no_guidance},
-                       {"skipped_time_back", skipped.time_back},
-                       {"resent", resent_},
-                       {"marked", marked}};
-    add_statuses(summary);
-    simulation::write_file_atomically(std::filesystem::path(o_.out) / "summary.json",
-                                      summary.dump(2) + "\n");
+    if (!log_.begun()) open_writer();  // no row: a log.csv of its header
+    const auto [processes, deadline_misses] = statuses();
+    const RecordLog::Outcome outcome =
+        log_.finish(scenario(), mission_complete_, wall_s, resent_, processes, deadline_misses);
+    const simulation::RunResult& result = outcome.result;
     std::printf(
         "mpcg record: vehicle '%s': %zu rows (%zu marked, %zu left out of the indices), %s, "
         "max |r_ref| = %.4f deg/s, %zu legs; wrote %s\n",
-        o_.vehicle.c_str(), written, marked_rows(), skipped.total(),
+        o_.vehicle.c_str(), outcome.written, log_.marked_rows(), outcome.skipped.total(),
         result.mission_complete ? "mission complete" : "mission not complete",
         rad_to_deg(result.max_abs_r_ref), result.legs.size(), o_.out.c_str());
     return result.log.empty() ? 1 : 0;
@@ -502,13 +461,11 @@ class Recorder {
   std::map<std::uint64_t, Entry> early_;        // answers before their NavState
   std::map<std::uint64_t, msg::Time> written_;  // the last kRememberedSeqs seqs written
   std::deque<std::uint64_t> written_order_;
-  std::optional<simulation::LogCsvWriter> writer_;
-  bool estimate_columns_ = false;
+  RecordLog log_;
   bool warned_estimate_ = false;
   std::optional<std::optional<path::Path>> path_;  // unset: to compute
   std::optional<double> origin_;
   std::optional<std::uint64_t> last_seq_;
-  std::optional<double> last_t_;
   int line_ = 0;
   std::optional<msg::Mission> mission_;
   std::optional<msg::GuidanceConfig> config_;
@@ -516,8 +473,6 @@ class Recorder {
   bool mission_complete_ = false;
   bool finished_ = false;
   bool saw_estimate_ = false;
-  std::map<std::string, std::size_t> marked_;  // rows per mark
-  std::size_t marked_rows_ = 0;
   std::size_t resent_ = 0;  // NavStates that came again, same seq and stamp
   std::size_t answered_ = 0;
   std::size_t solver_failures_ = 0;

@@ -1,7 +1,7 @@
 // mpcg record --ros2: the ROS 2 profile's topics of one vehicle namespace
 // (rt/NS/odom, rt/NS/cmd_vel, rt/NS/mission and rt/diagnostics) into the
 // same log.csv and summary.json as the native recorder, one row per
-// distinct odometry stamp.
+// distinct odometry stamp, streamed as the native one streams (RecordLog).
 //
 // What the profile's messages do not carry is rebuilt the way the guidance
 // has it: a Twist has no stamp, so a cmd_vel is paired by order (cmd_vels
@@ -31,6 +31,7 @@
 #include "mpcg/ros2/diagnostics.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "record_log.hpp"
 #include "record_options.hpp"
 
 namespace mpcg::cli {
@@ -44,13 +45,6 @@ struct SolverFigures {
   std::string status;  // msg::to_string(SolverStatus)
   double solve_ms = 0.0;
   int iterations = 0;
-};
-
-// What the topics said about one odometry stamp.
-struct Entry {
-  msg::NavState nav;
-  std::optional<msg::ros2::Twist> cmd_vel;
-  std::optional<SolverFigures> solver;
 };
 
 std::int64_t nanoseconds(const msg::Time& time) {
@@ -100,10 +94,22 @@ double number_or(const msg::ros2::DiagnosticStatus& status, const std::string& k
   }
 }
 
+// Rows go to log.csv as they are decided (crash-safe recording,
+// docs/reliability.md section 5), in the order the odometry came: a sample
+// with its cmd_vel waits at most kRowGrace s of wall time for its solver
+// figures; one without waits kRowGrace (real time) or kLockstepGrace
+// (lock-step: the vehicle waits for the answer too) and is written marked
+// no_guidance once a newer sample is in. Only the rows still waiting and
+// the last kKeptRows written stay in memory.
+constexpr double kRowGrace = 0.5;       // s
+constexpr double kLockstepGrace = 5.0;  // s
+constexpr std::size_t kKeptRows = 256;  // written rows a late /diagnostics may still name
+constexpr double kProgressEvery = 5.0;  // s of wall time between progress lines
+
 class Ros2Recorder {
  public:
   explicit Ros2Recorder(const RecordOptions& o)
-      : o_(o), topics_(ros2::vehicle_topics(o.ros2_namespace)) {
+      : o_(o), topics_(ros2::vehicle_topics(o.ros2_namespace)), log_(o.out) {
     scenarios::apply_preset_and_config(scenario_, o.preset, o.config);
     participant_ = process::make_participant(o.process, "mpcg-record");
     odom_ =
@@ -121,27 +127,56 @@ class Ros2Recorder {
 
   int run() {
     const double start = process::monotonic_seconds();
-    while (!process::stop_requested() && !done()) {
+    last_progress_ = start;
+    while (!process::stop_requested() && !finished_) {
       if (process::monotonic_seconds() - start > o_.timeout) {
         spdlog::error("mpcg record: timed out after {} s", o_.timeout);
         break;
       }
       wakeup_.wait(20ms);
       drain();
+      write_ready(false);
+      progress();
     }
-    drain();
-    return write(process::monotonic_seconds() - start);
+    if (!finished_) {
+      drain();
+      write_ready(true);  // stopped or timed out: what came is kept
+    }
+    return finish(process::monotonic_seconds() - start);
   }
 
  private:
+  // What the topics said about one odometry stamp.
+  struct Entry {
+    msg::NavState nav;
+    std::optional<msg::ros2::Twist> cmd_vel;
+    std::optional<SolverFigures> solver;
+    double arrived = 0.0;  // monotonic s
+    bool late = false;     // older than a sample before it: written, never answered
+    bool written = false;
+  };
+
+  // Entries by absolute index (rows written and trimmed keep their numbers).
+  std::size_t end() const { return base_ + entries_.size(); }
+  Entry& at(std::size_t i) { return entries_[i - base_]; }
+  const Entry& at(std::size_t i) const { return entries_[i - base_]; }
+  // Whether a cmd_vel may still be paired with entry i.
+  bool open(std::size_t i) const {
+    const Entry& e = at(i);
+    return !e.cmd_vel && !e.late && !e.written;
+  }
+
   void drain() {
-    for (auto& path : mission_.take()) path_ = path;
+    for (auto& path : mission_.take()) {
+      path_ = path;
+      follower_.reset();  // the rows from now on use its path
+    }
     // cmd_vels first: the odometry they answer was written before them.
     const std::vector<msg::ros2::Twist> cmd_vels = cmd_vel_.take();
-    const std::size_t before = entries_.size();
-    for (const msg::ros2::Odometry& odometry : odom_.take()) add_odometry(odometry);
+    const std::size_t before = end();
+    const double now = process::monotonic_seconds();
+    for (const msg::ros2::Odometry& odometry : odom_.take()) add_odometry(odometry, now);
     if (o_.process.lockstep) {
-      const double now = process::monotonic_seconds();
       for (const msg::ros2::Twist& cmd_vel : cmd_vels) unpaired_.push_back({cmd_vel, now});
       pair_in_order(now);
     } else {
@@ -164,9 +199,10 @@ class Ros2Recorder {
   // sample stop kQuiet before the vehicle's next sample).
   void pair_in_order(double now) {
     while (!unpaired_.empty()) {
-      while (answered_ < entries_.size() && entries_[answered_].cmd_vel) ++answered_;
-      if (answered_ < entries_.size()) {
-        entries_[answered_++].cmd_vel = unpaired_.front().cmd_vel;
+      answered_ = std::max(answered_, base_);
+      while (answered_ < end() && !open(answered_)) ++answered_;
+      if (answered_ < end()) {
+        at(answered_++).cmd_vel = unpaired_.front().cmd_vel;
       } else if (now - unpaired_.front().arrived <= kEarlyGrace) {
         return;
       }
@@ -178,32 +214,45 @@ class Ros2Recorder {
   // sample seen before this drain, or else the first new in it, not yet
   // answered; none: the answer to a repeat.
   void pair_with_newest(const std::vector<msg::ros2::Twist>& cmd_vels, std::size_t before) {
-    std::size_t next = before == 0 ? 0 : before - 1;
+    std::size_t next = std::max(base_, before == 0 ? 0 : before - 1);
     for (const msg::ros2::Twist& cmd_vel : cmd_vels) {
-      while (next < entries_.size() && entries_[next].cmd_vel) ++next;
-      if (next < entries_.size()) entries_[next].cmd_vel = cmd_vel;
+      while (next < end() && !open(next)) ++next;
+      if (next < end()) at(next).cmd_vel = cmd_vel;
     }
   }
 
-  void add_odometry(const msg::ros2::Odometry& odometry) {
+  // The newest sample in hand that is not a late one.
+  const Entry* newest() const {
+    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+      if (!it->late) return &*it;
+    }
+    return nullptr;
+  }
+
+  void add_odometry(const msg::ros2::Odometry& odometry, double now) {
     msg::NavState nav;
     try {
-      nav = ros2::to_nav_state(odometry, o_.ros2_namespace, entries_.size(), o_.frame_id);
+      nav = ros2::to_nav_state(odometry, o_.ros2_namespace, end(), o_.frame_id);
     } catch (const InputError& error) {
       spdlog::warn("mpcg record: odometry rejected: {}", error.what());
       return;
     }
-    // A repeat (lock-step discovery) or a late sample adds no row.
-    if (!entries_.empty() && nanoseconds(nav.stamp) <= nanoseconds(entries_.back().nav.stamp)) {
-      return;
+    Entry entry{nav, std::nullopt, std::nullopt, now, false, false};
+    if (const Entry* previous = newest()) {
+      const std::int64_t stamp = nanoseconds(nav.stamp);
+      const std::int64_t newest_stamp = nanoseconds(previous->nav.stamp);
+      if (stamp == newest_stamp) {
+        ++resent_;  // a repeat (lock-step republishing): no new row
+        return;
+      }
+      entry.late = stamp < newest_stamp;
+      // A quaternion's yaw is wrapped to (-pi, pi]; the log's heading is
+      // continuous, as the simulator's is (and the native recorder logs).
+      entry.nav.psi = previous->nav.psi + wrap_to_pi(nav.psi - previous->nav.psi);
+    } else if (last_psi_) {
+      entry.nav.psi = *last_psi_ + wrap_to_pi(nav.psi - *last_psi_);
     }
-    // A quaternion's yaw is wrapped to (-pi, pi]; the log's heading is
-    // continuous, as the simulator's is (and the native recorder logs).
-    if (!entries_.empty()) {
-      const double previous = entries_.back().nav.psi;
-      nav.psi = previous + wrap_to_pi(nav.psi - previous);
-    }
-    entries_.push_back({nav, std::nullopt, std::nullopt});
+    entries_.push_back(entry);
   }
 
   // The row of a diagnostics' last_stamp: the entry with that stamp, or
@@ -214,14 +263,15 @@ class Ros2Recorder {
   std::optional<std::size_t> row_of(const msg::ros2::DiagnosticStatus& status) const {
     if (entries_.empty()) return std::nullopt;
     const double stamp = number_or(status, "last_stamp", std::nan(""));
-    if (!std::isfinite(stamp) || stamp >= kResolvableStamp) return entries_.size() - 1;
+    if (!std::isfinite(stamp) || stamp >= kResolvableStamp) return end() - 1;
     const double tolerance = 0.25 * scenario_.Ts;
-    for (std::size_t i = entries_.size(); i-- > 0;) {
-      const double t = entries_[i].nav.stamp.seconds();
+    for (std::size_t i = end(); i-- > base_;) {
+      if (at(i).late) continue;
+      const double t = at(i).nav.stamp.seconds();
       if (std::abs(t - stamp) <= tolerance) return i;
-      if (t < stamp - tolerance) return i + 1 < entries_.size() ? std::optional(i) : std::nullopt;
+      if (t < stamp - tolerance) return i + 1 < end() ? std::optional(i) : std::nullopt;
     }
-    return 0;
+    return base_;
   }
 
   void on_statuses(const std::vector<msg::ros2::DiagnosticStatus>& statuses) {
@@ -244,33 +294,62 @@ class Ros2Recorder {
   bool place(const msg::ros2::DiagnosticStatus& status) {
     const std::optional<std::size_t> row = row_of(status);
     if (!row) return false;
-    if (const auto solver = ros2::value_of(status, "solver_status"); solver && *solver != "none") {
-      entries_[*row].solver = SolverFigures{*solver, number_or(status, "solve_time_ms", 0.0),
-                                            static_cast<int>(number_or(status, "iterations", 0))};
+    Entry& entry = at(*row);
+    if (const auto solver = ros2::value_of(status, "solver_status");
+        solver && *solver != "none" && !entry.written) {
+      entry.solver = SolverFigures{*solver, number_or(status, "solve_time_ms", 0.0),
+                                   static_cast<int>(number_or(status, "iterations", 0))};
     }
     if (!complete_ && ros2::value_of(status, "mission_complete") == std::string("true")) {
       complete_ = row;
+      // Its row already written (the status came after kRowGrace): done.
+      if (o_.until_complete && entry.written) finished_ = true;
     }
     return true;
   }
 
-  double t0() const {
-    if (entries_.empty()) return 0.0;
-    // Lock-step stamps are simulation time from 0; real-time ones the epoch.
-    const msg::Time& first = entries_.front().nav.stamp;
-    return first.sec < 1000000000 ? 0.0 : first.seconds();
+  // `newer`: a sample came after this one.
+  bool ready(const Entry& e, double now, bool newer) const {
+    if (e.late) return true;
+    const double waited = now - e.arrived;
+    if (e.cmd_vel) return (e.solver && path_) || waited > kRowGrace;
+    return newer && waited > (o_.process.lockstep ? kLockstepGrace : kRowGrace);
   }
 
-  // The last row is there with its cmd_vel: the completing one, or the one
-  // --duration asks for.
-  bool done() const {
-    if (o_.until_complete) return complete_ && entries_[*complete_].cmd_vel;
-    const double origin = t0();
-    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
-      if (!it->cmd_vel) continue;
-      return it->nav.stamp.seconds() - origin >= o_.duration - 1e-9;
+  void write_ready(bool everything) {
+    const double now = process::monotonic_seconds();
+    bool wrote = false;
+    while (!finished_ && next_write_ < end() &&
+           (everything || ready(at(next_write_), now, next_write_ + 1 < end()))) {
+      wrote = write_row(next_write_) || wrote;
+      ++next_write_;
     }
-    return false;
+    if (wrote) log_.flush();
+    while (!entries_.empty() && base_ < next_write_ && entries_.size() > kKeptRows) {
+      last_psi_ = entries_.front().nav.psi;
+      entries_.pop_front();
+      ++base_;
+    }
+  }
+
+  // Writes row i unless it is past the end of the record; false if not.
+  bool write_row(std::size_t i) {
+    Entry& e = at(i);
+    if (!origin_) {
+      // Lock-step stamps are simulation time from 0; real-time ones the epoch.
+      origin_ = e.nav.stamp.sec < 1000000000 ? 0.0 : e.nav.stamp.seconds();
+    }
+    const double t = e.nav.stamp.seconds() - *origin_;
+    if (!o_.until_complete && t > o_.duration + 1e-9) {
+      finished_ = true;
+      return false;
+    }
+    log_.write(row(e, t), "", e.cmd_vel.has_value());
+    e.written = true;
+    if (o_.until_complete ? complete_ && i >= *complete_ : t >= o_.duration - 1e-9) {
+      finished_ = true;
+    }
+    return true;
   }
 
   // The scenario the rows are measured against: --config's, with the
@@ -288,10 +367,24 @@ class Ros2Recorder {
     return s;
   }
 
-  simulation::LogRow row(const Entry& e, std::optional<path::PathFollower>& follower,
-                         double origin) const {
+  /// The guidance's own leg switching over the recorded positions, on the
+  /// mission heard last (the config's without one); nothing if no path.
+  std::optional<path::PathFollower>& follower() {
+    if (!follower_) {
+      follower_.emplace(std::nullopt);
+      const scenarios::Scenario s = scenario();
+      try {
+        follower_->emplace(scenarios::mission_path(s), s.switch_distance);
+      } catch (const std::exception& error) {
+        spdlog::warn("mpcg record: no path to measure against: {}", error.what());
+      }
+    }
+    return *follower_;
+  }
+
+  simulation::LogRow row(const Entry& e, double t) {
     simulation::LogRow row;
-    row.t = e.nav.stamp.seconds() - origin;
+    row.t = t;
     row.x = e.nav.x;
     row.y = e.nav.y;
     row.psi = e.nav.psi;
@@ -299,65 +392,63 @@ class Ros2Recorder {
     row.r = e.nav.r;
     row.x_nav = e.nav.x;  // what guidance was given: the odometry itself
     row.y_nav = e.nav.y;
-    row.r_ref = e.cmd_vel->angular.z;
     row.solver_status = "none";
-    row.reference_source = "cmd_vel";  // the solver's figures came for some rows only
-    if (e.solver) {
+    if (e.cmd_vel) {
+      row.r_ref = e.cmd_vel->angular.z;
+      row.reference_source = "cmd_vel";  // the solver's figures came for some rows only
+    } else {
+      row.reference_source = "unrecorded";  // marked no_guidance, left out of the indices
+    }
+    if (e.cmd_vel && e.solver) {
       std::tie(row.solver_status, row.reference_source) = status_and_source(e.solver->status);
       row.solve_ms = e.solver->solve_ms;
       row.iterations = e.solver->iterations;
     }
-    if (follower) {
-      // The guidance's own leg switching, on the position it was given.
-      follower->update({row.x_nav, row.y_nav});
-      row.line = static_cast<int>(follower->active_index());
-      const path::LineFrame frame = follower->active_segment().frame({row.x, row.y}, row.psi);
+    if (std::optional<path::PathFollower>& f = follower()) {
+      // The guidance's own leg switching, on the position it was given; a
+      // late sample does not move it back.
+      if (!e.late) f->update({row.x_nav, row.y_nav});
+      row.line = static_cast<int>(f->active_index());
+      const path::LineFrame frame = f->active_segment().frame({row.x, row.y}, row.psi);
       row.s = frame.s;
       row.d = frame.d;
       row.beta = frame.beta;
     }
+    line_ = row.line;
+    if (e.cmd_vel) ++answered_rows_;
     return row;
   }
 
-  int write(double wall_s) {
-    const scenarios::Scenario s = scenario();
-    std::optional<path::PathFollower> follower;
-    try {
-      follower.emplace(scenarios::mission_path(s), s.switch_distance);
-    } catch (const std::exception& error) {
-      spdlog::warn("mpcg record: no path to measure against: {}", error.what());
-    }
-    simulation::RunResult result;
-    const double origin = t0();
-    for (std::size_t i = 0; i < entries_.size(); ++i) {
-      if (complete_ && i > *complete_) break;
-      if (!entries_[i].cmd_vel) continue;  // unanswered: no command to log
-      simulation::LogRow r = row(entries_[i], follower, origin);
-      if (r.t > o_.duration + 1e-9) break;
-      result.max_abs_r_ref = std::max(result.max_abs_r_ref, std::abs(r.r_ref));
-      result.log.push_back(std::move(r));
-    }
-    result.mission_complete = complete_.has_value();
-    result.legs = simulation::evaluate_legs(result.log, {s.epsilon, s.r_max});
-    result.solver = simulation::solver_statistics(result.log);
-    result.wall_s = wall_s;
-    simulation::write_run(o_.out, s, result);
-    add_statuses(std::filesystem::path(o_.out) / "summary.json");
+  // About every kProgressEvery s: rows, leg and answers so far (stderr).
+  void progress() {
+    const double now = process::monotonic_seconds();
+    if (now - last_progress_ < kProgressEvery) return;
+    last_progress_ = now;
+    const std::optional<double> last_t = log_.last_t();
+    std::fprintf(stderr, "mpcg record: %zu rows (t = %s s), line %d, %zu answered, %zu marked\n",
+                 log_.rows(), last_t ? std::to_string(*last_t).c_str() : "n/a", line_,
+                 answered_rows_, log_.marked_rows());
+  }
+
+  // summary.json from log.csv read back, as `mpcg evaluate` reads it.
+  int finish(double wall_s) {
+    const auto [processes, deadline_misses] = statuses();
+    const RecordLog::Outcome outcome =
+        log_.finish(scenario(), complete_.has_value(), wall_s, resent_, processes, deadline_misses);
+    const simulation::RunResult& result = outcome.result;
     std::printf(
-        "mpcg record: ROS 2 namespace '%s': %zu rows, %s, max |r_ref| = %.4f deg/s, %zu legs; "
-        "wrote %s\n",
-        o_.ros2_namespace.c_str(), result.log.size(),
+        "mpcg record: ROS 2 namespace '%s': %zu rows (%zu marked, %zu left out of the indices), "
+        "%s, max |r_ref| = %.4f deg/s, %zu legs; wrote %s\n",
+        o_.ros2_namespace.c_str(), outcome.written, log_.marked_rows(), outcome.skipped.total(),
         result.mission_complete ? "mission complete" : "mission not complete",
         rad_to_deg(result.max_abs_r_ref), result.legs.size(), o_.out.c_str());
     return result.log.empty() ? 1 : 0;
   }
 
-  // summary.json's "processes", as natively from Status: the last
-  // DiagnosticStatus of the server and of this vehicle.
-  void add_statuses(const std::filesystem::path& file) const {
-    std::ifstream in(file);
-    nlohmann::json summary = nlohmann::json::parse(in);
-    in.close();
+  // summary.json's "processes", as natively from Status (the last
+  // DiagnosticStatus of the server and of this vehicle), and their deadline
+  // misses in all.
+  std::pair<nlohmann::json, std::uint64_t> statuses() const {
     nlohmann::json processes = nlohmann::json::array();
     std::uint64_t deadline_misses = 0;
     for (const auto& [name, st] : last_status_) {
@@ -377,13 +468,12 @@ class Ros2Recorder {
       // The vehicle's entry repeats part of the process-wide one.
       if (!vehicle) deadline_misses += count("deadline_misses");
     }
-    summary["processes"] = processes;
-    summary["deadline_misses_total"] = deadline_misses;
-    std::ofstream(file) << summary.dump(2) << "\n";
+    return {processes, deadline_misses};
   }
 
   RecordOptions o_;
   ros2::VehicleTopics topics_;
+  RecordLog log_;
   scenarios::Scenario scenario_ = scenarios::preset_scenario();  // as `mpcg simulate`
   std::shared_ptr<dds::Participant> participant_;
   dds::Reader<msg::ros2::Odometry> odom_;
@@ -391,10 +481,16 @@ class Ros2Recorder {
   dds::Reader<msg::ros2::Path> mission_;
   dds::Reader<msg::ros2::DiagnosticArray> diagnostics_;
   process::Wakeup wakeup_;
-  std::vector<Entry> entries_;  // by stamp, each newer than the one before
+  std::deque<Entry> entries_;  // in the order the odometry came
+  std::size_t base_ = 0;       // the absolute index of entries_.front()
+  std::size_t next_write_ = 0;
+  std::optional<double> last_psi_;  // of the newest entry trimmed, for a continuous heading
   std::optional<msg::ros2::Path> path_;
+  std::optional<std::optional<path::PathFollower>> follower_;  // unset: to build
+  std::optional<double> origin_;
   std::optional<std::size_t> complete_;  // the row the mission completed at
-  std::size_t answered_ = 0;             // lock-step: entries before it have their cmd_vel
+  bool finished_ = false;
+  std::size_t answered_ = 0;  // lock-step: entries before it have their cmd_vel
   struct Unpaired {
     msg::ros2::Twist cmd_vel;
     double arrived;  // monotonic s
@@ -403,6 +499,10 @@ class Ros2Recorder {
   std::map<std::string, msg::ros2::DiagnosticStatus> last_status_;
   std::vector<msg::ros2::DiagnosticStatus> waiting_;  // for odometry still on the way
   static constexpr std::size_t kMaxWaiting = 64;
+  std::size_t resent_ = 0;  // odometry that came again with the same stamp
+  std::size_t answered_rows_ = 0;
+  int line_ = 0;
+  double last_progress_ = 0.0;
 };
 
 }  // namespace

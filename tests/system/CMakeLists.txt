@@ -7,7 +7,7 @@
 # test_system_fault_proxy.cpp uses 215..216 (tests/faults).
 # test_system_arcs.cpp uses the fixed domains 177..179.
 # test_system_ros2.cpp uses the fixed domains 206..208.
-# test_system_recording.cpp uses the fixed domains 217..218.
+# test_system_recording.cpp uses the fixed domains 217..218 and 232.
 # test_system_nav_frames.cpp uses the fixed domains 227 and 231.
 # test_system_nav_feeder.cpp uses the fixed domain 219 (the fixed ones stay clear of
 # the bases 10..89 above, which another build tree may pick).

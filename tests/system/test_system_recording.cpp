@@ -3,7 +3,7 @@
 // marks a NavState whose seq jumps instead of losing the log, launch,
 // record, compare and tune check their inputs and --out before anything
 // starts, and an interrupted tuning resumes to the same tables.
-// DDS domains 217..218 (fixed; see CMakeLists.txt).
+// DDS domains 217..218 and 232 (fixed; see CMakeLists.txt).
 #include <signal.h>
 
 #include <chrono>
@@ -18,6 +18,7 @@ using namespace std::chrono_literals;
 
 constexpr int kKillDomain = 217;
 constexpr int kSeqJumpDomain = 218;
+constexpr int kRos2KillDomain = 232;
 
 /// The pid of the child of `parent` whose command line holds `word` as one
 /// argument (the recorder under a launch), or -1.
@@ -56,14 +57,17 @@ bool wait_for_lines(const fs::path& file, std::size_t lines, std::chrono::second
   return false;
 }
 
-TEST(Recording, AKilledRecorderLeavesTheRowsItHadInARealTimeLaunch) {
-  const fs::path dir = scratch("record-kill");
+/// A real-time launch (with `extra` flags) whose recorder is killed 12 s into
+/// the run: the rows it had are on disk, and `mpcg evaluate` grades them.
+void kill_the_recorder_12_s_in(const std::string& name, int domain,
+                               const std::vector<std::string>& extra) {
+  const fs::path dir = scratch(name);
   const fs::path run_dir = dir / "run";
-  process::ChildProcess launch(
-      "launch",
-      {bin("mpcg"), "launch", "--dds", "cyclone", "--domain", std::to_string(kKillDomain), "--out",
-       run_dir.string(), "--timeout", "120"},
-      (dir / "launch.out").string());
+  std::vector<std::string> argv{
+      bin("mpcg"), "launch",         "--dds",     "cyclone", "--domain", std::to_string(domain),
+      "--out",     run_dir.string(), "--timeout", "120"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  process::ChildProcess launch("launch", argv, (dir / "launch.out").string());
   // The run has begun when its first row is on disk; 12 s of it later, a crash.
   ASSERT_TRUE(wait_for_lines(run_dir / "log.csv", 2, 60s)) << file_text(dir / "launch.out");
   std::this_thread::sleep_for(12s);
@@ -77,8 +81,8 @@ TEST(Recording, AKilledRecorderLeavesTheRowsItHadInARealTimeLaunch) {
   const std::vector<Row> rows = read_log(run_dir / "log.csv");
   ASSERT_GE(rows.size(), 2u);
   const double last_t = number(rows.back(), "t");
-  std::printf("[ recorder killed 12 s into the run: %zu rows, last t = %.3f s ]\n", rows.size(),
-              last_t);
+  std::printf("[ %s: recorder killed 12 s into the run: %zu rows, last t = %.3f s ]\n",
+              name.c_str(), rows.size(), last_t);
   EXPECT_GE(last_t, 11.0);
   // 8 rows a second (Ts 0.125 s): at most about one second's worth missing.
   EXPECT_GE(rows.size(), 88u);
@@ -88,6 +92,15 @@ TEST(Recording, AKilledRecorderLeavesTheRowsItHadInARealTimeLaunch) {
             0)
       << file_text(dir / "evaluate.out");
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+TEST(Recording, AKilledRecorderLeavesTheRowsItHadInARealTimeLaunch) {
+  kill_the_recorder_12_s_in("record-kill", kKillDomain, {});
+}
+
+// The ROS 2 profile's recorder (record --ros2 under launch --ros2) streams too.
+TEST(Recording, AKilledRos2RecorderLeavesTheRowsItHadInARealTimeLaunch) {
+  kill_the_recorder_12_s_in("record-kill-ros2", kRos2KillDomain, {"--ros2"});
 }
 
 // A participant of the test's own plays vehicle, server and controller: one
