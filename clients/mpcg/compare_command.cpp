@@ -221,6 +221,15 @@ CommandRunner add_compare_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--no-plots", options->no_plots, "do not draw the figures");
   settings->add_to(*command);  // any scenario setting overrides the file's
+  // The defaults shown are the mission preset's, where a YAML scenario
+  // starts; the paper's experiments start from their own.
+  const scenarios::Scenario defaults = scenarios::preset_scenario();
+  command->footer(
+      "The defaults above are a YAML scenario's (the mission preset). The paper's experiments "
+      "start from their own:\n  surface:    " +
+      scenarios::changed_settings(defaults, scenarios::experiment_scenario("surface")) +
+      "\n  underwater: " +
+      scenarios::changed_settings(defaults, scenarios::experiment_scenario("underwater")));
   return [command, options, settings]() {
     if (!command->parsed()) return -1;
     if (options->schemes.empty()) throw InputError("schemes", "must name at least one law");

@@ -110,4 +110,15 @@ TEST(Preset, BadPresetsAndEstimatorSettingsAreNamed) {
 }
 
 }  // namespace
+
+TEST(Preset, ChangedSettingsNameWhatDiffersAsFlags) {
+  const Scenario mission = preset_scenario();
+  EXPECT_EQ(changed_settings(mission, mission), "");
+  Scenario other = mission;
+  other.mpc.Tp = 30.0;
+  other.r_max = deg_to_rad(12.0);
+  other.waypoints = {{0.0, 0.0}, {20.0, 0.0}};
+  EXPECT_EQ(changed_settings(mission, other), "--Tp 30 --rmax-deg 12 --waypoints 0,0;20,0");
+}
+
 }  // namespace mpcg::scenarios

@@ -286,6 +286,17 @@ std::string default_text(const SettingSpec& spec, const Scenario& s) {
   return "";  // switches: off unless given
 }
 
+std::string changed_settings(const Scenario& from, const Scenario& to) {
+  std::string text;
+  for (const SettingSpec& spec : scenario_settings()) {
+    if (spec.is_switch) continue;
+    const std::string value = default_text(spec, to);
+    if (value == default_text(spec, from)) continue;
+    text += (text.empty() ? "--" : " --") + spec.key + " " + value;
+  }
+  return text;
+}
+
 namespace {
 
 /// The preset first, whatever the key order, so that the other keys

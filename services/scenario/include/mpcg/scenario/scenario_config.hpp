@@ -61,6 +61,10 @@ void check_ranges(const Scenario& scenario);
 /// "0,0;0,100"); "" for a switch.
 std::string default_text(const SettingSpec& spec, const Scenario& scenario);
 
+/// The valued settings (not the switches) in which `to` differs from
+/// `from`, as flags: "--preset paper --U 1" ("" if none).
+std::string changed_settings(const Scenario& from, const Scenario& to);
+
 /// Collects scenario settings from the command line and a --config file.
 class ScenarioOptions {
  public:
