@@ -74,10 +74,9 @@ CommandRunner add_simulate_command(CLI::App& app) {
   return [command, options, out, plot]() {
     if (!command->parsed()) return -1;
     const scenarios::Scenario scenario = options->build();
-    // Refused before the run, by its flag, not as a filesystem error after it.
-    if (std::filesystem::exists(*out) && !std::filesystem::is_directory(*out)) {
-      throw InputError("out", "'" + *out + "' is a file, not a directory");
-    }
+    // Refused before the run, by its flag: a file, or a previous run's
+    // results (a new run never leaves its files beside an older one's).
+    simulation::prepare_run_directory(*out, "out");
     const simulation::RunResult result = simulation::run_closed_loop(scenario);
     simulation::write_run(*out, scenario, result);
     print_report(scenario, result, *out);

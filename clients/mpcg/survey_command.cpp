@@ -323,6 +323,7 @@ void write_report(const fs::path& file, const json& survey, bool figures) {
 
 int run_survey(const SurveyRequest& request, const scenarios::ScenarioOptions& overrides) {
   const Plan plan = make_plan(request, overrides);  // every check before any output
+  simulation::prepare_run_directory(request.out, "out", {"survey.json", "report.md"});
   const auto start = std::chrono::steady_clock::now();
   for (const SuiteScenario& entry : plan.suite.scenarios) {
     fs::create_directories(fs::path(request.out) / entry.name);

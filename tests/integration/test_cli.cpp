@@ -59,6 +59,20 @@ TEST(Cli, SimulateWritesTheLogAndTheSummary) {
     EXPECT_TRUE(summary["solver"].contains(key)) << key;
   }
   EXPECT_NEAR(summary["max_abs_r_ref_deg"].get<double>(), 20.0, 1e-9);
+
+  // A second run into the same --out is refused before it runs, and the
+  // first run's files stay as they were.
+  const auto text_of = [](const fs::path& file) {
+    std::ostringstream text;
+    text << std::ifstream(file).rdbuf();
+    return text.str();
+  };
+  const std::string before = text_of(out / "summary.json");
+  const Outcome again = run_mpcg("simulate --duration 5 --out " + out.string());
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_NE(again.output.find("out: "), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("holds a previous run"), std::string::npos) << again.output;
+  EXPECT_EQ(text_of(out / "summary.json"), before);
 }
 
 TEST(Cli, ConfigFileTakesTheFlagKeysAndFlagsOverrideIt) {
@@ -122,7 +136,7 @@ TEST(Cli, BadDdsVariablesAreNamedOnlyWhereTheyMatter) {
         mpcg::test::run_mpcg_with_environment(env, "monitor --duration 0.1 --domain 3");
     EXPECT_EQ(told.status, 0) << told.output;
     const Outcome simulate = mpcg::test::run_mpcg_with_environment(
-        env, "simulate --duration 1 --out " + (dir / "simulate").string());
+        env, "simulate --duration 1 --out " + (dir / ("simulate-" + std::string(domain))).string());
     EXPECT_EQ(simulate.status, 0) << simulate.output;
     const Outcome help = mpcg::test::run_mpcg_with_environment(env, "--help");
     EXPECT_EQ(help.status, 0) << help.output;

@@ -1,6 +1,7 @@
 // mpcg plot as a user runs it: the figures of a simulated run, what they
 // drew (plot.json: rows, the path's segments, the bound), and bad input.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -17,8 +18,11 @@ namespace fs = std::filesystem;
 using mpcg::test::Outcome;
 using mpcg::test::run_mpcg;
 
+// One per process: ctest runs this suite's tests as parallel processes,
+// each simulating the suite's run into its own directory.
 fs::path fresh_directory(const std::string& name) {
-  return mpcg::test::fresh_directory("mpcg_test_cli_plot_", name);
+  return mpcg::test::fresh_directory("mpcg_test_cli_plot_" + std::to_string(::getpid()) + "_",
+                                     name);
 }
 
 // An L of two legs joined by an arc of 5 m: three segments; 30 s at Ts =
@@ -33,6 +37,7 @@ class PlotOfARun : public ::testing::Test {
         run_.string());
     ASSERT_EQ(simulated.status, 0) << simulated.output;
   }
+  static void TearDownTestSuite() { fs::remove_all(run_); }
   static fs::path run_;
 };
 fs::path PlotOfARun::run_;

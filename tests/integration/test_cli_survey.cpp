@@ -65,6 +65,13 @@ TEST(CliSurvey, MiniSuiteHasEverySchemeAndScenarioWithFiniteMetrics) {
   EXPECT_EQ(headline["missions_completed"].get<int>(), 2);
   EXPECT_TRUE(headline.contains("beats_every_baseline_on_mean_abs_d"));
   EXPECT_TRUE(fs::is_regular_file(out / "report.md"));
+
+  // The same --out again: refused before any run, naming --out.
+  const Outcome again =
+      run_mpcg("compare --suite " MPCG_MINI_SUITE " --no-plots --out " + out.string());
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_NE(again.output.find("out: "), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("survey.json"), std::string::npos) << again.output;
 }
 
 struct BadSuite {
