@@ -3,7 +3,7 @@
 # system tests start processes with it) ...
 add_library(mpcg_process_runtime src/runtime.cpp src/child_process.cpp src/command_line.cpp)
 target_include_directories(mpcg_process_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mpcg_process_runtime PUBLIC CLI11::CLI11)
+target_link_libraries(mpcg_process_runtime PUBLIC mpcg_common CLI11::CLI11)
 # --version of every binary: the one version, CMake's project(VERSION).
 set_source_files_properties(src/command_line.cpp PROPERTIES COMPILE_DEFINITIONS
                             MPCG_VERSION="${PROJECT_VERSION}")

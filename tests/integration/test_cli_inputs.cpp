@@ -62,6 +62,17 @@ TEST(CliInputs, ADuplicateYamlKeyIsRefused) {
   fs::remove(file);
 }
 
+TEST(CliInputs, AMistypedYamlKeyGetsASuggestion) {
+  const fs::path file = fs::temp_directory_path() / "mpcg_test_cli_inputs_typo.yaml";
+  std::ofstream(file) << "Nsteps: 5\nd_int_zne: 1\n";
+  const Outcome outcome = run_mpcg("simulate --out /nonexistent/never --config " + file.string());
+  EXPECT_EQ(outcome.status, 2);
+  EXPECT_TRUE(contains(outcome, "d-int-zne: unknown setting 'd-int-zne' in " + file.string() +
+                                    "; did you mean d-int-zone?"))
+      << outcome.output;
+  fs::remove(file);
+}
+
 TEST(CliInputs, ARepeatedWaypointIsRefused) {
   const Outcome outcome =
       run_mpcg("simulate --out /nonexistent/never --waypoints '0,0;20,0;20,0;20,20'");

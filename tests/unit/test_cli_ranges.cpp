@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/common/suggest.hpp"
 #include "mpcg/process/command_line.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "support/field_of.hpp"

@@ -11,6 +11,7 @@
 #include "mpcg/common/angles.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/common/parse.hpp"
+#include "mpcg/common/suggest.hpp"
 
 namespace mpcg::scenarios {
 
@@ -299,6 +300,14 @@ std::string changed_settings(const Scenario& from, const Scenario& to) {
 
 namespace {
 
+/// "; did you mean Tp?" for a mistyped setting, "" if none is close.
+std::string did_you_mean(const std::string& key) {
+  std::vector<std::string> keys;
+  for (const SettingSpec& spec : scenario_settings()) keys.push_back(spec.key);
+  const std::string match = closest_match(key, keys);
+  return match.empty() ? "" : "; did you mean " + match + "?";
+}
+
 /// The preset first, whatever the key order, so that the other keys
 /// override it; `with_preset` false leaves the file's preset out (a
 /// --preset flag overrides it).
@@ -323,7 +332,8 @@ void apply_settings(Scenario& scenario, const YAML::Node& settings, const std::s
     const SettingSpec* spec = find_setting(key);
     if (spec == nullptr) {
       // `"": 1` has no key to name: report it under the file's field.
-      throw InputError(key.empty() ? "config" : key, "unknown setting '" + key + "' in " + source);
+      throw InputError(key.empty() ? "config" : key,
+                       "unknown setting '" + key + "' in " + source + did_you_mean(key));
     }
     const std::string value = yaml_scalar_text(key, entry.second);
     if (key != kPresetKey) {

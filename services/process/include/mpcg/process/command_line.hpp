@@ -27,14 +27,6 @@ int parse_command_line(CLI::App& app, int argc, char** argv, const std::string& 
 /// or flag of the command it was given to.
 std::string parse_error_message(const CLI::App& app, const CLI::ParseError& error);
 
-/// The closest of `candidates` to `word` by edit distance, if close
-/// enough to be a typo (at most a third of its length, at least 1, at
-/// most 3 edits); "" otherwise.
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
-
-/// Levenshtein distance: insertions, deletions and substitutions.
-int edit_distance(const std::string& a, const std::string& b);
-
 /// A check for a numeric flag: the value in [low, high], or (low, high]
 /// with `low_open`; its message names the range and the unit.
 CLI::Validator in_range(double low, double high, const std::string& unit, bool low_open = false);
