@@ -2,7 +2,8 @@
 // mismatches logged, counted and shown instead of failing silently, and
 // `mpcg monitor` telling a dead guidance from a live one (ages, stale,
 // lost, n/a before data). Each case runs on Cyclone and on Fast DDS.
-// Fixed domains 8-9, 228-229 and 225-226, one per case: outside tests/dds,
+// Fixed domains 8-9, 228-229, 225-226 and 102 (the ROS 2 monitor), one per
+// case: outside the rest of tests/dds,
 // the other fixed system domains and the hashed bases of test_system
 // (10..89), docs/dds.md.
 #include <atomic>
@@ -282,6 +283,70 @@ TEST_P(Health, MonitorShowsNaThenOkThenStaleThenLost) {
   }
   EXPECT_GT(last_age, 5.0);
   EXPECT_EQ(monitor.stop(), 0);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+// `mpcg monitor --ros2` beside a real-time `mpcg launch --ros2`: the
+// vehicle's /diagnostics entry is ok while the guidance runs; once the
+// launch has ended (its guidance_server gone), stale within 4.5 s and lost
+// within 7 s (its bounds, 3 s and 5 s, plus the 1 s between lines), the
+// entry's age growing. Domain 102 (fixed, docs/dds.md).
+TEST(Ros2Health, MonitorShowsOkThenStaleThenLostWhenTheGuidanceEnds) {
+  const int d = 102;
+  const fs::path dir = scratch("health-ros2");
+  const fs::path log = dir / "monitor.log";
+  // launch --ros2 keeps its processes on loopback this way; the monitor too.
+  ::setenv("ROS_LOCALHOST_ONLY", "1", 1);
+  ChildProcess monitor("monitor",
+                       {bin("mpcg"), "monitor", "--ros2", "--json", "--duration", "60", "--dds",
+                        "cyclone", "--domain", std::to_string(d)},
+                       log.string());
+  ChildProcess launch(
+      "launch",
+      {bin("mpcg"), "launch", "--ros2", "--dds", "cyclone", "--domain", std::to_string(d),
+       "--duration", "8", "--out", (dir / "run").string(), "--timeout", "60"},
+      (dir / "launch.out").string());
+  ASSERT_TRUE(poll(
+      [&] {
+        const auto lines = vehicle_lines(log, "asv1");
+        return !lines.empty() && lines.back().at("state") == "ok";
+      },
+      30s))
+      << file_text(log) << file_text(dir / "launch.out");
+  const std::optional<int> launched = launch.wait_for(60s);
+  ASSERT_EQ(launched, std::optional<int>(0)) << file_text(dir / "launch.out");
+  const auto ended = std::chrono::steady_clock::now();
+  const std::size_t before = json_lines(log).size();
+  const auto seconds_since_end = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - ended).count();
+  };
+  std::optional<double> stale_after, lost_after;
+  ASSERT_TRUE(poll(
+      [&] {
+        for (const nlohmann::json& l : vehicle_lines(log, "asv1", before)) {
+          if (!stale_after && l.at("state") == "stale") stale_after = seconds_since_end();
+          if (!lost_after && l.at("state") == "lost") lost_after = seconds_since_end();
+        }
+        return lost_after.has_value();
+      },
+      15s))
+      << file_text(log);
+  ASSERT_TRUE(stale_after.has_value()) << file_text(log);
+  std::cout << "[ measured ] ros2: stale shown " << *stale_after
+            << " s after the launch ended, lost " << *lost_after << " s\n";
+  EXPECT_LE(*stale_after, 4.5);
+  EXPECT_LE(*lost_after, 7.0);
+  double last_age = 0.0;
+  for (const nlohmann::json& l : vehicle_lines(log, "asv1", before)) {
+    SCOPED_TRACE(l.dump());
+    if (l.at("state") == "ok") continue;
+    const double age = l.at("age_diagnostics").get<double>();
+    EXPECT_GT(age, last_age);
+    last_age = age;
+  }
+  EXPECT_GT(last_age, 5.0);
+  EXPECT_EQ(monitor.stop(), 0);
+  ::unsetenv("ROS_LOCALHOST_ONLY");
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
