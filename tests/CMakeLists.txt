@@ -50,7 +50,7 @@ mpcg_add_unit_test(test_cli_ranges SOURCES unit/test_cli_ranges.cpp
                    LIBS mpcg_scenario mpcg_process_runtime)
 target_compile_definitions(test_cli_ranges PRIVATE MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mpcg_add_unit_test(test_navigation SOURCES unit/test_navigation.cpp unit/test_current_estimator.cpp
-                   unit/test_nav_frame.cpp
+                   unit/test_nav_frame.cpp unit/test_position_gate.cpp
                    LIBS mpcg_navigation)
 mpcg_add_unit_test(test_baseline_guidance SOURCES unit/test_baseline_guidance.cpp LIBS mpcg_guidance)
 mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_simulation)

@@ -69,6 +69,15 @@ int main(int argc, char** argv) {
                  "wall time without NavState before safe references [s]")
       ->check(process::in_range(0.0, 3600.0, "s", true))
       ->default_str("0.5, lock-step 2");
+  app.add_option("--max-ground-speed", options.position_gate.max_speed,
+                 "a NavState further from the last accepted one than this speed reaches "
+                 "(plus --position-tolerance) is refused [m/s]")
+      ->check(process::in_range(0.0, 100.0, "m/s", true))
+      ->capture_default_str();
+  app.add_option("--position-tolerance", options.position_gate.tolerance,
+                 "navigation noise and corrections the position gate allows on top [m]")
+      ->check(process::in_range(0.0, 10000.0, "m"))
+      ->capture_default_str();
   app.add_option("--namespace", options.namespaces,
                  "--ros2: a vehicle namespace to serve (repeatable; the vehicle id)");
   app.add_option("--frame-id", options.frame_id, "--ros2: the map frame of odometry and paths")

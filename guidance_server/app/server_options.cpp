@@ -28,6 +28,7 @@ guidance_service::GuidanceServiceOptions service_options(const ServerOptions& o)
   s.stale_after = o.stale_after >= 0.0
                       ? o.stale_after
                       : (o.process.lockstep ? kStaleAfterLockstep : kStaleAfterRealTime);
+  s.position_gate = o.position_gate;
   return s;
 }
 

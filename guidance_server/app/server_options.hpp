@@ -7,6 +7,7 @@
 
 #include "mpcg/guidance_service/guidance_service.hpp"
 #include "mpcg/navigation/nav_frame.hpp"
+#include "mpcg/navigation/position_gate.hpp"
 #include "mpcg/process/process_options.hpp"
 #include "mpcg/scenario/scenario.hpp"
 
@@ -17,6 +18,8 @@ struct ServerOptions {
   std::string vehicle;        ///< native: empty serves every vehicle
   double stale_after = -1.0;  ///< < 0: the mode's default (real time 0.5 s, lock-step 2 s)
   double ts = 0.125;
+  /// The plausibility gate on NavState positions (--max-ground-speed, --position-tolerance).
+  navigation::PositionGateSettings position_gate;
   std::string preset = "mission";  ///< the guidance settings of vehicles without a GuidanceConfig
   /// How NavState reports positions and headings (--nav-frame, --heading,
   /// --datum; docs/navigation.md): turned into the local ENU frame on input,

@@ -250,6 +250,50 @@ TEST(GuidanceService, MissionCompleteIsIdle) {
   EXPECT_EQ(ref->r_ref, 0.0);
 }
 
+// Issue 17, item 4: one NavState 890 m away 0.4 s later neither completes
+// a one-line mission nor skips a leg; it is refused, counted and named.
+TEST(GuidanceService, AnImplausibleJumpNeitherCompletesNorSwitchesLegs) {
+  GuidanceService service;
+  service.on_mission(line_mission("a", {{0, 0}, {50, 0}}));
+  for (std::uint64_t seq = 0; seq < 8; ++seq) {
+    ASSERT_TRUE(
+        service.on_nav_state(nav_at("a", seq, 0.0625 * static_cast<double>(seq), 1.0, 0.0), 0.0));
+  }
+  // seq 10 (0.375 s after seq 7): past the end of the only line.
+  EXPECT_FALSE(service.on_nav_state(nav_at("a", 10, 890.0, 1.0, 0.0), 0.0));
+  EXPECT_EQ(service.counters().rejected, 1u);
+  EXPECT_NE(service.counters().last_problem.find("NavState.x, NavState.y: 889.6 m"),
+            std::string::npos)
+      << service.counters().last_problem;
+  const auto next = service.on_nav_state(nav_at("a", 11, 0.7, 1.0, 0.0), 0.0);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_FALSE(next->mission_complete);
+  EXPECT_NE(next->solver_status, msg::SolverStatus::kIdle);
+
+  // On a lawnmower, a jump onto the next leg does not switch to it.
+  GuidanceService lawnmower;
+  lawnmower.on_mission(line_mission("b", {{0, 0}, {20, 0}, {20, 5}, {0, 5}}));
+  ASSERT_EQ(lawnmower.on_nav_state(nav_at("b", 0, 2.0, 0.5, 0.0), 0.0)->active_line, 0);
+  EXPECT_FALSE(lawnmower.on_nav_state(nav_at("b", 1, 19.9, 4.0, 1.57), 0.0));
+  EXPECT_EQ(lawnmower.on_nav_state(nav_at("b", 2, 2.1, 0.5, 0.0), 0.0)->active_line, 0);
+}
+
+// A vehicle reported at a new place sample after consistent sample has
+// really moved (a navigation reset): the 8th is answered from there.
+TEST(GuidanceService, AConfirmedMoveIsTakenAfterEightSamples) {
+  GuidanceService service;
+  service.on_mission(line_mission("a", {{0, 0}, {50, 0}}));
+  ASSERT_TRUE(service.on_nav_state(nav_at("a", 0, 1.0, 1.0, 0.0), 0.0));
+  for (std::uint64_t seq = 1; seq < 8; ++seq) {
+    EXPECT_FALSE(service.on_nav_state(nav_at("a", seq, 30.0, 1.0, 0.0), 0.0)) << seq;
+  }
+  const auto moved = service.on_nav_state(nav_at("a", 8, 30.0, 1.0, 0.0), 0.0);
+  ASSERT_TRUE(moved.has_value());
+  EXPECT_EQ(moved->active_line, 0);
+  EXPECT_NEAR(moved->d, 1.0, 1e-9);
+  EXPECT_EQ(service.counters().rejected, 7u);
+}
+
 TEST(GuidanceService, ResumesOnTheLineNearestTheVehicle) {
   GuidanceService service;
   // A restarted server: the first mission it sees, the vehicle on line 2.

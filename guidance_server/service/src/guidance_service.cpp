@@ -12,6 +12,7 @@ namespace mpcg::guidance_service {
 GuidanceService::GuidanceService(GuidanceServiceOptions options) : options_(std::move(options)) {
   mpc::validate(options_.mpc_defaults);
   require_positive("stale_after", options_.stale_after);
+  navigation::validate(options_.position_gate, "position_gate.");
 }
 
 GuidanceService::~GuidanceService() = default;
@@ -133,6 +134,10 @@ std::optional<msg::YawRateReference> GuidanceService::on_nav_state(const msg::Na
       spdlog::warn("guidance: vehicle '{}': NavState {} arrived late, dropped ({} so far)",
                    nav.vehicle_id, nav.seq, total_.late);
     }
+    return std::nullopt;
+  }
+  if (const std::optional<std::string> why = vehicle.implausible(nav)) {
+    reject(nav.vehicle_id, "NavState " + std::to_string(nav.seq), *why);
     return std::nullopt;
   }
   const Counters before = vehicle.counters;

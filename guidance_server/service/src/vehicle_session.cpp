@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 
 #include "mpcg/guidance/make_guidance.hpp"
@@ -58,7 +59,8 @@ bool same_sample(const msg::NavState& a, const msg::NavState& b) {
 VehicleSession::VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options)
     : vehicle_id_(std::move(vehicle_id)),
       options_(options),
-      estimator_(options.estimator_defaults) {}
+      estimator_(options.estimator_defaults),
+      gate_(options.position_gate) {}
 
 bool VehicleSession::set_mission(const msg::Mission& mission, path::Path path) {
   if (mission_ && *mission_ == mission) return false;
@@ -209,6 +211,40 @@ msg::YawRateReference VehicleSession::safe_reference(const msg::NavState& nav,
   ref.mission_complete = complete_;
   ref.solver_status = status;
   return ref;
+}
+
+// The time the vehicle had to move: the stamps' difference, but at most 4
+// sample times per seq, so a clock stepped forward does not widen the reach.
+std::optional<std::string> VehicleSession::implausible(const msg::NavState& nav) {
+  if (last_judged_ && same_sample(*last_judged_, nav)) return std::nullopt;  // a repeat
+  double dt = 0.0;
+  if (last_judged_ && nav.seq < last_judged_->seq) {
+    gate_.reset();  // a restarted source (late samples were dropped before this)
+  } else if (last_judged_) {
+    const double by_seq = 4.0 * sample_time() * static_cast<double>(nav.seq - last_judged_->seq);
+    dt = std::clamp(nav.stamp.seconds() - last_judged_->stamp.seconds(), 0.0, by_seq);
+  }
+  last_judged_ = nav;
+  switch (gate_.judge(nav.x, nav.y, dt)) {
+    case navigation::PositionGate::Verdict::kAccepted:
+      return std::nullopt;
+    case navigation::PositionGate::Verdict::kMoved:
+      spdlog::warn(
+          "guidance: vehicle '{}': NavState {} confirms a move of {:.1f} m: guidance restarts "
+          "there on its current line",
+          vehicle_id_, nav.seq, gate_.last_distance());
+      restart_guidance(Start::kCurrent);
+      return std::nullopt;
+    case navigation::PositionGate::Verdict::kRefused:
+      break;
+  }
+  char reason[200];
+  std::snprintf(reason, sizeof reason,
+                "NavState.x, NavState.y: %.1f m from the last accepted position, beyond the "
+                "%.1f m the vehicle can have moved (max ground speed %.3g m/s, tolerance %.3g m)",
+                gate_.last_distance(), gate_.last_reach(), options_.position_gate.max_speed,
+                options_.position_gate.tolerance);
+  return std::string(reason);
 }
 
 msg::YawRateReference VehicleSession::answer(const msg::NavState& nav, double now) {

@@ -9,6 +9,7 @@
 #include "mpcg/guidance/guidance_law.hpp"
 #include "mpcg/guidance_service/guidance_service.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/navigation/position_gate.hpp"
 
 namespace mpcg::guidance_service {
 
@@ -37,6 +38,10 @@ class VehicleSession {
   /// back, or any older seq once NavState has gone stale, means the source
   /// restarted.
   bool late(const msg::NavState& nav) const;
+  /// Why `nav`'s position cannot be acted on (beyond the position gate's
+  /// reach from the last accepted one), or nothing. Judges every new
+  /// sample once, before answer(); a confirmed move restarts the guidance.
+  std::optional<std::string> implausible(const msg::NavState& nav);
   /// The reference for a checked NavState of this vehicle (needs a mission).
   msg::YawRateReference answer(const msg::NavState& nav, double now);
   /// A safe reference if the NavState has gone stale at `now`.
@@ -83,6 +88,8 @@ class VehicleSession {
   std::uint64_t last_time_seq_ = 0;
   bool stale_ = false;
   bool failing_ = false;
+  navigation::PositionGate gate_;
+  std::optional<msg::NavState> last_judged_;  // the sample the gate judged last
 };
 
 }  // namespace mpcg::guidance_service

@@ -31,6 +31,15 @@
 //   progress is never lost, and a vehicle blown towards a later leg of a
 //   lawnmower does not skip to it).
 //
+// A NavState whose position is further from the last accepted one than the
+// vehicle can have moved since (GuidanceServiceOptions::position_gate: the
+// time from the stamps, at most 4 Ts per seq so a stepped clock does not
+// widen it) is refused, logged and counted (Counters::rejected); a vehicle
+// that keeps being reported at the new place (8 consecutive consistent
+// samples) has really moved: guidance restarts on its current line there.
+// A mission is complete only when the vehicle passes its end by plausible
+// moves.
+//
 // NavState that arrives overtaken by a newer one (delayed, reordered; at
 // most VehicleSession::kLateWindow samples back) is dropped and counted
 // (Counters::late, rejected); further back means the source restarted. A
@@ -47,6 +56,7 @@
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/dds/messages.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
+#include "mpcg/navigation/position_gate.hpp"
 #include "mpcg/service/counters.hpp"
 
 namespace mpcg::guidance_service {
@@ -68,6 +78,10 @@ struct GuidanceServiceOptions {
   /// unanswered NavState every few ms, and a repeat counts as a sign of life).
   bool detect_stale = true;
   checks::NavLimits nav_limits;
+  /// NavState positions further than the vehicle can have moved are
+  /// refused (navigation::PositionGate), so one cannot switch legs or
+  /// complete the mission; a move confirmed by consecutive samples is taken.
+  navigation::PositionGateSettings position_gate;
 };
 
 class VehicleSession;
