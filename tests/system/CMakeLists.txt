@@ -32,10 +32,11 @@ set_target_properties(test_system PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 gtest_discover_tests(test_system DISCOVERY_TIMEOUT 60 PROPERTIES LABELS system TIMEOUT 300)
 
 # test_system_health.cpp: QoS mismatches and the monitor's staleness, on
-# both vendors, fixed domains 50..55. Its best-effort NavState writer is a
+# both vendors, fixed domains 8-9, 225-226, 228-229 and 102;
+# test_system_position_gate.cpp: an outside NavState jump, domain 103. Its best-effort NavState writer is a
 # plain Cyclone C / plain Fast DDS participant (plain_nav_writer.hpp), not
 # mpcg_dds's layer, hence the generated types and the vendors' libraries.
-add_executable(test_system_health test_system_health.cpp)
+add_executable(test_system_health test_system_health.cpp test_system_position_gate.cpp)
 target_link_libraries(test_system_health PRIVATE mpcg_process mpcg_idl_cyclone mpcg_idl_fastdds
                                                  nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_system_health PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"

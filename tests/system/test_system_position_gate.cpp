@@ -1,0 +1,136 @@
+// Issue 17, item 4, with the NavState from outside: a plain Cyclone DDS C
+// participant on the project's IDL (not mpcg_dds's layer) flies a vehicle
+// along a one-line mission in real time and sends one NavState 890 m
+// ahead. guidance_server refuses it, names it and counts it; the mission is
+// not completed and the references go on. Fixed domain 103 (docs/dds.md).
+#include <dds/dds.h>
+
+#include <chrono>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "mpcg/dds/participant.hpp"  // cyclone_loopback_config(), default_qos()
+#include "mpcg_idl/cyclone/mpcg.h"
+#include "support/missions.hpp"
+#include "system_test_util.hpp"
+
+namespace mpcg::system_test {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr int kDomain = 103;
+
+/// Reliable NavState writer with the QoS the server's reader asks for.
+class PlainReliableNavWriter {
+ public:
+  explicit PlainReliableNavWriter(int domain) {
+    domain_ = dds_create_domain(static_cast<dds_domainid_t>(domain),
+                                dds::cyclone_loopback_config().c_str());
+    if (domain_ == DDS_RETCODE_PRECONDITION_NOT_MET) domain_ = 0;  // this process has it
+    check(domain_, "create domain");
+    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+    check(participant_, "create participant");
+    const dds_entity_t topic =
+        dds_create_topic(participant_, &mpcg_NavState_desc, "mpcg/nav_state", nullptr, nullptr);
+    check(topic, "create topic");
+    const dds::QosProfile wanted = dds::default_qos(dds::MessageType::kNavState, {});
+    dds_qos_t* qos = dds_create_qos();
+    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+    dds_qset_deadline(qos, static_cast<dds_duration_t>(wanted.deadline * 1e9));
+    dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC,
+                        static_cast<dds_duration_t>(wanted.liveliness_lease * 1e9));
+    dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+    dds_qset_data_representation(qos, 1, &xcdr1);
+    writer_ = dds_create_writer(participant_, topic, qos, nullptr);
+    dds_delete_qos(qos);
+    check(writer_, "create writer");
+  }
+  ~PlainReliableNavWriter() { dds_delete(domain_ > 0 ? domain_ : participant_); }
+
+  void write(const std::string& vehicle, std::uint64_t seq, double x, double y) {
+    mpcg_NavState state{};
+    vehicle.copy(state.vehicle_id, sizeof state.vehicle_id - 1);
+    state.seq = seq;
+    const double t = 0.125 * static_cast<double>(seq);
+    state.stamp.sec = static_cast<int32_t>(t);
+    state.stamp.nanosec = static_cast<uint32_t>((t - static_cast<double>(state.stamp.sec)) * 1e9);
+    state.x = x;
+    state.y = y;
+    state.u = 0.5;
+    state.quality = 1.0;
+    check(dds_write(writer_, &state), "write");
+  }
+
+  bool matched() {
+    dds_publication_matched_status_t status{};
+    check(dds_get_publication_matched_status(writer_, &status), "matched status");
+    return status.current_count > 0;
+  }
+
+ private:
+  static void check(dds_return_t rc, const std::string& what) {
+    if (rc < 0) throw std::runtime_error("Cyclone: " + what + ": " + dds_strretcode(-rc));
+  }
+  dds_entity_t domain_ = 0;
+  dds_entity_t participant_ = 0;
+  dds_entity_t writer_ = 0;
+};
+
+TEST(PositionGate, OneImplausibleNavStateFromOutsideIsRefusedAndNothingCompletes) {
+  const fs::path dir = scratch("position-gate");
+  const std::string vehicle = "asv-g";
+  process::ChildProcess server(
+      "guidance", {bin("guidance_server"), "--dds", "cyclone", "--domain", std::to_string(kDomain)},
+      (dir / "guidance.log").string());
+  auto observer = dds::make_participant(dds::Vendor::kCyclone, kDomain);
+  auto missions = observer->create_writer<msg::Mission>();
+  auto references = observer->create_reader<msg::YawRateReference>();
+  missions.write(test::line_mission(vehicle, {{0, 0}, {50, 0}}));
+  PlainReliableNavWriter navs(kDomain);
+
+  // 8 Hz along the line, 1 m left of it; the jump at seq 60, 890 m ahead
+  // (past the end of the only line).
+  constexpr std::uint64_t kJump = 60, kLast = 100;
+  std::set<std::uint64_t> answered;
+  bool completed = false;
+  const auto take = [&] {
+    for (const msg::YawRateReference& r : references.take()) {
+      if (r.vehicle_id != vehicle) continue;
+      answered.insert(r.seq);
+      completed = completed || r.mission_complete;
+    }
+  };
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!navs.matched() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(navs.matched()) << file_text(dir / "guidance.log");
+  for (std::uint64_t seq = 0; seq <= kLast; ++seq) {
+    const double x = seq == kJump ? 890.0 : 0.0625 * static_cast<double>(seq);
+    navs.write(vehicle, seq, x, 1.0);
+    std::this_thread::sleep_for(125ms);
+    take();
+  }
+  std::this_thread::sleep_for(500ms);
+  take();
+
+  EXPECT_FALSE(completed);
+  EXPECT_EQ(answered.count(kJump), 0u);
+  // Every sample after the jump answered (the server had matched long before).
+  for (std::uint64_t seq = kJump + 1; seq <= kLast; ++seq)
+    EXPECT_EQ(answered.count(seq), 1u) << seq;
+  const std::string log = file_text(dir / "guidance.log");
+  EXPECT_NE(log.find("NavState " + std::to_string(kJump) + " rejected: NavState.x, NavState.y:"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("complete"), std::string::npos) << log;
+  EXPECT_EQ(server.stop(), 0);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mpcg::system_test
