@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "compare_common.hpp"
 #include "mpcg/common/angles.hpp"
+#include "mpcg/common/files.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
@@ -170,7 +171,7 @@ int run_compare(const CompareOptions& options, const scenarios::ScenarioOptions&
     simulation::write_run(fs::path(options.out) / run.name, run.scenario, run.result);
   }
   const nlohmann::json compare = compare_json(options.scenario, runs);
-  simulation::write_file_atomically(fs::path(options.out) / "compare.json", compare.dump(2) + "\n");
+  mpcg::write_file_atomically(fs::path(options.out) / "compare.json", compare.dump(2) + "\n");
   const bool figures = !options.no_plots && draw_figures(options.plot_script, options.out);
   write_report(fs::path(options.out) / "report.md", compare, figures);
   std::ostringstream table;

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "mpcg/common/angles.hpp"
+#include "mpcg/common/files.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/run_output.hpp"
 #include "plot_command.hpp"
@@ -75,7 +76,7 @@ int run_evaluate(const EvaluateOptions& options) {
         {"indices",
          legs.empty() ? nlohmann::json(nullptr) : simulation::indices_json(legs.front().indices)},
         {"legs", simulation::legs_json(legs)}};
-    simulation::write_file_atomically(options.json_file, out.dump(2) + "\n");
+    mpcg::write_file_atomically(options.json_file, out.dump(2) + "\n");
     std::printf("wrote %s\n", options.json_file.c_str());
   }
   plot_if_asked(options.plot, options.log);

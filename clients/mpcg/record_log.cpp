@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "mpcg/common/files.hpp"
+
 namespace mpcg::cli {
 
 RecordLog::RecordLog(std::filesystem::path out_dir) : out_dir_(std::move(out_dir)) {}
@@ -74,7 +76,7 @@ RecordLog::Outcome RecordLog::finish(const scenarios::Scenario& scenario, bool m
                      {"marked", marked}};
   summary["processes"] = processes;
   summary["deadline_misses_total"] = deadline_misses_total;
-  simulation::write_file_atomically(out_dir_ / "summary.json", summary.dump(2) + "\n");
+  mpcg::write_file_atomically(out_dir_ / "summary.json", summary.dump(2) + "\n");
   return outcome;
 }
 

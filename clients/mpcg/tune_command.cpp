@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "mpcg/common/files.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/simulation/run_output.hpp"
@@ -57,7 +58,7 @@ class Journal {
   void add(const tuning::StageData& stage, std::size_t run, const tuning::RunOutcome& outcome) {
     if (!out_.is_open()) {
       if (!std::filesystem::exists(dir_ / "config.yaml")) {
-        simulation::write_file_atomically(dir_ / "config.yaml", config_text_);
+        mpcg::write_file_atomically(dir_ / "config.yaml", config_text_);
       }
       out_.open(dir_ / tuning::kJournalFile, std::ios::app | std::ios::binary);
     }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "mpcg/common/files.hpp"
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/simulation/run_output.hpp"
 #include "support/field_of.hpp"
@@ -68,7 +69,7 @@ TEST(MarkedRows, ARunDirectoryHoldingResultsOrNamingAFileIsRefusedNamingTheFlag)
   prepare_run_directory(dir, "out");
   prepare_run_directory(dir / "a" / "b", "out");
   EXPECT_TRUE(fs::is_directory(dir / "a" / "b"));
-  write_file_atomically(dir / "a" / "s.json", "{\"x\": 1}\n");
+  mpcg::write_file_atomically(dir / "a" / "s.json", "{\"x\": 1}\n");
   EXPECT_FALSE(fs::exists(dir / "a" / "s.json.partial"));
   std::ifstream in(dir / "a" / "s.json");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

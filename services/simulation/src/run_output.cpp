@@ -270,17 +270,6 @@ void prepare_run_directory(const std::filesystem::path& directory, const std::st
   }
 }
 
-void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path partial = file.string() + ".partial";
-  {
-    std::ofstream out = open_for_writing(partial);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("error writing " + partial.string());
-  }
-  std::filesystem::rename(partial, file);
-}
-
 void write_run(const std::filesystem::path& directory, const scenarios::Scenario& scenario,
                const RunResult& result) {
   std::filesystem::create_directories(directory);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mpcg/checks/message_checks.hpp"
+#include "mpcg/common/files.hpp"
 #include "mpcg/common/input_error.hpp"
 
 namespace mpcg::vehicle_service {
@@ -125,19 +126,12 @@ void VehicleSimulator::step(double now) {
 }
 
 void VehicleSimulator::save(const std::filesystem::path& file) const {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary);
-    char line[512];
-    std::snprintf(line, sizeof line,
-                  "%s\n%llu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", kStateHeader,
-                  static_cast<unsigned long long>(seq_), state_.x, state_.y, state_.psi, state_.u,
-                  state_.r, command_.surge_speed, command_.yaw_rate, command_.surge_force,
-                  command_.yaw_torque);
-    out << line;
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, file);
+  char line[512];
+  std::snprintf(
+      line, sizeof line, "%s\n%llu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+      kStateHeader, static_cast<unsigned long long>(seq_), state_.x, state_.y, state_.psi, state_.u,
+      state_.r, command_.surge_speed, command_.yaw_rate, command_.surge_force, command_.yaw_torque);
+  write_file_atomically(file, line);
 }
 
 bool VehicleSimulator::resume(const std::filesystem::path& file) {

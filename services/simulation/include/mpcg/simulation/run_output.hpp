@@ -87,9 +87,6 @@ const std::vector<std::string>& run_result_files();
 void prepare_run_directory(const std::filesystem::path& directory, const std::string& flag,
                            const std::vector<std::string>& results = run_result_files());
 
-/// `text` into `file` through a temporary file renamed over it, so a reader
-/// (or a crash) sees the old file or the whole new one, never half of it.
-void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 /// Writes log.csv and summary.json into `directory` (created if needed).
 void write_run(const std::filesystem::path& directory, const scenarios::Scenario& scenario,
