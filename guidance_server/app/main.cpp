@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
                  "wall time without NavState before safe references [s]")
       ->check(process::in_range(0.0, 3600.0, "s", true))
       ->default_str("0.5, lock-step 2");
+  app.add_option("--state-file", options.state_file,
+                 "each vehicle's mission progress, kept up to date and read back at start, so "
+                 "a restarted server goes on with the active leg (native topics)");
   app.add_option("--max-ground-speed", options.position_gate.max_speed,
                  "a NavState further from the last accepted one than this speed reaches "
                  "(plus --position-tolerance) is refused [m/s]")
@@ -106,10 +109,16 @@ int main(int argc, char** argv) {
     options.nav_frame = navigation::parse_nav_frame_settings(nav_frame, heading, datum);
     if (options.process.ros2) {
       refuse_nav_frame_flags(app);
+      // A Path carries no mission id to tell a restarted mission from a new one.
+      if (app.count("--state-file") > 0) {
+        throw InputError("state-file", "is for the native topics (a ROS 2 Path has no mission id)");
+      }
       prepare_ros2(app, options, scenario_options);
       return guidance_server::run_ros2_server(options);
     }
     refuse_ros2_flags(app);
+    if (!options.state_file.empty())
+      options.resume = guidance_server::read_state_file(options.state_file);
     return guidance_server::run_native_server(options);
   } catch (const InputError& error) {
     std::fprintf(stderr, "guidance_server: invalid input: %s\n", error.what());

@@ -38,7 +38,9 @@ class GuidanceServer {
               return participant_->create_writer<msg::CurrentEstimate>(process::stream_qos(
                   *participant_, dds::MessageType::kCurrentEstimate, options.process.lockstep));
             })),
-        status_(*participant_, "guidance_server") {
+        status_(*participant_, "guidance_server"),
+        state_file_(options.state_file, options.resume) {
+    service_.resume(options.resume);
     missions_.set_on_data([this] { wakeup_.notify(); });
     configs_.set_on_data([this] { wakeup_.notify(); });
     navs_.set_on_data([this] { wakeup_.notify(); });
@@ -72,6 +74,7 @@ class GuidanceServer {
         for (const msg::YawRateReference& ref : service_.stale_references(round_start)) {
           write(ref);
         }
+        state_file_.save(service_.progress());  // once a Ts: a leg switch is on disk within one
       }
       publish_status(false);
     }
@@ -152,6 +155,7 @@ class GuidanceServer {
   dds::Writer<msg::YawRateReference> references_;
   dds::Writer<msg::CurrentEstimate> estimates_;
   process::StatusPublisher status_;
+  StateFile state_file_;
   process::Wakeup wakeup_;
   navigation::NavFrame frame_{options_.nav_frame};
   std::uint64_t frame_rejections_ = 0;

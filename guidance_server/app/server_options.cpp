@@ -1,5 +1,12 @@
 #include "server_options.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mpcg/common/files.hpp"
+
 namespace mpcg::guidance_server {
 
 namespace {
@@ -30,6 +37,29 @@ guidance_service::GuidanceServiceOptions service_options(const ServerOptions& o)
                       : (o.process.lockstep ? kStaleAfterLockstep : kStaleAfterRealTime);
   s.position_gate = o.position_gate;
   return s;
+}
+
+std::vector<guidance_service::VehicleProgress> read_state_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) return {};  // a first start: nothing to resume
+  std::ostringstream text;
+  text << in.rdbuf();
+  return guidance_service::parse_progress(text.str(), "state-file");
+}
+
+StateFile::StateFile(std::string file, std::vector<guidance_service::VehicleProgress> known)
+    : file_(std::move(file)), saved_(std::move(known)) {}
+
+void StateFile::save(const std::vector<guidance_service::VehicleProgress>& progress) {
+  if (file_.empty() || progress == saved_) return;
+  try {
+    write_file_atomically(file_, guidance_service::progress_text(progress));
+    saved_ = progress;
+    failed_ = false;
+  } catch (const std::exception& error) {
+    if (!failed_) spdlog::error("guidance_server: --state-file not written: {}", error.what());
+    failed_ = true;
+  }
 }
 
 }  // namespace mpcg::guidance_server

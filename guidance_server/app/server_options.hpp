@@ -18,6 +18,11 @@ struct ServerOptions {
   std::string vehicle;        ///< native: empty serves every vehicle
   double stale_after = -1.0;  ///< < 0: the mode's default (real time 0.5 s, lock-step 2 s)
   double ts = 0.125;
+  /// --state-file: each vehicle's mission progress, written as it changes
+  /// and read back at start (native topics only); "" for none.
+  std::string state_file;
+  /// The progress read from it at start.
+  std::vector<guidance_service::VehicleProgress> resume;
   /// The plausibility gate on NavState positions (--max-ground-speed, --position-tolerance).
   navigation::PositionGateSettings position_gate;
   std::string preset = "mission";  ///< the guidance settings of vehicles without a GuidanceConfig
@@ -41,6 +46,23 @@ struct ServerOptions {
 /// The service's options: defaults of the preset, the mode's solve budget
 /// and staleness.
 guidance_service::GuidanceServiceOptions service_options(const ServerOptions& options);
+
+/// The progress in `file`, none if it does not exist; throws
+/// mpcg::InputError naming "state-file" for a file that is not one.
+std::vector<guidance_service::VehicleProgress> read_state_file(const std::string& file);
+
+/// Keeps --state-file up to date: rewrites it (atomically) when the
+/// progress changed since the last write.
+class StateFile {
+ public:
+  explicit StateFile(std::string file, std::vector<guidance_service::VehicleProgress> known = {});
+  void save(const std::vector<guidance_service::VehicleProgress>& progress);
+
+ private:
+  std::string file_;
+  std::vector<guidance_service::VehicleProgress> saved_;
+  bool failed_ = false;  // logged once
+};
 
 /// The native topics (docs/dds.md) until SIGINT/SIGTERM; the exit status.
 int run_native_server(const ServerOptions& options);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/guidance_service/guidance_service.hpp"
 #include "mpcg/guidance_service/resume.hpp"
 #include "support/missions.hpp"
@@ -306,6 +307,57 @@ TEST(GuidanceService, ResumesOnTheLineNearestTheVehicle) {
   next.mission_id = 2;
   service.on_mission(next);
   EXPECT_EQ(service.on_nav_state(nav_at("a", 101, 10, 5.2, 3.1), 0.0)->active_line, 0);
+}
+
+// Issue 17, item 5: an out-and-back mission, the vehicle on its way back
+// (segment 2), 1.5 m from the outbound line and 2.5 m from its own. The
+// nearest-line rule takes the outbound leg; a state file's progress keeps it
+// on the way back.
+TEST(GuidanceService, AStateFileResumesTheActiveLegNotTheNearestOne) {
+  const std::vector<msg::Point2> out_and_back = {{0, 0}, {50, 0}, {50, 4}, {0, 4}};
+  const msg::NavState coming_back = nav_at("a", 500, 30.0, 1.5, 3.14);
+  GuidanceService fresh;
+  fresh.on_mission(line_mission("a", out_and_back));
+  EXPECT_EQ(fresh.on_nav_state(coming_back, 0.0)->active_line, 0);
+
+  GuidanceService before;
+  before.resume({{"a", 1, 2, false}});
+  before.on_mission(line_mission("a", out_and_back));
+  ASSERT_EQ(before.on_nav_state(coming_back, 0.0)->active_line, 2);
+  const std::vector<VehicleProgress> saved = before.progress();
+  ASSERT_EQ(saved.size(), 1u);
+  EXPECT_EQ(saved[0], (VehicleProgress{"a", 1, 2, false}));
+
+  // Through the file's text, as a restarted server reads it.
+  GuidanceService restarted;
+  restarted.resume(parse_progress(progress_text(saved), "state-file"));
+  restarted.on_mission(line_mission("a", out_and_back));
+  EXPECT_EQ(restarted.on_nav_state(coming_back, 0.0)->active_line, 2);
+
+  // Another mission id: the progress is not its; a completed one stays idle.
+  GuidanceService other;
+  other.resume({{"a", 7, 2, false}, {"b", 1, 0, true}});
+  other.on_mission(line_mission("a", out_and_back));
+  EXPECT_EQ(other.on_nav_state(coming_back, 0.0)->active_line, 0);
+  other.on_mission(line_mission("b", out_and_back));
+  const auto idle = other.on_nav_state(nav_at("b", 3, 1.0, 0.0, 0.0), 0.0);
+  ASSERT_TRUE(idle.has_value());
+  EXPECT_TRUE(idle->mission_complete);
+  EXPECT_EQ(idle->solver_status, msg::SolverStatus::kIdle);
+}
+
+TEST(GuidanceService, ABadStateFileIsNamed) {
+  for (const char* text : {"", "{}", "{\"format\": \"other\"}",
+                           "{\"format\": \"mpcg guidance_server progress 1\", \"vehicles\": "
+                           "[{\"vehicle_id\": 3}]}"}) {
+    SCOPED_TRACE(text);
+    try {
+      parse_progress(text, "state-file");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.field(), "state-file");
+    }
+  }
 }
 
 TEST(GuidanceService, ServesAFleetByKey) {

@@ -63,6 +63,13 @@ bool GuidanceService::on_mission(const msg::Mission& mission) {
     return false;
   }
   VehicleSession& vehicle = session(mission.vehicle_id);
+  const auto known = resume_.find(mission.vehicle_id);
+  if (known != resume_.end()) {
+    if (!vehicle.has_mission() && known->second.mission_id == mission.mission_id) {
+      vehicle.resume_at(known->second);
+    }
+    resume_.erase(known);  // only the first mission may be the one it was on
+  }
   vehicle.set_mission(mission, std::move(*path));
   ++vehicle.counters.received;
   ++total_.received;
@@ -176,6 +183,18 @@ std::vector<std::string> GuidanceService::vehicle_ids() const {
   std::vector<std::string> ids;
   for (const auto& entry : sessions_) ids.push_back(entry.first);
   return ids;
+}
+
+std::vector<VehicleProgress> GuidanceService::progress() const {
+  std::vector<VehicleProgress> out;
+  for (const auto& [id, vehicle] : sessions_) {
+    if (std::optional<VehicleProgress> p = vehicle->progress()) out.push_back(std::move(*p));
+  }
+  return out;
+}
+
+void GuidanceService::resume(const std::vector<VehicleProgress>& progress) {
+  for (const VehicleProgress& p : progress) resume_[p.vehicle_id] = p;
 }
 
 bool GuidanceService::degraded() const {

@@ -66,11 +66,21 @@ bool VehicleSession::set_mission(const msg::Mission& mission, path::Path path) {
   if (mission_ && *mission_ == mission) return false;
   // A different mission for a vehicle already on one starts from its first
   // line; the first one this server sees may be a resume after a restart.
-  const Start start = mission_ ? Start::kFirstLine : Start::kNearest;
+  Start start = mission_ ? Start::kFirstLine : Start::kNearest;
   mission_ = mission;
   path_ = std::move(path);
   current_line_ = 0;
   complete_ = false;
+  if (resume_at_) {
+    // A previous server's progress on this very mission: its segment, not
+    // the nearest one.
+    current_line_ = std::min(resume_at_->segment, path_->segments().size() - 1);
+    complete_ = resume_at_->complete;
+    start = Start::kCurrent;
+    spdlog::info("guidance: vehicle '{}': mission {} resumes on segment {}{} (state file)",
+                 vehicle_id_, mission.mission_id, current_line_, complete_ ? ", complete" : "");
+    resume_at_.reset();
+  }
   restart_guidance(start);
   spdlog::info("guidance: vehicle '{}': mission {} with {} segments (turn radius {} m) at {} m/s",
                vehicle_id_, mission.mission_id, path_->segments().size(), mission.turn_radius,
@@ -100,6 +110,11 @@ void VehicleSession::restart_guidance(Start start) {
   guidance_.reset();
   next_start_ = start;
   last_nav_.reset();  // a repeat must be answered by the new guidance
+}
+
+std::optional<VehicleProgress> VehicleSession::progress() const {
+  if (!mission_) return std::nullopt;
+  return VehicleProgress{vehicle_id_, mission_->mission_id, current_line_, complete_};
 }
 
 double VehicleSession::sample_time() const {
@@ -174,7 +189,8 @@ void VehicleSession::build_guidance(path::Point position) {
   mpc::MpcSettings settings = config_settings_ ? *config_settings_ : options_.mpc_defaults;
   settings.U = mission_->surge_speed;
   std::size_t start = 0;
-  if (next_start_ == Start::kNearest) start = nearest_segment(*path_, position);
+  const bool nearest = next_start_ == Start::kNearest;
+  if (nearest) start = nearest_segment(*path_, position);
   // Not the nearest line from the current one on: a lawnmower's next leg is
   // one spacing away, so a vehicle blown off its leg during an outage can be
   // nearer a later leg, and the last leg ends beside the first one's start,
@@ -189,7 +205,7 @@ void VehicleSession::build_guidance(path::Point position) {
   guidance_ = guidance::make_guidance(law, follower_from(*path_, mission_->switch_distance, start),
                                       mission_->surge_speed);
   current_line_ = start;
-  if (start > 0) {
+  if (nearest && start > 0) {
     spdlog::info(
         "guidance: vehicle '{}': resuming on segment {} of {} (nearest to ({:.2f}, {:.2f}))",
         vehicle_id_, start, path_->segments().size(), position.x, position.y);

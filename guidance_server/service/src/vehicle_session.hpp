@@ -26,6 +26,11 @@ class VehicleSession {
                   const std::optional<navigation::CurrentEstimatorSettings>& estimator);
 
   bool has_mission() const { return mission_.has_value(); }
+  /// The next set_mission (the first) goes on from `progress` (a previous
+  /// server's state file) instead of the nearest line.
+  void resume_at(const VehicleProgress& progress) { resume_at_ = progress; }
+  /// Where the vehicle is in its mission; nothing without one.
+  std::optional<VehicleProgress> progress() const;
   const std::optional<msg::Mission>& mission() const { return mission_; }
   /// rad/s, the yaw-rate bound of the configuration in use.
   double r_max() const;
@@ -52,7 +57,7 @@ class VehicleSession {
 
  private:
   /// Where the next guidance starts (see guidance_service.hpp).
-  enum class Start { kNearest, kFirstLine, kCurrent };
+  enum class Start { kNearest, kFirstLine, kCurrent };  // kCurrent: current_line_
 
   void build_guidance(path::Point position);
   msg::YawRateReference solve(const msg::NavState& nav);
@@ -74,6 +79,7 @@ class VehicleSession {
   std::size_t current_line_ = 0;  // the active segment of path_
   Start next_start_ = Start::kNearest;
   bool complete_ = false;
+  std::optional<VehicleProgress> resume_at_;  // for the first mission
 
   // The NavState answered last: repeats get the same reference.
   std::optional<msg::NavState> last_nav_;

@@ -20,10 +20,14 @@
 //
 // Where a session starts following its mission (documented in
 // docs/integration.md):
-// - the first mission this service sees for a vehicle: the line nearest to
-//   the vehicle's first position (resume_from_position), so a restarted
-//   server picks the mission up where the vehicle is, and a fresh mission
-//   with the vehicle at its start begins at line 0;
+// - the first mission this service sees for a vehicle, when resume() named
+//   the vehicle with that mission id (a restarted server's --state-file):
+//   the segment it was on, or idle if it was complete;
+// - else the first mission this service sees for a vehicle: the line
+//   nearest to the vehicle's first position (resume_from_position), so a
+//   restarted server without a state file picks the mission up where the
+//   vehicle is, and a fresh mission with the vehicle at its start begins at
+//   line 0;
 // - a later, different mission for the same vehicle: line 0;
 // - a new configuration, or NavState coming back after going stale: the
 //   current line, and the lines after it if the vehicle went past its end
@@ -55,6 +59,7 @@
 
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/dds/messages.hpp"
+#include "mpcg/guidance_service/progress.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
 #include "mpcg/navigation/position_gate.hpp"
 #include "mpcg/service/counters.hpp"
@@ -118,6 +123,12 @@ class GuidanceService {
   /// One vehicle's counters (zeros for an unknown id).
   Counters vehicle_counters(const std::string& vehicle_id) const;
   std::vector<std::string> vehicle_ids() const;
+
+  /// Every vehicle's mission, active segment and completion (for --state-file).
+  std::vector<VehicleProgress> progress() const;
+  /// What a previous server had (its state file): a vehicle's first mission
+  /// with the mission id named goes on from that segment.
+  void resume(const std::vector<VehicleProgress>& progress);
   /// Whether any vehicle is on a fallback right now (stale nav, failed solve).
   bool degraded() const;
 
@@ -130,6 +141,7 @@ class GuidanceService {
 
   GuidanceServiceOptions options_;
   std::map<std::string, std::unique_ptr<VehicleSession>> sessions_;
+  std::map<std::string, VehicleProgress> resume_;  // by vehicle id, until its first mission
   Counters total_;
   std::string last_logged_;
   std::uint64_t repeats_ = 0;
