@@ -57,6 +57,7 @@ mpcg_add_unit_test(test_log_reader SOURCES unit/test_log_reader.cpp LIBS mpcg_si
 mpcg_add_unit_test(test_marked_rows SOURCES unit/test_marked_rows.cpp LIBS mpcg_simulation)
 mpcg_add_unit_test(test_messages SOURCES unit/test_messages.cpp LIBS mpcg_checks)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service)
+mpcg_add_unit_test(test_guidance_capacity SOURCES unit/test_guidance_capacity.cpp LIBS mpcg_guidance_service)
 mpcg_add_unit_test(test_low_level_service SOURCES unit/test_low_level_service.cpp LIBS mpcg_low_level_service)
 mpcg_add_unit_test(test_message_checks SOURCES unit/test_message_checks.cpp LIBS mpcg_checks)
 mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cpp LIBS mpcg_vehicle_service)

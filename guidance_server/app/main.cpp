@@ -69,6 +69,16 @@ int main(int argc, char** argv) {
                  "wall time without NavState before safe references [s]")
       ->check(process::in_range(0.0, 3600.0, "s", true))
       ->default_str("0.5, lock-step 2");
+  app.add_option("--max-vehicles", options.max_vehicles,
+                 "the fleet served: sessions at most; a new vehicle id beyond it is refused, "
+                 "logged and counted")
+      ->check(process::in_range(1.0, 100000.0, "vehicles"))
+      ->capture_default_str();
+  app.add_option("--session-timeout", options.session_timeout,
+                 "wall time without NavState before a vehicle's session closes (no more safe "
+                 "references, its instances unregistered) [s]; 0: never")
+      ->check(process::in_range(0.0, 86400.0, "s"))
+      ->capture_default_str();
   app.add_option("--namespace", options.namespaces,
                  "--ros2: a vehicle namespace to serve (repeatable; the vehicle id)");
   app.add_option("--frame-id", options.frame_id, "--ros2: the map frame of odometry and paths")

@@ -45,8 +45,12 @@ class GuidanceServer {
   }
 
   void run() {
-    spdlog::info("guidance_server: {} on domain {}, {}", options_.process.dds,
-                 options_.process.domain, options_.process.lockstep ? "lock-step" : "real time");
+    spdlog::info(
+        "guidance_server: {} on domain {}, {}, up to {} vehicles, sessions close after {} s "
+        "without NavState",
+        options_.process.dds, options_.process.domain,
+        options_.process.lockstep ? "lock-step" : "real time", options_.max_vehicles,
+        options_.session_timeout);
     double next_tick = process::monotonic_seconds() + options_.ts;
     while (!process::stop_requested()) {
       wakeup_.wait(10ms);
@@ -69,13 +73,16 @@ class GuidanceServer {
       const double now = process::monotonic_seconds();
       if (now >= next_tick) {
         next_tick += options_.ts * std::ceil((now - next_tick) / options_.ts + 1e-9);
+        close_idle_sessions(round_start);
         for (const msg::YawRateReference& ref : service_.stale_references(round_start)) {
           write(ref);
         }
       }
       publish_status(false);
+      log_capacity(false);
     }
     publish_status(true);
+    log_capacity(true);
   }
 
  private:
@@ -101,6 +108,49 @@ class GuidanceServer {
       spdlog::warn("guidance_server: {}: {} refused", nav.vehicle_id, frame_problem_);
       return false;
     }
+  }
+
+  /// Sessions silent for --session-timeout end: their instances of the
+  /// reference, estimate and Status topics are unregistered, so that no
+  /// writer or reader keeps a vehicle that left (or never was).
+  void close_idle_sessions(double now) {
+    for (const std::string& id : service_.close_idle_sessions(now)) {
+      msg::YawRateReference ref;
+      ref.vehicle_id = id;
+      unregister(references_, ref);
+      if (estimates_) {
+        msg::CurrentEstimate estimate;
+        estimate.vehicle_id = id;
+        unregister(estimates_, estimate);
+      }
+      status_.unregister(id);
+    }
+  }
+
+  template <class T>
+  static void unregister(dds::Writer<T>& writer, const T& key) {
+    try {
+      writer.unregister(key);
+    } catch (const std::exception& error) {
+      // Never written (a vehicle that sent no NavState): nothing to free.
+      spdlog::debug("guidance_server: '{}' on {} not unregistered: {}", key.vehicle_id,
+                    writer.topic(), error.what());
+    }
+  }
+
+  /// What capacity did since the last line, once a minute or at the end.
+  void log_capacity(bool force) {
+    const guidance_service::CapacityCounters c = service_.capacity();
+    if (!force && c.refused == logged_capacity_.refused && c.expired == logged_capacity_.expired)
+      return;
+    const double now = process::monotonic_seconds();
+    if (!force && now - last_capacity_log_ < 60.0) return;
+    last_capacity_log_ = now;
+    logged_capacity_ = c;
+    spdlog::info(
+        "guidance_server: capacity: {} of {} sessions open, {} new vehicles refused, {} "
+        "sessions closed for silence",
+        c.sessions, c.max_vehicles, c.refused, c.expired);
   }
 
   /// The reference in the navigation's heading convention.
@@ -156,6 +206,8 @@ class GuidanceServer {
   navigation::NavFrame frame_{options_.nav_frame};
   std::uint64_t frame_rejections_ = 0;
   std::string frame_problem_;
+  guidance_service::CapacityCounters logged_capacity_;
+  double last_capacity_log_ = -1e9;
 };
 
 }  // namespace

@@ -25,6 +25,10 @@ guidance_service::GuidanceServiceOptions service_options(const ServerOptions& o)
     s.mpc_defaults.ipopt.max_solve_time = mpc::IpoptSettings{}.max_solve_time;
   if (preset.current_estimation) s.estimator_defaults = preset.current_estimator;
   s.detect_stale = true;
+  s.max_vehicles = o.max_vehicles;
+  // The ROS 2 profile serves the namespaces it was started with: their
+  // sessions (and the parameters file's configuration) live as long as it.
+  s.session_timeout = o.process.ros2 ? 0.0 : o.session_timeout;
   s.stale_after = o.stale_after >= 0.0
                       ? o.stale_after
                       : (o.process.lockstep ? kStaleAfterLockstep : kStaleAfterRealTime);

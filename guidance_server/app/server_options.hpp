@@ -17,6 +17,10 @@ struct ServerOptions {
   std::string vehicle;        ///< native: empty serves every vehicle
   double stale_after = -1.0;  ///< < 0: the mode's default (real time 0.5 s, lock-step 2 s)
   double ts = 0.125;
+  /// The stated fleet: sessions at most; a new vehicle beyond it is refused.
+  std::size_t max_vehicles = 64;
+  /// s without a NavState before a vehicle's session closes (native topics).
+  double session_timeout = 60.0;
   std::string preset = "mission";  ///< the guidance settings of vehicles without a GuidanceConfig
   /// How NavState reports positions and headings (--nav-frame, --heading,
   /// --datum; docs/navigation.md): turned into the local ENU frame on input,

@@ -101,7 +101,7 @@ TEST(DdsQos, RejectsBadProfiles) {
   qos.deadline = std::numeric_limits<double>::quiet_NaN();
   expect_input_error("qos.deadline", [&] { validate(qos); });
   qos = QosProfile{};
-  qos.max_instances = 0;
+  qos.max_instances = -1;  // 0 is unlimited, the default
   expect_input_error("qos.max_instances", [&] { validate(qos); });
 }
 

@@ -45,3 +45,17 @@ target_include_directories(test_system_health PRIVATE ${PROJECT_SOURCE_DIR}/test
 mpcg_set_warnings(test_system_health)
 set_target_properties(test_system_health PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_system_health DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)
+
+# test_system_capacity.cpp: issue 17's flood of vehicle ids (a plain Cyclone
+# C participant, plain_flood_writer.hpp) beside one real vehicle, with the
+# server on Cyclone and on Fast DDS; fixed domains 4 and 5.
+add_executable(test_system_capacity test_system_capacity.cpp)
+target_link_libraries(test_system_capacity PRIVATE mpcg_process mpcg_idl_cyclone
+                                                   nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_system_capacity PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
+                                                        MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_system_capacity mpcg guidance_server low_level_controller)
+target_include_directories(test_system_capacity PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
+mpcg_set_warnings(test_system_capacity)
+set_target_properties(test_system_capacity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_system_capacity DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "mpcg/common/input_error.hpp"
@@ -12,14 +13,54 @@ namespace mpcg::guidance_service {
 GuidanceService::GuidanceService(GuidanceServiceOptions options) : options_(std::move(options)) {
   mpc::validate(options_.mpc_defaults);
   require_positive("stale_after", options_.stale_after);
+  if (options_.max_vehicles < 1) throw InputError("max-vehicles", "must be >= 1, got 0");
+  require_non_negative("session-timeout", options_.session_timeout);
 }
 
 GuidanceService::~GuidanceService() = default;
 
-VehicleSession& GuidanceService::session(const std::string& vehicle_id) {
+namespace {
+
+// A flood of bad messages (thousands of vehicle ids, each line different)
+// gets this many lines a second, then a count of the ones left out.
+constexpr int kLogLinesPerSecond = 5;
+
+double log_clock() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+VehicleSession* GuidanceService::open_session(const std::string& vehicle_id,
+                                              const std::string& what) {
+  const auto found = sessions_.find(vehicle_id);
+  if (found != sessions_.end()) return found->second.get();
+  if (sessions_.size() >= options_.max_vehicles) {
+    ++capacity_.refused;
+    reject(vehicle_id, what,
+           "new vehicle refused: " + std::to_string(options_.max_vehicles) +
+               " vehicles served already (--max-vehicles; " + std::to_string(capacity_.refused) +
+               " refused so far)");
+    return nullptr;
+  }
   auto& slot = sessions_[vehicle_id];
-  if (!slot) slot = std::make_unique<VehicleSession>(vehicle_id, options_);
-  return *slot;
+  slot = std::make_unique<VehicleSession>(vehicle_id, options_);
+  return slot.get();
+}
+
+bool GuidanceService::log_allowed() {
+  const double now = log_clock();
+  if (now - log_window_start_ >= 1.0) {
+    log_window_start_ = now;
+    log_lines_ = 0;
+  }
+  if (log_lines_ >= kLogLinesPerSecond) {
+    ++log_suppressed_;
+    return false;
+  }
+  ++log_lines_;
+  return true;
 }
 
 void GuidanceService::reject(const std::string& vehicle_id, const std::string& what,
@@ -34,12 +75,17 @@ void GuidanceService::reject(const std::string& vehicle_id, const std::string& w
   }
   // A sender repeating the same bad message at 8 Hz gets one line, then one
   // per hundred repeats, not a flood.
+  // Many different ones (a flood of vehicle ids) get a few lines a second.
   repeats_ = text == last_logged_ ? repeats_ + 1 : 0;
-  if (repeats_ % 100 == 0) {
-    spdlog::warn("guidance: vehicle '{}': {}{}", vehicle_id, text,
-                 repeats_ ? " (repeated " + std::to_string(repeats_) + " times)" : "");
-  }
   last_logged_ = text;
+  if (repeats_ % 100 != 0 || !log_allowed()) return;
+  std::string suffix;
+  if (repeats_) suffix += " (repeated " + std::to_string(repeats_) + " times)";
+  if (log_suppressed_) {
+    suffix += " (" + std::to_string(log_suppressed_) + " rejection lines left out before)";
+    log_suppressed_ = 0;
+  }
+  spdlog::warn("guidance: vehicle '{}': {}{}", vehicle_id, text, suffix);
 }
 
 const VehicleSession* GuidanceService::find(const std::string& vehicle_id) const {
@@ -61,7 +107,10 @@ bool GuidanceService::on_mission(const msg::Mission& mission) {
     reject(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id), error.what());
     return false;
   }
-  VehicleSession& vehicle = session(mission.vehicle_id);
+  VehicleSession* opened =
+      open_session(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id));
+  if (!opened) return false;
+  VehicleSession& vehicle = *opened;
   vehicle.set_mission(mission, std::move(*path));
   ++vehicle.counters.received;
   ++total_.received;
@@ -80,7 +129,10 @@ bool GuidanceService::on_config(const msg::GuidanceConfig& config) {
     reject(config.vehicle_id, "GuidanceConfig " + std::to_string(config.config_id), error.what());
     return false;
   }
-  VehicleSession& vehicle = session(config.vehicle_id);
+  VehicleSession* opened =
+      open_session(config.vehicle_id, "GuidanceConfig " + std::to_string(config.config_id));
+  if (!opened) return false;
+  VehicleSession& vehicle = *opened;
   vehicle.set_config(config, settings, estimator);
   ++vehicle.counters.received;
   ++total_.received;
@@ -159,6 +211,35 @@ std::vector<msg::YawRateReference> GuidanceService::stale_references(double now)
       total_.last_problem = vehicle->counters.last_problem;
     }
   }
+  return out;
+}
+
+std::vector<std::string> GuidanceService::close_idle_sessions(double now) {
+  std::vector<std::string> closed;
+  if (options_.session_timeout <= 0.0) return closed;
+  for (auto it = sessions_.begin(); it != sessions_.end();) {
+    const double silence = it->second->silence(now);
+    if (silence <= options_.session_timeout) {
+      ++it;
+      continue;
+    }
+    ++capacity_.expired;
+    total_.last_problem = "session of '" + it->first + "' closed: no NavState for " +
+                          std::to_string(options_.session_timeout) + " s";
+    if (log_allowed()) {
+      spdlog::warn("guidance: vehicle '{}': no NavState for {:.1f} s: session closed ({} so far)",
+                   it->first, silence, capacity_.expired);
+    }
+    closed.push_back(it->first);
+    it = sessions_.erase(it);
+  }
+  return closed;
+}
+
+CapacityCounters GuidanceService::capacity() const {
+  CapacityCounters out = capacity_;
+  out.sessions = sessions_.size();
+  out.max_vehicles = options_.max_vehicles;
   return out;
 }
 

@@ -211,7 +211,13 @@ msg::YawRateReference VehicleSession::safe_reference(const msg::NavState& nav,
   return ref;
 }
 
+double VehicleSession::silence(double now) {
+  if (!heard_at_) heard_at_ = now;
+  return now - *heard_at_;
+}
+
 msg::YawRateReference VehicleSession::answer(const msg::NavState& nav, double now) {
+  heard_at_ = now;
   if (last_nav_ && same_sample(*last_nav_, nav)) {
     // A lock-step repeat: the vehicle is alive, waiting for its command.
     last_nav_time_ = now;

@@ -42,6 +42,9 @@ class VehicleSession {
   /// A safe reference if the NavState has gone stale at `now`.
   std::optional<msg::YawRateReference> stale_reference(double now);
   bool degraded() const { return stale_ || failing_; }
+  /// s at `now` since the last NavState answered (none yet: since the
+  /// first call).
+  double silence(double now);
 
   Counters counters;
 
@@ -74,6 +77,7 @@ class VehicleSession {
   std::optional<msg::NavState> last_nav_;
   msg::YawRateReference last_reference_;
   double last_nav_time_ = 0.0;
+  std::optional<double> heard_at_;  // the last NavState answered, or the first silence()
   // The newest seq answered (not reset with the guidance: late samples stay late).
   std::optional<std::uint64_t> newest_seq_;
   // Guidance time: the stamps, with the clock's steps taken out (see guidance_time).

@@ -135,10 +135,15 @@ QosPtr make_qos(const QosProfile& profile, bool writer) {
   // Plain CDR (XCDR1): the only encoding Fast DDS 2.9 speaks.
   dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos.get(), 1, &xcdr1);
-  if (!writer) {
-    dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, profile.max_instances,
-                             profile.history_depth);
-  }
+  // Explicit, on both sides: keep-last depth per key, max_instances keys
+  // (0: unlimited) and the samples they make (qos.hpp: why readers take
+  // every key).
+  const std::int32_t instances =
+      profile.max_instances > 0 ? profile.max_instances : DDS_LENGTH_UNLIMITED;
+  const std::int32_t samples = profile.max_instances > 0
+                                   ? profile.max_instances * profile.history_depth
+                                   : DDS_LENGTH_UNLIMITED;
+  dds_qset_resource_limits(qos.get(), samples, instances, profile.history_depth);
   if (writer) {
     // Deleting a writer unregisters its instances, it does not dispose them
     // (Cyclone's default would), the same as the Fast DDS writers here.
@@ -242,6 +247,14 @@ class CycloneWriter final : public WriterBackend {
     if (rc < 0) fail("dispose on '" + topic() + "' failed", rc);
   }
 
+  void unregister(const void* sample) override {
+    C c{};
+    CycloneScratch scratch;
+    to_c(*static_cast<const Msg*>(sample), c, scratch);
+    const dds_return_t rc = dds_unregister_instance(writer_, &c);
+    if (rc < 0) fail("unregister on '" + topic() + "' failed", rc);
+  }
+
  protected:
   WriterStatus middleware_status() const override {
     WriterStatus status;
@@ -282,6 +295,15 @@ class CycloneWriter final : public WriterBackend {
 
 // ------------------------------------------------------------------ reader
 
+/// Samples per dds_take: every key's depth when the keys are few, else
+/// chunks (a take loops until the reader is empty).
+std::size_t take_batch(const QosProfile& profile) {
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t depth = static_cast<std::size_t>(profile.history_depth);
+  if (profile.max_instances <= 0) return std::max(kChunk, depth);
+  return std::min(std::max(kChunk, depth), static_cast<std::size_t>(profile.max_instances) * depth);
+}
+
 template <class Msg>
 class CycloneReader final : public ReaderBackend {
  public:
@@ -291,8 +313,7 @@ class CycloneReader final : public ReaderBackend {
                 const QosProfile& profile)
       : ReaderBackend(topic, participant->event_sink()),
         participant_(std::move(participant)),
-        batch_(static_cast<std::size_t>(profile.max_instances) *
-               static_cast<std::size_t>(profile.history_depth)) {
+        batch_(take_batch(profile)) {
     const dds_entity_t t =
         participant_->topic(MessageTraits<Msg>::kType, topic, CycloneType<Msg>::descriptor());
     const QosPtr qos = make_qos(profile, false);
@@ -319,14 +340,20 @@ class CycloneReader final : public ReaderBackend {
     std::lock_guard<std::mutex> fetch_lock(fetch_mutex_);
     std::vector<void*>& buffer = buffer_;
     std::vector<dds_sample_info_t>& infos = infos_;
-    buffer.resize(batch_);
-    infos.resize(batch_);
-    const auto max = static_cast<std::uint32_t>(batch_);
+    std::size_t size = batch_;
     for (;;) {
-      std::fill(buffer.begin(), buffer.end(), nullptr);
-      const dds_return_t n = take ? dds_take(reader_, buffer.data(), infos.data(), batch_, max)
-                                  : dds_read(reader_, buffer.data(), infos.data(), batch_, max);
+      buffer.assign(size, nullptr);
+      infos.resize(size);
+      const auto max = static_cast<std::uint32_t>(size);
+      const dds_return_t n = take ? dds_take(reader_, buffer.data(), infos.data(), size, max)
+                                  : dds_read(reader_, buffer.data(), infos.data(), size, max);
       if (n < 0) fail((take ? "take on '" : "read on '") + topic() + "' failed", n);
+      if (!take && static_cast<std::size_t>(n) == size) {
+        // read() returns every sample held: again with room for more.
+        dds_return_loan(reader_, buffer.data(), n);
+        size *= 2;
+        continue;
+      }
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
         const C& received = *static_cast<const C*>(buffer[static_cast<std::size_t>(i)]);
@@ -343,7 +370,7 @@ class CycloneReader final : public ReaderBackend {
         samples.push_back(std::move(sample));
       }
       if (n > 0) dds_return_loan(reader_, buffer.data(), n);
-      if (!take || static_cast<std::size_t>(n) < batch_) break;
+      if (!take || static_cast<std::size_t>(n) < size) break;
     }
   }
 

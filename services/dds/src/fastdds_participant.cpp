@@ -208,11 +208,15 @@ void apply_common(const QosProfile& profile, EndpointQos& qos) {
   qos.liveliness().announcement_period = profile.liveliness_lease > 0.0
                                              ? to_duration(0.4 * profile.liveliness_lease)
                                              : frtps::c_TimeInfinite;
-  // The defaults (10 instances, 5000 samples) are too small for a fleet.
-  qos.resource_limits().max_instances = profile.max_instances;
+  // The defaults (10 instances, 5000 samples) are too small for a fleet:
+  // max_instances keys (0: unlimited, Fast DDS's <= 0; qos.hpp: why readers
+  // take every key), keep-last depth each, and the samples they make.
+  const bool unlimited = profile.max_instances <= 0;
+  qos.resource_limits().max_instances = unlimited ? 0 : profile.max_instances;
   qos.resource_limits().max_samples_per_instance = profile.history_depth;
-  qos.resource_limits().max_samples = profile.max_instances * profile.history_depth;
-  qos.resource_limits().allocated_samples = std::min(100, qos.resource_limits().max_samples);
+  qos.resource_limits().max_samples = unlimited ? 0 : profile.max_instances * profile.history_depth;
+  qos.resource_limits().allocated_samples =
+      unlimited ? 100 : std::min(100, qos.resource_limits().max_samples);
   // No zero-copy data sharing through /dev/shm: UDP only, as configured.
   qos.data_sharing().off();
   qos.endpoint().history_memory_policy = frtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
@@ -232,7 +236,9 @@ fdds::DataReaderQos reader_qos(fdds::Subscriber* subscriber, const QosProfile& p
   fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
   apply_common(profile, qos);
   // read() must see every instance, not the default first 32 samples.
-  qos.reader_resource_limits().max_samples_per_read = qos.resource_limits().max_samples;
+  constexpr std::int32_t kUnlimitedRead = 1 << 20;
+  qos.reader_resource_limits().max_samples_per_read =
+      qos.resource_limits().max_samples > 0 ? qos.resource_limits().max_samples : kUnlimitedRead;
   return qos;
 }
 
@@ -382,6 +388,15 @@ class FastDdsWriter final : public WriterBackend {
     const ReturnCode_t rc = writer_->dispose(&generated, fdds::HANDLE_NIL);
     if (rc != ReturnCode_t::RETCODE_OK) {
       fail("dispose on '" + topic() + "' failed (code " + std::to_string(rc()) + ")");
+    }
+  }
+
+  void unregister(const void* sample) override {
+    Generated generated;
+    to_fast(*static_cast<const Msg*>(sample), generated);
+    const ReturnCode_t rc = writer_->unregister_instance(&generated, fdds::HANDLE_NIL);
+    if (rc != ReturnCode_t::RETCODE_OK) {
+      fail("unregister on '" + topic() + "' failed (code " + std::to_string(rc()) + ")");
     }
   }
 

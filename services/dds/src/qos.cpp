@@ -60,8 +60,9 @@ void validate(const QosProfile& qos) {
   if (qos.history_depth < 1) {
     throw InputError("qos.history_depth", "must be >= 1, got " + std::to_string(qos.history_depth));
   }
-  if (qos.max_instances < 1) {
-    throw InputError("qos.max_instances", "must be >= 1, got " + std::to_string(qos.max_instances));
+  if (qos.max_instances < 0) {
+    throw InputError("qos.max_instances",
+                     "must be >= 0 (0: unlimited), got " + std::to_string(qos.max_instances));
   }
   require_non_negative("qos.deadline", qos.deadline);
   require_non_negative("qos.liveliness_lease", qos.liveliness_lease);

@@ -173,7 +173,6 @@ dds::QosProfile stream_qos(const dds::Participant& participant, dds::MessageType
   dds::QosProfile qos = participant.default_qos(type);
   if (keep_every_sample) {
     qos.history_depth = 256;
-    qos.max_instances = 64;  // a reader's take buffer is instances x depth
   }
   return qos;
 }
@@ -228,6 +227,17 @@ StatusPublisher::StatusPublisher(dds::Participant& participant, std::string proc
 
 bool StatusPublisher::due() const {
   return monotonic_seconds() - last_ >= 1.0;
+}
+
+void StatusPublisher::unregister(const std::string& vehicle_id) {
+  msg::Status key;
+  key.vehicle_id = vehicle_id;
+  key.process = process_;
+  try {
+    writer_.unregister(key);
+  } catch (const std::exception& error) {
+    spdlog::warn("{}: Status of '{}' not unregistered: {}", process_, vehicle_id, error.what());
+  }
 }
 
 void StatusPublisher::mark_published() {

@@ -31,6 +31,17 @@
 //   progress is never lost, and a vehicle blown towards a later leg of a
 //   lawnmower does not skip to it).
 //
+// Capacity (docs/reliability.md, "Capacity"): at most max_vehicles
+// sessions. A Mission or GuidanceConfig that would open one more is refused
+// (counted in rejected and CapacityCounters::refused, logged at most a few
+// lines a second), so a flood of vehicle ids costs a map lookup per message
+// and never memory. close_idle_sessions() closes a session that answered no
+// NavState for session_timeout (a vehicle that never sent one: from the
+// first pass after its session opened): no more stale references for it,
+// its mission and solver freed; a vehicle that comes back needs its mission
+// again. A session holds one mission (at most msg::kMaxWaypoints waypoints),
+// one configuration and one solver, so memory is bounded per vehicle.
+//
 // NavState that arrives overtaken by a newer one (delayed, reordered; at
 // most VehicleSession::kLateWindow samples back) is dropped and counted
 // (Counters::late, rejected); further back means the source restarted. A
@@ -68,6 +79,21 @@ struct GuidanceServiceOptions {
   /// unanswered NavState every few ms, and a repeat counts as a sign of life).
   bool detect_stale = true;
   checks::NavLimits nav_limits;
+  /// Sessions at most (the stated fleet, guidance_server --max-vehicles).
+  std::size_t max_vehicles = 64;
+  /// s on the caller's clock without an answered NavState before
+  /// close_idle_sessions() closes a session; 0: never.
+  double session_timeout = 60.0;
+};
+
+/// What capacity did: the sessions open, the new vehicles refused, the
+/// sessions closed for silence (guidance_server logs them; `rejected` of
+/// Counters includes `refused`).
+struct CapacityCounters {
+  std::size_t sessions = 0;
+  std::size_t max_vehicles = 0;
+  std::uint64_t refused = 0;  ///< Missions and GuidanceConfigs of vehicles beyond capacity
+  std::uint64_t expired = 0;  ///< sessions closed by close_idle_sessions
 };
 
 class VehicleSession;
@@ -99,6 +125,12 @@ class GuidanceService {
   /// NavState is older than stale_after at `now`; call it once per Ts.
   std::vector<msg::YawRateReference> stale_references(double now);
 
+  /// Closes the sessions silent for session_timeout at `now` and returns
+  /// their ids (the adapter unregisters their instances); call it once per
+  /// Ts. O(sessions).
+  std::vector<std::string> close_idle_sessions(double now);
+  CapacityCounters capacity() const;
+
   /// Totals over every vehicle and the messages no vehicle could be named for.
   const Counters& counters() const { return total_; }
   /// One vehicle's counters (zeros for an unknown id).
@@ -108,7 +140,9 @@ class GuidanceService {
   bool degraded() const;
 
  private:
-  VehicleSession& session(const std::string& vehicle_id);
+  /// The vehicle's session, opened if there is room; nullptr (refused,
+  /// counted, logged) if not.
+  VehicleSession* open_session(const std::string& vehicle_id, const std::string& what);
   const VehicleSession* find(const std::string& vehicle_id) const;
   void check_turns(const msg::GuidanceConfig& config, const mpc::MpcSettings& settings,
                    bool estimation) const;
@@ -119,6 +153,13 @@ class GuidanceService {
   Counters total_;
   std::string last_logged_;
   std::uint64_t repeats_ = 0;
+  CapacityCounters capacity_;
+  // Log lines of rejections in the current second, and those left out.
+  double log_window_start_ = -1.0;
+  int log_lines_ = 0;
+  std::uint64_t log_suppressed_ = 0;
+
+  bool log_allowed();
 };
 
 }  // namespace mpcg::guidance_service

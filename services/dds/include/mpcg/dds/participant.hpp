@@ -185,6 +185,13 @@ class Writer {
     validate_bounds(sample);
     backend().dispose(&sample);
   }
+  /// Unregisters the instance with the key fields of `sample`: this writer
+  /// frees it, and readers free theirs once no writer has it (a closed
+  /// vehicle session); writing the key again registers it afresh.
+  void unregister(const T& sample) {
+    validate_bounds(sample);
+    backend().unregister(&sample);
+  }
 
   WriterStatus status() const { return backend().status(); }
   std::uint32_t matched_readers() const { return status().matched_readers; }

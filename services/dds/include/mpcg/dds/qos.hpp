@@ -21,7 +21,14 @@ struct QosProfile {
   double deadline = 0.0;           ///< s, per instance; 0 = none (infinite)
   double liveliness_lease = 0.0;   ///< s, automatic liveliness; 0 = infinite
   double max_blocking_time = 0.1;  ///< s, reliable writers
-  int max_instances = 1024;        ///< keys per writer/reader (Fast DDS limit)
+  /// Keys (vehicle ids) a writer or reader holds; 0 = unlimited, the
+  /// default. A reliable reader at its instance limit does not drop a sample
+  /// of one more key, it refuses it and the writer repeats it, and Cyclone
+  /// retries it on the thread that delivers every other writer's data too:
+  /// one peer writing more keys than the limit blinds the reader for all
+  /// (issue 17). So readers take every key and the services bound what
+  /// they keep (guidance_server --max-vehicles, docs/reliability.md).
+  int max_instances = 0;
 };
 
 /// The timing the default profiles are derived from.

@@ -157,6 +157,9 @@ class StatusPublisher {
                msg::ProcessState state, bool force = false);
   /// True once per second: call publish() for each key then.
   bool due() const;
+  /// A vehicle no longer reported (its session closed): its Status
+  /// instance unregistered, so neither side keeps it.
+  void unregister(const std::string& vehicle_id);
   void mark_published();
 
  private:

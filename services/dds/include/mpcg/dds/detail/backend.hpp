@@ -62,6 +62,7 @@ class WriterBackend {
   /// `sample` points at the writer's plain message type, bounds checked.
   virtual void write(const void* sample) = 0;
   virtual void dispose(const void* sample) = 0;
+  virtual void unregister(const void* sample) = 0;
   /// The middleware's counters and the ones kept here.
   WriterStatus status() const;
   const std::string& topic() const { return entity_.topic(); }
