@@ -19,6 +19,6 @@ target_link_libraries(bench_capacity_flood PRIVATE mpcg_process mpcg_idl_cyclone
                                                    nlohmann_json::nlohmann_json GTest::gtest)
 target_compile_definitions(bench_capacity_flood PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>")
 target_include_directories(bench_capacity_flood PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(bench_capacity_flood guidance_server low_level_controller)
+add_dependencies(bench_capacity_flood mpcg guidance_server low_level_controller)
 mpcg_set_warnings(bench_capacity_flood)
 set_target_properties(bench_capacity_flood PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

@@ -3,7 +3,8 @@
 // (tests/benchmarks/bench_capacity_flood.cpp, 30 s): guidance_server and
 // low_level_controller run as processes; a plain Cyclone participant
 // (plain_flood_writer.hpp) sends a Mission for each of `ids` fake vehicles
-// and their NavStates; the test itself is the real vehicle, a kinematic
+// and their NavStates; `mpcg record` records the real vehicle through the
+// flood; the test itself is the real vehicle, a kinematic
 // boat in real time (Ts = 0.125 s) on the project's layer, flying a
 // two-leg mission by the references it gets.
 #pragma once
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <set>
 #include <string>
@@ -97,6 +99,8 @@ inline FloodResult run_capacity_flood(const FloodSettings& s) {
   std::uint64_t first_flood_seq = 0, last_flood_seq = 0;
   std::atomic<bool> flooding{false}, stop_flood{false};
   std::thread flood;
+  std::optional<process::ChildProcess> recorder;
+  const double record_seconds = s.seconds - 3.0;
   auto next = steady_clock::now();
   for (;;) {
     const double t = now_s();
@@ -143,6 +147,12 @@ inline FloodResult run_capacity_flood(const FloodSettings& s) {
       flood_start = t;
       first_flood_seq = seq;
       flooding = true;
+      std::vector<std::string> record_argv = {test::bin("mpcg"), "record",
+                                              "--vehicle",       "real",
+                                              "--duration",      std::to_string(record_seconds),
+                                              "--out",           (s.dir / "record").string()};
+      record_argv.insert(record_argv.end(), dds_flags.begin(), dds_flags.end());
+      recorder.emplace("recorder", record_argv, (s.dir / "recorder.log").string());
       flood = std::thread([&] {
         PlainCycloneFlood writer(s.domain);
         std::vector<std::string> ids;
@@ -178,6 +188,12 @@ inline FloodResult run_capacity_flood(const FloodSettings& s) {
   if (flood_start < 0.0) result.longest_unanswered = 1 << 20;
   (void)flood_end;
   result.server_alive = server.running();
+  if (recorder) {
+    const std::optional<int> status = recorder->wait_for(10s);
+    result.recorder_status = status ? *status : -1;
+    if (!status) recorder->stop();
+    result.recorded_rows = test::read_log(s.dir / "record" / "log.csv").size();
+  }
   stop_flood = true;
   if (flood.joinable()) flood.join();
   controller.stop();

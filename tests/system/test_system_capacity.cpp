@@ -2,7 +2,8 @@
 // writes Missions and NavStates for 1100 fake vehicle ids beside one real
 // vehicle in real time. guidance_server (--max-vehicles 8, --session-timeout
 // 4) keeps answering the real vehicle within 2 samples, its mission goes on
-// to its second leg, low_level_controller keeps commanding it, and every
+// to its second leg, low_level_controller keeps commanding it, `mpcg record`
+// records it and finishes, and every
 // fake id is refused (1100 - 7) or its session closed for silence (7), and
 // counted. On today's main the readers' 1024-instance limit blinded both
 // processes for as long as the flood's writer lived. Fixed domains 4 and 5
@@ -50,6 +51,9 @@ TEST_P(Capacity, AFloodOfVehicleIdsIsRefusedOrExpiredAndTheRealVehicleFlies) {
   EXPECT_GE(r.last_line, 1) << "the real vehicle's mission did not reach its second leg";
   // The controller was not blinded: a tracking command for most samples.
   EXPECT_GE(r.commands, r.real_sent / 2) << test::file_text(settings.dir / "controller.log");
+  // The recorder was not blinded: it finished on time with about 11 s of rows.
+  EXPECT_EQ(r.recorder_status, 0) << test::file_text(settings.dir / "recorder.log");
+  EXPECT_GE(r.recorded_rows, 70u) << test::file_text(settings.dir / "recorder.log");
   // 7 fake ids took the free room (8 sessions with the real one), fell
   // silent after 3 s and were closed 4 s later; the other 1093 were refused,
   // each once (its one Mission); the real vehicle's session is the one left.
