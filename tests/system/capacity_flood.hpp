@@ -53,6 +53,8 @@ struct FloodResult {
   std::uint64_t commands = 0;         ///< its ActuatorCommands (tracking) in the flood
   double max_rss_mb = 0.0;            ///< guidance_server's, sampled every Ts
   double start_rss_mb = 0.0;          ///< before the flood
+  int recorder_status = -1;           ///< `mpcg record --duration`'s exit (-1: still running)
+  std::size_t recorded_rows = 0;      ///< its log.csv rows
   // The server's final capacity line.
   long sessions = -1, refused = -1, expired = -1;
 };
