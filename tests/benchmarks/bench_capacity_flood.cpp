@@ -3,7 +3,7 @@
 // (tests/system/capacity_flood.hpp), printing the real vehicle's longest
 // reference gap, guidance_server's RSS and what capacity did. Run by hand:
 //   build/tests/bench_capacity_flood --ids 5000 --seconds 30
-// [--vendor cyclone|fastdds] [--max-vehicles 8] [--session-timeout 4]
+// [--vendor cyclone|fastdds] [--client cyclone|fastdds] [--max-vehicles 8] [--session-timeout 4]
 // [--nav-rate 2] [--nav-seconds 3] [--domain 6] (domains 6 and 7 are its).
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
       s.server_vendor = value;
       s.client_vendor =
           s.server_vendor == "cyclone" ? dds::Vendor::kFastDds : dds::Vendor::kCyclone;
+    } else if (flag == "--client") {
+      // The real vehicle's vendor (default: the other one than the server's).
+      s.client_vendor =
+          std::string(value) == "cyclone" ? dds::Vendor::kCyclone : dds::Vendor::kFastDds;
     } else if (flag == "--max-vehicles") {
       s.max_vehicles = static_cast<std::size_t>(std::atol(value));
     } else if (flag == "--session-timeout") {
