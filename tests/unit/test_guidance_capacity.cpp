@@ -92,7 +92,7 @@ TEST(GuidanceCapacity, AClosedSessionGetsNoMoreStaleReferences) {
     service.on_nav_state(nav_of(id, 0), 10.0);
   }
   EXPECT_EQ(service.stale_references(11.0).size(), 3u);
-  service.on_nav_state(nav_of("a", 1), 14.0);  // a comes back
+  service.on_nav_state(nav_of("a", 1), 14.0);               // a comes back
   EXPECT_EQ(service.close_idle_sessions(15.5).size(), 2u);  // b and c: 5.5 s
   const std::vector<msg::YawRateReference> stale = service.stale_references(15.5);
   ASSERT_EQ(stale.size(), 1u);
