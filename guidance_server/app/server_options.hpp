@@ -25,6 +25,10 @@ struct ServerOptions {
   std::vector<guidance_service::VehicleProgress> resume;
   /// The plausibility gate on NavState positions (--max-ground-speed, --position-tolerance).
   navigation::PositionGateSettings position_gate;
+  /// The stated fleet: sessions at most; a new vehicle beyond it is refused.
+  std::size_t max_vehicles = 128;
+  /// s without a NavState before a vehicle's session closes (native topics).
+  double session_timeout = 60.0;
   std::string preset = "mission";  ///< the guidance settings of vehicles without a GuidanceConfig
   /// How NavState reports positions and headings (--nav-frame, --heading,
   /// --datum; docs/navigation.md): turned into the local ENU frame on input,

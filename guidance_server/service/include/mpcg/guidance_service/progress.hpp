@@ -2,7 +2,7 @@
 // --state-file so that a restarted server goes on with the active segment
 // (not the nearest one: on an out-and-back mission the nearest segment is
 // often the wrong leg). The solver, d_int and the current estimate restart,
-// as after any restart of the guidance (docs/reliability.md section 8).
+// as after any restart of the guidance (docs/reliability.md section 9).
 #pragma once
 
 #include <cstddef>
