@@ -59,6 +59,9 @@ mpcg_add_unit_test(test_messages SOURCES unit/test_messages.cpp LIBS mpcg_checks
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service)
 mpcg_add_unit_test(test_low_level_service SOURCES unit/test_low_level_service.cpp LIBS mpcg_low_level_service)
 mpcg_add_unit_test(test_message_checks SOURCES unit/test_message_checks.cpp LIBS mpcg_checks)
+# Issue 17 items 1, 7: every topic number within the ranges the command line uses.
+mpcg_add_unit_test(test_topic_ranges SOURCES unit/test_topic_ranges.cpp
+                   LIBS mpcg_checks mpcg_scenario)
 mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cpp LIBS mpcg_vehicle_service)
 mpcg_add_unit_test(test_ros2_profile SOURCES unit/test_ros2_profile.cpp LIBS mpcg_ros2)
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
@@ -94,6 +97,8 @@ mpcg_add_integration_test(test_cli_inputs test_cli_inputs.cpp RUNS_MPCG
                           DEFINITIONS MPCG_VERSION="${PROJECT_VERSION}"
                                       MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_inputs guidance_server low_level_controller vehicle_sim)
+# Issue 17 item 1: horizons, durations and sample times no run can afford.
+mpcg_add_integration_test(test_cli_limits test_cli_limits.cpp RUNS_MPCG)
 mpcg_add_integration_test(test_estimate_wire test_estimate_wire.cpp
                           LIBS mpcg_guidance_service mpcg_simulation)
 mpcg_add_integration_test(test_experiments test_experiments.cpp LIBS mpcg_simulation

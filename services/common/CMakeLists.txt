@@ -1,3 +1,3 @@
-add_library(mpcg_common src/input_error.cpp src/parse.cpp)
+add_library(mpcg_common src/input_error.cpp src/parse.cpp src/range.cpp)
 target_include_directories(mpcg_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 mpcg_set_warnings(mpcg_common)

@@ -37,7 +37,7 @@ TEST(CliInputs, SimulateRefusesValuesOutOfTheirRange) {
            {"--rmax-deg", "1e9", "rmax-deg: must be in (0, 180] deg/s, got 1000000000"},
            {"--U", "1000", "U: must be in (0, 10] m/s, got 1000"},
            {"--d0", "1e9", "d0: must be in [-1000, 1000] m, got 1000000000"},
-           {"--Tp", "1e6", "Tp: must be in (0, 300] s, got 1000000"}}) {
+           {"--Tp", "1e6", "Tp: must be in [0.1, 300] s, got 1000000"}}) {
     const Outcome outcome =
         run_mpcg("simulate --duration 1 --out /nonexistent/never " + flag + " " + value);
     EXPECT_EQ(outcome.status, 2) << flag << ": " << outcome.output;

@@ -45,3 +45,17 @@ target_include_directories(test_system_health PRIVATE ${PROJECT_SOURCE_DIR}/test
 mpcg_set_warnings(test_system_health)
 set_target_properties(test_system_health PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_system_health DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)
+
+# test_system_limits.cpp (issue 17 items 1, 7): out-of-range GuidanceConfig and
+# Mission from a plain Cyclone C participant (plain_config_writer.hpp) beside
+# a real vehicle; fixed domain 1.
+add_executable(test_system_limits test_system_limits.cpp)
+target_link_libraries(test_system_limits PRIVATE mpcg_process mpcg_idl_cyclone
+                                                 nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_system_limits PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
+                                                      MPCG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_system_limits mpcg guidance_server low_level_controller vehicle_sim)
+target_include_directories(test_system_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
+mpcg_set_warnings(test_system_limits)
+set_target_properties(test_system_limits PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+gtest_discover_tests(test_system_limits DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)

@@ -134,7 +134,7 @@ TEST(CommandLineHelp, NumbersShowTheirTypeDefaultUnitAndRange) {
   EXPECT_NE(help.find("--Tp NUMBER=15"), std::string::npos) << help;
   EXPECT_NE(help.find("--Nsteps INT=10"), std::string::npos);
   EXPECT_NE(help.find("--rmax-deg NUMBER=20"), std::string::npos);
-  EXPECT_NE(help.find("prediction horizon [s], in (0, 300]"), std::string::npos);
+  EXPECT_NE(help.find("prediction horizon [s], in [0.1, 300]"), std::string::npos);
   EXPECT_EQ(help.find("--Tp TEXT"), std::string::npos);
 }
 

@@ -96,8 +96,8 @@ TEST(GuidanceService, RejectsAConfigurationWhoseNlpWouldNotFit) {
   config.vehicle_id = "a";
   config.Nsteps = 2147483647;
   EXPECT_FALSE(service.on_config(config));
-  config.Nsteps = 1000;
-  config.elements_per_interval = 2;
+  config.Nsteps = 200;  // each in its range, 200 * 10 * 3 collocation points in all
+  config.elements_per_interval = 10;
   EXPECT_FALSE(service.on_config(config));
   EXPECT_NE(service.counters().last_problem.find("GuidanceConfig.elements_per_interval"),
             std::string::npos);

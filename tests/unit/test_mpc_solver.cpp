@@ -240,6 +240,21 @@ TEST(MpcSettings, ValidateRefusesBadValuesNamingTheField) {
       {"Tp", [](MpcSettings& s) { s.Tp = kInf; }},
       {"Tp", [](MpcSettings& s) { s.Tp = 7.19e307; }},  // would spin the roll-out for ever
       {"Tp", [](MpcSettings& s) { s.Tp = 3600.5; }},
+      // Issue 17: a horizon too short for its step spun predicted_horizon.
+      {"Tp", [](MpcSettings& s) { s.Tp = 1e-300; }},
+      {"Tp", [](MpcSettings& s) { s.Tp = 0.09; }},
+      {"Tp", [](MpcSettings& s) { s.Tp = 300.5; }},
+      {"r_max", [](MpcSettings& s) { s.r_max = 1e300; }},
+      {"U", [](MpcSettings& s) { s.U = 1e300; }},
+      {"Ts", [](MpcSettings& s) { s.Ts = 1e-9; }},
+      {"Kd", [](MpcSettings& s) { s.Kd = 1e300; }},
+      {"nu_hat", [](MpcSettings& s) { s.nu_hat = 1e300; }},
+      {"d_int_zone", [](MpcSettings& s) { s.d_int_zone = 1e300; }},
+      {"beta_bound", [](MpcSettings& s) { s.beta_bound = 4.0; }},
+      {"ipopt.max_iter", [](MpcSettings& s) { s.ipopt.max_iter = 10001; }},
+      {"ipopt.tol", [](MpcSettings& s) { s.ipopt.tol = 2.0; }},
+      {"ipopt.acceptable_tol", [](MpcSettings& s) { s.ipopt.acceptable_tol = 1e300; }},
+      {"ipopt.max_solve_time", [](MpcSettings& s) { s.ipopt.max_solve_time = 10.5; }},
       {"Nsteps", [](MpcSettings& s) { s.Nsteps = 0; }},
       {"Nsteps", [](MpcSettings& s) { s.Nsteps = -3; }},
       {"Ts", [](MpcSettings& s) { s.Ts = 0.0; }},
@@ -262,7 +277,7 @@ TEST(MpcSettings, ValidateRefusesBadValuesNamingTheField) {
       {"elements_per_interval", [](MpcSettings& s) { s.elements_per_interval = 0; }},
       // A bound on the NLP's size: a GuidanceConfig may ask for Nsteps =
       // 2^31 - 1.
-      {"Nsteps", [](MpcSettings& s) { s.Nsteps = kMaxIntervalElements + 1; }},
+      {"Nsteps", [](MpcSettings& s) { s.Nsteps = 201; }},
       {"Nsteps", [](MpcSettings& s) { s.Nsteps = 2147483647; }},
       {"elements_per_interval", [](MpcSettings& s) { s.elements_per_interval = 2147483647; }},
       {"elements_per_interval",
@@ -302,10 +317,16 @@ TEST(MpcSettings, ValidAndEdgeSettingsPass) {
   one.Nsteps = 1;
   one.collocation_degree = 5;
   EXPECT_NO_THROW(validate(one));
-  MpcSettings largest;  // the size bound itself is accepted
-  largest.Nsteps = 100;
-  largest.elements_per_interval = kMaxIntervalElements / 100;
+  MpcSettings largest;  // the size bound itself is accepted: 200 * 2 * 5 points
+  largest.Nsteps = 200;
+  largest.elements_per_interval = 2;
+  largest.collocation_degree = 5;
+  ASSERT_EQ(largest.Nsteps * largest.elements_per_interval * largest.collocation_degree,
+            kMaxCollocationPoints);
   EXPECT_NO_THROW(validate(largest));
+  largest.collocation_degree = 4;
+  largest.elements_per_interval = 3;  // 2400
+  EXPECT_EQ(field_of([&] { validate(largest); }), "elements_per_interval");
 }
 
 TEST(MpcSettings, ParsesModelAndHorizonModeNames) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/common/range.hpp"
 
 namespace mpcg::checks {
 
@@ -147,7 +148,7 @@ void check(const msg::Mission& mission) {
 
 path::Path mission_path(const msg::Mission& mission) {
   const std::vector<path::Point> points = mission_waypoints(mission);
-  require_non_negative("Mission.turn_radius", mission.turn_radius);
+  require_in("Mission.turn_radius", mission.turn_radius, ranges::kTurnRadius, "m");
   // The one construction of a mission's arcs (scenarios::mission_path uses it too).
   return relabel(
       "Mission.turn_radius",
@@ -156,8 +157,8 @@ path::Path mission_path(const msg::Mission& mission) {
 
 std::vector<path::Point> mission_waypoints(const msg::Mission& mission) {
   require_id("Mission", mission.vehicle_id);
-  require_positive("Mission.surge_speed", mission.surge_speed);
-  require_non_negative("Mission.switch_distance", mission.switch_distance);
+  require_in("Mission.surge_speed", mission.surge_speed, ranges::kSurgeSpeed, "m/s");
+  require_in("Mission.switch_distance", mission.switch_distance, ranges::kSwitchDistance, "m");
   if (mission.guidance_law != msg::GuidanceLaw::kMpc &&
       mission.guidance_law != msg::GuidanceLaw::kLcf &&
       mission.guidance_law != msg::GuidanceLaw::kIlos &&
@@ -168,17 +169,17 @@ std::vector<path::Point> mission_waypoints(const msg::Mission& mission) {
   if (mission.kind == msg::MissionKind::kWaypoints) {
     for (std::size_t i = 0; i < mission.waypoints.size(); ++i) {
       const std::string field = "Mission.waypoints[" + std::to_string(i) + "]";
-      require_finite(field + ".x", mission.waypoints[i].x);
-      require_finite(field + ".y", mission.waypoints[i].y);
+      require_in(field + ".x", mission.waypoints[i].x, ranges::kPosition, "m");
+      require_in(field + ".y", mission.waypoints[i].y, ranges::kPosition, "m");
       points.push_back({mission.waypoints[i].x, mission.waypoints[i].y});
     }
   } else {
     const msg::LawnmowerPattern& l = mission.lawnmower;
-    require_finite("Mission.lawnmower.origin.x", l.origin.x);
-    require_finite("Mission.lawnmower.origin.y", l.origin.y);
+    require_in("Mission.lawnmower.origin.x", l.origin.x, ranges::kPosition, "m");
+    require_in("Mission.lawnmower.origin.y", l.origin.y, ranges::kPosition, "m");
     require_finite("Mission.lawnmower.heading", l.heading);
-    require_positive("Mission.lawnmower.leg_length", l.leg_length);
-    require_finite("Mission.lawnmower.spacing", l.spacing);
+    require_in("Mission.lawnmower.leg_length", l.leg_length, ranges::kLegLength, "m");
+    require_in("Mission.lawnmower.spacing", l.spacing, ranges::kLegSpacing, "m");
     if (l.legs < 1 || l.legs > static_cast<int>(msg::kMaxWaypoints / 2)) {
       throw InputError("Mission.lawnmower.legs",
                        "must be 1.." + std::to_string(msg::kMaxWaypoints / 2));
@@ -196,20 +197,17 @@ mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSett
 #define MPCG_TO_SETTING(name) copy_setting(config.name, SettingOf::name(base));
   MPCG_MSG_GUIDANCE_CONFIG_FIELDS(MPCG_TO_SETTING)
 #undef MPCG_TO_SETTING
-  // The solver's own limits are named as the message spells them
-  // ("GuidanceConfig.tol", not mpc::validate's "ipopt.tol").
-  require_positive("GuidanceConfig.max_solve_time", config.max_solve_time);
-  require_positive("GuidanceConfig.tol", config.tol);
-  require_positive("GuidanceConfig.acceptable_tol", config.acceptable_tol);
-  if (config.max_iter < 1) {
-    throw InputError("GuidanceConfig.max_iter",
-                     "must be >= 1, got " + std::to_string(config.max_iter));
-  }
   base.U = U;
-  relabel("GuidanceConfig.", [&] {
-    mpc::validate(base);
-    return 0;
-  });
+  // Every field against its range (mpcg::ranges, as the command line), the
+  // solver's own limits named as the message spells them
+  // ("GuidanceConfig.tol", not mpc::validate's "ipopt.tol").
+  relabel(
+      "GuidanceConfig.",
+      [&] {
+        mpc::validate(base);
+        return 0;
+      },
+      "ipopt.");
   return base;
 }
 

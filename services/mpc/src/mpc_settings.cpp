@@ -3,6 +3,7 @@
 #include <string>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/common/range.hpp"
 
 namespace mpcg::mpc {
 
@@ -13,48 +14,36 @@ MpcSettings simulated_time_settings() {
 }
 
 void validate(const MpcSettings& s) {
-  require_positive("Tp", s.Tp);
-  require_at_most("Tp", s.Tp, kMaxHorizon, " s");
-  if (s.Nsteps < 1) throw InputError("Nsteps", "must be >= 1, got " + std::to_string(s.Nsteps));
-  if (s.Nsteps > kMaxIntervalElements) {
-    throw InputError("Nsteps", "must be <= " + std::to_string(kMaxIntervalElements) + ", got " +
-                                   std::to_string(s.Nsteps));
-  }
-  require_positive("Ts", s.Ts);
-  require_non_negative("Kd", s.Kd);
-  require_non_negative("Kbeta", s.Kbeta);
-  require_non_negative("Kdint", s.Kdint);
+  require_in("Tp", s.Tp, ranges::kHorizon, "s");
+  require_in("Nsteps", s.Nsteps, ranges::kIntervals);
+  require_in("Ts", s.Ts, ranges::kSampleTime, "s");
+  require_in("Kd", s.Kd, ranges::kWeight);
+  require_in("Kbeta", s.Kbeta, ranges::kWeight);
+  require_in("Kdint", s.Kdint, ranges::kWeight);
   if (s.Kd + s.Kbeta + (s.use_dint ? s.Kdint : 0.0) <= 0.0) {
     throw InputError("Kd", "at least one cost weight must be > 0");
   }
-  require_positive("U", s.U);
-  require_positive("r_max", s.r_max);
-  require_positive("beta_bound", s.beta_bound);
-  require_finite("nu_hat", s.nu_hat);
-  require_non_negative("d_int_zone", s.d_int_zone);
-  if (s.collocation_degree < kMinCollocationDegree ||
-      s.collocation_degree > kMaxCollocationDegree) {
-    throw InputError("collocation_degree",
-                     "must be in [1, 5], got " + std::to_string(s.collocation_degree));
-  }
-  if (s.elements_per_interval < 1) {
+  require_in("U", s.U, ranges::kSurgeSpeed, "m/s");
+  require_in("r_max", s.r_max, ranges::kYawRateBound, "rad/s");
+  require_in("beta_bound", s.beta_bound, ranges::kHeadingErrorBound, "rad");
+  require_in("nu_hat", s.nu_hat, ranges::kCurrentSpeed, "m/s");
+  require_in("d_int_zone", s.d_int_zone, ranges::kDintZone, "m");
+  require_in("collocation_degree", s.collocation_degree, ranges::kCollocationDegree);
+  require_in("elements_per_interval", s.elements_per_interval, ranges::kElementsPerInterval);
+  // Each factor is within its range here (at most 200 * 100 * 5): no overflow.
+  const int points = s.Nsteps * s.elements_per_interval * s.collocation_degree;
+  if (points > kMaxCollocationPoints) {
     throw InputError("elements_per_interval",
-                     "must be >= 1, got " + std::to_string(s.elements_per_interval));
+                     "Nsteps * elements_per_interval * collocation_degree must be <= " +
+                         std::to_string(kMaxCollocationPoints) + " collocation points, got " +
+                         std::to_string(s.Nsteps) + " * " +
+                         std::to_string(s.elements_per_interval) + " * " +
+                         std::to_string(s.collocation_degree) + " = " + std::to_string(points));
   }
-  // Nsteps is within 1..kMaxIntervalElements here, so this does not overflow.
-  if (s.elements_per_interval > kMaxIntervalElements / s.Nsteps) {
-    throw InputError(
-        "elements_per_interval",
-        "Nsteps * elements_per_interval must be <= " + std::to_string(kMaxIntervalElements) +
-            ", got " + std::to_string(s.Nsteps) + " * " + std::to_string(s.elements_per_interval));
-  }
-  require_positive("ipopt.tol", s.ipopt.tol);
-  require_positive("ipopt.acceptable_tol", s.ipopt.acceptable_tol);
-  if (s.ipopt.max_iter < 1) throw InputError("ipopt.max_iter", "must be >= 1");
-  require_positive("ipopt.max_solve_time", s.ipopt.max_solve_time);
-  // The budget becomes a steady_clock duration (integer nanoseconds), which
-  // overflows beyond about 292 years; no solve may take an hour anyway.
-  require_at_most("ipopt.max_solve_time", s.ipopt.max_solve_time, kMaxHorizon, " s");
+  require_in("ipopt.tol", s.ipopt.tol, ranges::kTolerance);
+  require_in("ipopt.acceptable_tol", s.ipopt.acceptable_tol, ranges::kTolerance);
+  require_in("ipopt.max_iter", s.ipopt.max_iter, ranges::kIterations);
+  require_in("ipopt.max_solve_time", s.ipopt.max_solve_time, ranges::kSolveTime, "s");
 }
 
 const char* to_string(PredictionModel model) {

@@ -272,7 +272,15 @@ std::vector<PredictedPoint> MpcSolver::predicted_horizon(double dt) const {
   std::vector<PredictedPoint> points;
   if (!has_plan_ || dt <= 0.0) return points;
   const double remaining = settings().Tp - plan_age_;
-  for (double t = 0.0; t <= remaining + 1e-9; t += dt) {
+  if (remaining < 0.0) return points;
+  // Counted, not stepped until t passes the end: a step too small to move t
+  // (1e-301 from a 1e-300 s horizon) would loop for ever. Within the ranges
+  // there are about Nsteps + 1 points; the cap only guards a caller's dt.
+  constexpr double kMaxPoints = 100000.0;
+  const double count = std::min(std::floor((remaining + 1e-9) / dt) + 1.0, kMaxPoints);
+  points.reserve(static_cast<std::size_t>(count));
+  for (int i = 0; i < static_cast<int>(count); ++i) {
+    const double t = i * dt;
     const double plan_time = t + plan_age_;
     points.push_back({t, transcription_.state_at(plan_.data(), plan_initial_, plan_time),
                       transcription_.control_at(plan_.data(), plan_time)});

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/common/range.hpp"
 
 namespace mpcg::navigation {
 
@@ -38,27 +39,26 @@ FilterSettings current_filter_defaults() {
 
 void validate(const CurrentEstimatorSettings& s) {
   const std::string p = kPrefix;
+  // The ranges the scenario keys and GuidanceConfig share (mpcg::ranges), first: they say
+  // more than the filter's own "must be > 0".
+  require_in(p + "position-noise", s.filter.position_noise, ranges::kPositionNoise, "m/sqrt(s)");
+  require_in(p + "current-noise", s.filter.current_noise, ranges::kCurrentNoise, "m/s/sqrt(s)");
+  require_in(p + "initial-current-sigma", s.filter.initial_current_sigma, ranges::kCurrentSigma,
+             "m/s");
+  require_in(p + "gate", s.filter.gate, ranges::kGate, "sigma^2");
+  require_in(p + "max-consecutive-rejections", s.filter.max_consecutive_rejections,
+             ranges::kMaxRejections);
+  // Below a millimetre the fix's variance underflows the filter's innovation.
+  require_in(p + "fix-sigma", s.fix_sigma, ranges::kFixSigma, "m");
+  require_in(p + "max-gap", s.max_gap, ranges::kMaxGap, "s");
+  require_in(p + "min-samples", s.min_samples, ranges::kMinSamples);
+  require_in(p + "valid-sigma", s.valid_sigma, ranges::kCurrentSigma, "m/s");
   try {
     validate(s.filter, "filter");
   } catch (const InputError& error) {
     throw InputError(key_style(p + error.field().substr(std::string("filter.").size())),
                      error.reason());
   }
-  require_at_most(p + "position-noise", s.filter.position_noise, 10.0, " m/sqrt(s)");
-  require_at_most(p + "current-noise", s.filter.current_noise, 1.0, " m/s/sqrt(s)");
-  require_at_most(p + "initial-current-sigma", s.filter.initial_current_sigma, 5.0, " m/s");
-  require_at_most(p + "gate", s.filter.gate, 1e3);
-  if (s.filter.max_consecutive_rejections > 100000)
-    throw InputError(p + "max-consecutive-rejections", "must be <= 100000");
-  require_positive(p + "fix-sigma", s.fix_sigma);
-  // Below a millimetre the fix's variance underflows the filter's innovation.
-  if (s.fix_sigma < 1e-3) throw InputError(p + "fix-sigma", "must be >= 0.001 m");
-  require_at_most(p + "fix-sigma", s.fix_sigma, 100.0, " m");
-  require_positive(p + "max-gap", s.max_gap);
-  require_at_most(p + "max-gap", s.max_gap, 3600.0, " s");
-  if (s.min_samples < 2) throw InputError(p + "min-samples", "must be >= 2");
-  if (s.min_samples > 100000) throw InputError(p + "min-samples", "must be <= 100000");
-  require_positive(p + "valid-sigma", s.valid_sigma);
   // Converging below the prior is what `valid` means.
   require_at_most(p + "valid-sigma", s.valid_sigma, s.filter.initial_current_sigma,
                   " m/s (current-estimator-initial-current-sigma)");

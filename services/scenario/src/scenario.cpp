@@ -68,6 +68,15 @@ void validate(const Scenario& s) {
   require_finite("current-y", s.current.y);
   require_positive("Ts", s.Ts);
   require_positive("duration", s.duration);
+  // duration and Ts are each in range, but together they size the run's log
+  // (one row per sample, reserved up front): 86400 s at 1 ms is 8.6e7 rows.
+  const double samples = std::floor(s.duration / s.Ts);
+  if (samples > kMaxRunSamples) {
+    throw InputError("duration", "duration / Ts must be <= " + format_number(kMaxRunSamples) +
+                                     " samples, got " + format_number(samples) + " (" +
+                                     format_number(s.duration) + " s / " + format_number(s.Ts) +
+                                     " s)");
+  }
   if (s.rk4_substeps < 1) throw InputError("rk4-substeps", "must be >= 1");
   require_positive("epsilon", s.epsilon);
   if (s.vehicle == VehicleKind::kDynamic) vehicle::validate(s.dynamics);

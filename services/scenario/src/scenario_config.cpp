@@ -18,14 +18,6 @@ namespace {
 
 constexpr const char* kPresetKey = "preset";
 
-/// (low, high] and [low, high] for the table below.
-Range above(double low, double high) {
-  return {low, high, true};
-}
-Range within(double low, double high) {
-  return {low, high, false};
-}
-
 std::string help_text(const std::string& help, const std::string& unit, const Range& range) {
   return help + (unit.empty() ? "" : " [" + unit + "]") + ", in " + range.text();
 }
@@ -129,20 +121,6 @@ std::string yaml_scalar_text(const std::string& key, const YAML::Node& node) {
 
 }  // namespace
 
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
-
-std::string Range::text() const {
-  return (low_open ? "(" : "[") + format_number(low) + ", " + format_number(high) + "]";
-}
-
-bool Range::contains(double value) const {
-  return (low_open ? value > low : value >= low) && value <= high;
-}
-
 std::vector<path::Point> parse_waypoints(const std::string& text) {
   std::vector<path::Point> points;
   std::stringstream list(text);
@@ -165,13 +143,13 @@ const std::vector<SettingSpec>& scenario_settings() {
   static const std::vector<SettingSpec> settings = {
       custom(kPresetKey, "guidance settings to start from: mission (the defaults) | paper (the paper's OCP exactly); other settings override it",
              [](Scenario& s, const std::string& k, const std::string& v) { apply_preset(s, parse_preset(v, k)); }),
-      number("Tp", "prediction horizon", "s", above(0, 300), [](auto& s) -> auto& { return s.mpc.Tp; }),
-      integer("Nsteps", "control intervals over the horizon", "", within(1, 200), [](auto& s) -> auto& { return s.mpc.Nsteps; }),
+      number("Tp", "prediction horizon", "s", ranges::kHorizon, [](auto& s) -> auto& { return s.mpc.Tp; }),
+      integer("Nsteps", "control intervals over the horizon", "", ranges::kIntervals, [](auto& s) -> auto& { return s.mpc.Nsteps; }),
       custom("horizon-mode", "acado (Nsteps intervals of Tp/Nsteps) | control-horizon (Tc = Nsteps*Ts)",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.horizon_mode = mpc::parse_horizon_mode(v, k); }),
-      number("Kd", "weight of d^2", "", within(0, 1e6), [](auto& s) -> auto& { return s.mpc.Kd; }),
-      number("Kbeta", "weight of beta^2", "", within(0, 1e6), [](auto& s) -> auto& { return s.mpc.Kbeta; }),
-      number("Kdint", "weight of d_int^2", "", within(0, 1e6), [](auto& s) -> auto& { return s.mpc.Kdint; }),
+      number("Kd", "weight of d^2", "", ranges::kWeight, [](auto& s) -> auto& { return s.mpc.Kd; }),
+      number("Kbeta", "weight of beta^2", "", ranges::kWeight, [](auto& s) -> auto& { return s.mpc.Kbeta; }),
+      number("Kdint", "weight of d_int^2", "", ranges::kWeight, [](auto& s) -> auto& { return s.mpc.Kdint; }),
       custom("model", "prediction model: linear | sin",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.model = mpc::parse_model(v, k); }),
       custom("path-model", "predict along the path: its curvature ahead in the model (docs/mpc.md)",
@@ -181,44 +159,44 @@ const std::vector<SettingSpec>& scenario_settings() {
                if (v != "on" && v != "off") throw InputError(k, "must be 'on' or 'off', got '" + v + "'");
                s.current_estimation = v == "on";
              }),
-      number("current-estimator-fix-sigma", "current estimator: sigma of a position fix per axis", "m", within(0.001, 100),
+      number("current-estimator-fix-sigma", "current estimator: sigma of a position fix per axis", "m", ranges::kFixSigma,
              [](auto& s) -> auto& { return s.current_estimator.fix_sigma; }),
-      number("current-estimator-current-noise", "current estimator: random walk of the current", "m/s/sqrt(s)", above(0, 1),
+      number("current-estimator-current-noise", "current estimator: random walk of the current", "m/s/sqrt(s)", ranges::kCurrentNoise,
              [](auto& s) -> auto& { return s.current_estimator.filter.current_noise; }),
-      number("current-estimator-initial-current-sigma", "current estimator: prior sigma of the current", "m/s", above(0, 5),
+      number("current-estimator-initial-current-sigma", "current estimator: prior sigma of the current", "m/s", ranges::kCurrentSigma,
              [](auto& s) -> auto& { return s.current_estimator.filter.initial_current_sigma; }),
-      number("current-estimator-gate", "current estimator: innovation gate", "sigma", above(0, 1000),
+      number("current-estimator-gate", "current estimator: innovation gate", "sigma", ranges::kGate,
              [](auto& s) -> auto& { return s.current_estimator.filter.gate; }),
-      number("current-estimator-max-gap", "current estimator: a longer gap between samples restarts it", "s", above(0, 3600),
+      number("current-estimator-max-gap", "current estimator: a longer gap between samples restarts it", "s", ranges::kMaxGap,
              [](auto& s) -> auto& { return s.current_estimator.max_gap; }),
-      integer("current-estimator-min-samples", "current estimator: fixes before the estimate is reported valid", "", within(2, 100000),
+      integer("current-estimator-min-samples", "current estimator: fixes before the estimate is reported valid", "", ranges::kMinSamples,
               [](auto& s) -> auto& { return s.current_estimator.min_samples; }),
-      number("current-estimator-valid-sigma", "current estimator: reported valid below this sigma", "m/s", above(0, 5),
+      number("current-estimator-valid-sigma", "current estimator: reported valid below this sigma", "m/s", ranges::kCurrentSigma,
              [](auto& s) -> auto& { return s.current_estimator.valid_sigma; }),
       custom("no-dint", "leave the integral state d_int out of the model",
              [](Scenario& s, const std::string& k, const std::string& v) { s.mpc.use_dint = !parse_bool(k, v); }, true),
-      number("nu-hat", "current estimate across the line fed to the model", "m/s", within(-5, 5), [](auto& s) -> auto& { return s.mpc.nu_hat; }),
-      number("d-int-zone", "anti-windup: integrate d into d_int only while |d| < this; 0 = always", "m", within(0, 1000),
+      number("nu-hat", "current estimate across the line fed to the model", "m/s", ranges::kCurrentSpeed, [](auto& s) -> auto& { return s.mpc.nu_hat; }),
+      number("d-int-zone", "anti-windup: integrate d into d_int only while |d| < this; 0 = always", "m", ranges::kDintZone,
              [](auto& s) -> auto& { return s.mpc.d_int_zone; }),
-      integer("collocation-degree", "Radau IIA points per element", "", within(mpc::kMinCollocationDegree, mpc::kMaxCollocationDegree),
+      integer("collocation-degree", "Radau IIA points per element", "", ranges::kCollocationDegree,
               [](auto& s) -> auto& { return s.mpc.collocation_degree; }),
-      integer("elements-per-interval", "collocation elements per control interval", "", within(1, 100),
+      integer("elements-per-interval", "collocation elements per control interval", "", ranges::kElementsPerInterval,
               [](auto& s) -> auto& { return s.mpc.elements_per_interval; }),
-      number("tol", "Ipopt tolerance", "", within(1e-12, 1), [](auto& s) -> auto& { return s.mpc.ipopt.tol; }),
-      integer("max-iter", "Ipopt iteration limit per solve", "", within(1, 100000), [](auto& s) -> auto& { return s.mpc.ipopt.max_iter; }),
-      number("max-solve-time", "wall-time budget per solve", "s", above(0, 60), [](auto& s) -> auto& { return s.mpc.ipopt.max_solve_time; }),
+      number("tol", "Ipopt tolerance", "", ranges::kTolerance, [](auto& s) -> auto& { return s.mpc.ipopt.tol; }),
+      integer("max-iter", "Ipopt iteration limit per solve", "", ranges::kIterations, [](auto& s) -> auto& { return s.mpc.ipopt.max_iter; }),
+      number("max-solve-time", "wall-time budget per solve", "s", ranges::kSolveTime, [](auto& s) -> auto& { return s.mpc.ipopt.max_solve_time; }),
       number("d0", "initial cross-track error", "m", within(-1000, 1000), [](auto& s) -> auto& { return s.d0; }),
       number("beta0", "initial heading error (pi: pointing backwards)", "rad", within(-2 * kPi, 2 * kPi), [](auto& s) -> auto& { return s.beta0; }),
       number("s0", "initial along-track position", "m", within(-10000, 10000), [](auto& s) -> auto& { return s.s0; }),
-      number("U", "surge speed through the water", "m/s", above(0, 10), [](auto& s) -> auto& { return s.U; }),
-      number("current-x", "current, earth x", "m/s", within(-5, 5), [](auto& s) -> auto& { return s.current.x; }),
-      number("current-y", "current, earth y", "m/s", within(-5, 5), [](auto& s) -> auto& { return s.current.y; }),
-      degrees("rmax-deg", "yaw-rate bound", "deg/s", above(0, 180), [](auto& s) -> auto& { return s.r_max; }),
-      number("duration", "simulated time", "s", above(0, 86400), [](auto& s) -> auto& { return s.duration; }),
-      number("Ts", "guidance sample time", "s", within(0.001, 10), [](auto& s) -> auto& { return s.Ts; }),
+      number("U", "surge speed through the water", "m/s", ranges::kSurgeSpeed, [](auto& s) -> auto& { return s.U; }),
+      number("current-x", "current, earth x", "m/s", ranges::kCurrentSpeed, [](auto& s) -> auto& { return s.current.x; }),
+      number("current-y", "current, earth y", "m/s", ranges::kCurrentSpeed, [](auto& s) -> auto& { return s.current.y; }),
+      degrees("rmax-deg", "yaw-rate bound", "deg/s", ranges::kYawRateBound.degrees(), [](auto& s) -> auto& { return s.r_max; }),
+      number("duration", "simulated time", "s", ranges::kDuration, [](auto& s) -> auto& { return s.duration; }),
+      number("Ts", "guidance sample time", "s", ranges::kSampleTime, [](auto& s) -> auto& { return s.Ts; }),
       number("epsilon", "steady-state zone of the indices", "m", above(0, 100), [](auto& s) -> auto& { return s.epsilon; }),
-      number("switch-distance", "switch legs this far before a line's end", "m", within(0, 1000), [](auto& s) -> auto& { return s.switch_distance; }),
-      number("turn-radius", "join the lines by arcs of this radius; 0 = corners", "m", within(0, 1000), [](auto& s) -> auto& { return s.turn_radius; }),
+      number("switch-distance", "switch legs this far before a line's end", "m", ranges::kSwitchDistance, [](auto& s) -> auto& { return s.switch_distance; }),
+      number("turn-radius", "join the lines by arcs of this radius; 0 = corners", "m", ranges::kTurnRadius, [](auto& s) -> auto& { return s.turn_radius; }),
       integer("rk4-substeps", "RK4 steps per sample for the vehicle", "", within(1, 1000), [](auto& s) -> auto& { return s.rk4_substeps; }),
       custom("vehicle", "vehicle model: kinematic | dynamic",
              [](Scenario& s, const std::string& k, const std::string& v) { s.vehicle = parse_vehicle(v, k); }),

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mpcg/common/range.hpp"
 #include "mpcg/dds/messages.hpp"
 #include "mpcg/mpc/mpc_settings.hpp"
 #include "mpcg/navigation/current_estimator.hpp"
@@ -23,20 +24,23 @@ namespace mpcg::checks {
 /// Plausibility limits of a navigation solution. Far beyond any vehicle
 /// mpcg steers; what they catch is a corrupted or unit-confused field.
 struct NavLimits {
-  double max_abs_position = 1.0e6;  ///< m, from the earth-frame origin
-  double max_abs_heading = 1.0e6;   ///< rad (simulators integrate psi freely)
-  double max_abs_surge = 20.0;      ///< m/s
-  double max_abs_yaw_rate = 10.0;   ///< rad/s
-  double max_depth = 12000.0;       ///< m
+  double max_abs_position = ranges::kPosition.high;  ///< m, from the earth-frame origin
+  double max_abs_heading = 1.0e6;                    ///< rad (simulators integrate psi freely)
+  double max_abs_surge = 20.0;                       ///< m/s
+  double max_abs_yaw_rate = 10.0;                    ///< rad/s
+  double max_depth = 12000.0;                        ///< m
 };
 
 /// vehicle_id non-empty; every number finite and within `limits`; quality in
 /// (0, 1] (0 means "unusable" in the IDL).
 void check(const msg::NavState& nav, const NavLimits& limits = {});
 
-/// vehicle_id non-empty, surge_speed > 0, switch_distance >= 0, the MPC law,
-/// a path with at least two distinct finite waypoints, and a turn radius
-/// (finite, >= 0) whose arcs fit the legs (mission_path).
+/// vehicle_id non-empty; surge_speed, switch_distance, turn_radius and the
+/// waypoints (or the lawnmower's origin, legs and spacing) within their
+/// ranges (mpcg::ranges, as the command line's U, switch-distance and
+/// turn-radius); the MPC law; a path with at least two distinct waypoints
+/// whose arcs fit the legs (mission_path). Names the field:
+/// "Mission.surge_speed: must be in (0, 10] m/s, got 1e+300".
 void check(const msg::Mission& mission);
 
 /// The mission's waypoints (kWaypoints) or its lawnmower expanded
@@ -50,7 +54,9 @@ std::vector<path::Point> mission_waypoints(const msg::Mission& mission);
 path::Path mission_path(const msg::Mission& mission);
 
 /// `base` with every field the configuration carries, checked by
-/// mpc::validate (field names prefixed "GuidanceConfig."). `U` is the model
+/// mpc::validate against the ranges the command line uses (mpcg::ranges),
+/// field names prefixed "GuidanceConfig." ("GuidanceConfig.Tp: must be in
+/// [0.1, 300] s, got 1e+300", "GuidanceConfig.tol"). `U` is the model
 /// speed, which comes with the mission rather than the configuration.
 mpc::MpcSettings to_mpc_settings(const msg::GuidanceConfig& config, mpc::MpcSettings base,
                                  double U);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mpcg/common/angles.hpp"
+#include "mpcg/common/range.hpp"
 
 namespace mpcg::mpc {
 
@@ -24,8 +25,8 @@ enum class HorizonMode {
 };
 
 /// Radau IIA points per collocation element that the transcription supports.
-inline constexpr int kMinCollocationDegree = 1;
-inline constexpr int kMaxCollocationDegree = 5;
+inline constexpr int kMinCollocationDegree = static_cast<int>(ranges::kCollocationDegree.low);
+inline constexpr int kMaxCollocationDegree = static_cast<int>(ranges::kCollocationDegree.high);
 
 struct IpoptSettings {
   double tol = 1e-6;             ///< Ipopt "tol"
@@ -78,23 +79,20 @@ struct MpcSettings {
 /// time would have cost.
 MpcSettings simulated_time_settings();
 
-/// Most collocation elements per control interval times control intervals
-/// (Nsteps * elements_per_interval) validate() accepts. The NLP grows with
-/// it (the control-horizon tail at most doubles it); beyond this a single
-/// configuration message could make guidance allocate gigabytes, or overflow
-/// the int indices, instead of being rejected. The paper uses Nsteps <= 20.
-inline constexpr int kMaxIntervalElements = 1000;
+/// Most collocation points (Nsteps * elements_per_interval *
+/// collocation_degree) validate() accepts: the NLP's size, and so the work of
+/// one Ipopt iteration, is bounded by it (the control-horizon tail at most
+/// doubles it). Each of the three is within its range (mpcg::ranges) and
+/// their product within this, so no configuration message can make guidance
+/// allocate gigabytes or spend seconds per iteration. The paper's OCP has 30.
+inline constexpr int kMaxCollocationPoints = 2000;
 
-/// Longest horizon validate() accepts, s. The guesses are rolled out over the
-/// horizon in fixed steps, so an unbounded Tp (1e300 from a configuration
-/// message) would spin a solve for ever; an hour is far beyond any useful
-/// horizon (the paper's longest is 60 s).
-inline constexpr double kMaxHorizon = 3600.0;
-
-/// Throws mpcg::InputError naming the first bad field: Tp <= 0, Nsteps < 1,
-/// Ts <= 0, negative weights, r_max <= 0, U <= 0, a non-finite value, a
-/// degree outside 1..5, elements_per_interval < 1, Nsteps *
-/// elements_per_interval > kMaxIntervalElements, tolerances <= 0.
+/// Throws mpcg::InputError naming the first bad field ("Tp: must be in
+/// [0.1, 300] s, got 1e+300"): every number outside its physical range
+/// (mpcg::ranges: Tp, Nsteps, Ts, the weights, U, r_max, beta_bound, nu_hat,
+/// d_int_zone, degree, elements, the Ipopt tolerances, iterations and
+/// wall-time budget), all weights zero, or more than kMaxCollocationPoints.
+/// Within these one solve is bounded in work and wall time (docs/reliability.md).
 void validate(const MpcSettings& settings);
 
 const char* to_string(PredictionModel model);

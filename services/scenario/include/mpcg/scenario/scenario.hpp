@@ -96,7 +96,13 @@ Preset parse_preset(const std::string& text, const std::string& field = "preset"
 /// The MPC settings as the loop uses them (U, r_max, Ts from the scenario).
 mpc::MpcSettings effective_mpc(const Scenario& scenario);
 
-/// Throws mpcg::InputError naming the first bad field.
+/// Most samples (duration / Ts) one run may have: its log keeps a row per
+/// sample in memory (24 h at the default 0.125 s is 691200).
+inline constexpr double kMaxRunSamples = 1e6;
+
+/// Throws mpcg::InputError naming the first bad field: a value outside its
+/// range (check_ranges), duration / Ts > kMaxRunSamples ("duration"), a
+/// mission the path cannot be built from, turns the yaw-rate bound cannot fly.
 void validate(const Scenario& scenario);
 
 const char* to_string(VehicleKind kind);

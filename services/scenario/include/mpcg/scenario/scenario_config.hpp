@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "mpcg/common/range.hpp"
 #include "mpcg/scenario/scenario.hpp"
 
 namespace mpcg::scenarios {
@@ -21,18 +22,13 @@ namespace mpcg::scenarios {
 /// the value is read.
 enum class SettingKind { kText, kNumber, kInteger, kSwitch };
 
-/// The physical range of a numeric setting, in the flag's unit (deg/s for
-/// rmax-deg): low..high, both included unless `low_open` (then low < v).
-/// One table of them (scenario_settings), checked by validate() whatever
-/// set the value: a flag, a YAML key, a tuning config or a preset.
-struct Range {
-  double low;
-  double high;
-  bool low_open = false;
-  /// "(0, 300]" or "[1, 200]".
-  std::string text() const;
-  bool contains(double value) const;
-};
+/// The physical range of a numeric setting (mpcg/common/range.hpp), in the
+/// flag's unit (deg/s for rmax-deg). The ranges of every setting a topic
+/// carries too (Tp, Ts, r_max, U, switch distance, ...) are mpcg::ranges,
+/// the one table the message checks use; the rest (d0, epsilon, the
+/// baselines' gains) are written in scenario_settings. Checked by validate()
+/// whatever set the value: a flag, a YAML key, a tuning config or a preset.
+using mpcg::Range;
 
 struct SettingSpec {
   std::string key;  ///< flag name without "--", YAML key
@@ -50,8 +46,7 @@ struct SettingSpec {
 /// Every scenario setting, in help order.
 const std::vector<SettingSpec>& scenario_settings();
 
-/// A number as a user would type it, for messages: "300", "0.001", "1e+06".
-std::string format_number(double value);
+using mpcg::format_number;
 
 /// Throws mpcg::InputError naming the key of the first numeric setting of
 /// `scenario` outside its range ("Tp: must be in (0, 300] s, got 1e+06").
