@@ -59,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"Nsteps: 200\nelements-per-interval: 100\ncollocation-degree: 5\n",
              "elements-per-interval: Nsteps * elements_per_interval * collocation_degree must be "
              "<= 2000"}),
-    [](const ::testing::TestParamInfo<Case>& info) { return "Case" + std::to_string(info.index); });
+    [](const ::testing::TestParamInfo<Case>& tested) { return "Case" + std::to_string(tested.index); });
 
 TEST(CliLimitsFlags, TheSameBoundsFromTheCommandLine) {
   for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{

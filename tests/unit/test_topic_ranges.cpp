@@ -74,7 +74,7 @@ void expect_bounded(const Field<Message>& field, const Message& base) {
   const double below_low = field.integer ? field.range.low - step
                            : field.range.low_open
                                ? field.range.low
-                               : field.range.low - 1e-6 * (1.0 + field.range.low);
+                               : field.range.low - 1e-6 * (1.0 + std::abs(field.range.low));
   for (const double bad : {above_high, below_low, 1e300, -1e300}) {
     Message m = base;
     field.set(m, bad);
