@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct Case {
   std::string yaml;     ///< the config file's text
   std::string message;  ///< what mpcg must say
 };
+
+void PrintTo(const Case& value, std::ostream* out) {
+  *out << "'" << value.yaml << "'";
+}
 
 class CliLimits : public ::testing::TestWithParam<Case> {};
 
@@ -59,7 +64,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"Nsteps: 200\nelements-per-interval: 100\ncollocation-degree: 5\n",
              "elements-per-interval: Nsteps * elements_per_interval * collocation_degree must be "
              "<= 2000"}),
-    [](const ::testing::TestParamInfo<Case>& tested) { return "Case" + std::to_string(tested.index); });
+    [](const ::testing::TestParamInfo<Case>& tested) {
+      return "Case" + std::to_string(tested.index);
+    });
 
 TEST(CliLimitsFlags, TheSameBoundsFromTheCommandLine) {
   for (const auto& [flags, message] : std::vector<std::pair<std::string, std::string>>{

@@ -213,8 +213,8 @@ TEST(ArcsOverDds, BadTurnRadiiAndEstimatorSettingsAreRefusedCountedAndHarmless) 
     const char* why;
   };
   // 1 m needs 0.5 / 1 = 0.5 rad/s > r_max = 0.349; 40 m needs 40 m of each leg.
-  const Bad bad[] = {{-1.0, "must be >= 0"},
-                     {std::numeric_limits<double>::quiet_NaN(), "finite number"},
+  const Bad bad[] = {{-1.0, "must be in [0, 1000] m, got -1"},
+                     {std::numeric_limits<double>::quiet_NaN(), "must be in [0, 1000] m, got nan"},
                      {1.0, "yaw rate"},
                      {40.0, "waypoint leg"}};
   std::uint32_t id = 2;
