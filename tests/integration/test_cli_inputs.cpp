@@ -34,7 +34,7 @@ TEST(CliInputs, SimulateRefusesValuesOutOfTheirRange) {
   // Each ran before, its solves failing, and exited 0.
   for (const auto& [flag, value, message] :
        std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"--rmax-deg", "1e9", "rmax-deg: must be in (0, 180] deg/s, got 1000000000"},
+           {"--rmax-deg", "1e9", "rmax-deg: must be in (0, 90] deg/s, got 1000000000"},
            {"--U", "1000", "U: must be in (0, 10] m/s, got 1000"},
            {"--d0", "1e9", "d0: must be in [-1000, 1000] m, got 1000000000"},
            {"--Tp", "1e6", "Tp: must be in [0.1, 300] s, got 1000000"}}) {

@@ -157,7 +157,7 @@ TEST(Limits, AnOutOfRangeConfigOrMissionIsRefusedAndTheFleetFliesOn) {
   const std::string log = file_text(dir / "guidance.log");
   for (const char* reason : {"GuidanceConfig.Tp: must be in [0.1, 300] s, got 1e+300",
                              "GuidanceConfig.Tp: must be in [0.1, 300] s, got 1e-300",
-                             "GuidanceConfig.r_max: must be in (0, 3.141592654] rad/s, got 1e+300",
+                             "GuidanceConfig.r_max: must be in (0, 1.570796327] rad/s, got 1e+300",
                              "Mission.surge_speed: must be in (0, 10] m/s, got 1e+300"}) {
     EXPECT_NE(log.find(reason), std::string::npos) << reason << "\n" << log;
   }

@@ -66,7 +66,7 @@ TEST(ScenarioRanges, OutOfRangeFlagsAreRefusedNamingTheKey) {
   EXPECT_EQ(message_of([] {
               test::scenario_from_flags({"--rmax-deg", "1e9"});
             }),
-            "rmax-deg: must be in (0, 180] deg/s, got 1000000000");
+            "rmax-deg: must be in (0, 90] deg/s, got 1000000000");
 }
 
 TEST(ScenarioRanges, TheSameRangesHoldInYaml) {

@@ -4,6 +4,7 @@
 // the scenario table), not a second copy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -171,8 +172,10 @@ TEST(TopicRanges, TheIssuesValuesAreRefusedWithTheRangeInTheMessage) {
   tp.Tp = 1e-300;
   EXPECT_EQ(verdict(tp), "GuidanceConfig.Tp: must be in [0.1, 300] s, got 1e-300");
   msg::GuidanceConfig r = config_for_a();
+  r.r_max = 3.0;  // 172 deg/s: the server published 23.8 deg/s with it
+  EXPECT_EQ(verdict(r), "GuidanceConfig.r_max: must be in (0, 1.570796327] rad/s, got 3");
   r.r_max = 1e300;
-  EXPECT_EQ(verdict(r), "GuidanceConfig.r_max: must be in (0, 3.141592654] rad/s, got 1e+300");
+  EXPECT_EQ(verdict(r), "GuidanceConfig.r_max: must be in (0, 1.570796327] rad/s, got 1e+300");
   msg::Mission surge = mission_for_a();
   surge.surge_speed = 1e300;
   EXPECT_EQ(verdict(surge), "Mission.surge_speed: must be in (0, 10] m/s, got 1e+300");
@@ -233,6 +236,15 @@ TEST(TopicRanges, TheScenarioTableShowsTheTopicsRanges) {
     EXPECT_EQ(spec->range->text(), range.text());
     EXPECT_NE(spec->help.find(range.text()), std::string::npos) << spec->help;
   }
+  // A key given in degrees keeps its end exactly after the conversion.
+  const auto& rmax =
+      *std::find_if(scenarios::scenario_settings().begin(), scenarios::scenario_settings().end(),
+                    [](const auto& s) { return s.key == "rmax-deg"; });
+  scenarios::Scenario scenario = scenarios::preset_scenario();
+  rmax.apply(scenario, "90");
+  EXPECT_NO_THROW(scenarios::check_ranges(scenario));
+  rmax.apply(scenario, "90.001");
+  EXPECT_EQ(field_of([&] { scenarios::check_ranges(scenario); }), "rmax-deg");
 }
 
 #undef SET

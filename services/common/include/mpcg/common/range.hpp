@@ -51,12 +51,15 @@ void require_in(const std::string& field, double value, const Range& range,
 /// unbounded (docs/reliability.md).
 namespace ranges {
 // The MPC (mpc::MpcSettings).
-inline constexpr Range kHorizon = within(0.1, 300.0);         ///< Tp, s
-inline constexpr Range kIntervals = within(1, 200);           ///< Nsteps
-inline constexpr Range kSampleTime = within(0.001, 10.0);     ///< Ts, s
-inline constexpr Range kWeight = within(0.0, 1e6);            ///< Kd, Kbeta, Kdint
-inline constexpr Range kSurgeSpeed = above(0.0, 10.0);        ///< U, Mission.surge_speed, m/s
-inline constexpr Range kYawRateBound = above(0.0, kPi);       ///< r_max, rad/s (180 deg/s)
+inline constexpr Range kHorizon = within(0.1, 300.0);      ///< Tp, s
+inline constexpr Range kIntervals = within(1, 200);        ///< Nsteps
+inline constexpr Range kSampleTime = within(0.001, 10.0);  ///< Ts, s
+inline constexpr Range kWeight = within(0.0, 1e6);         ///< Kd, Kbeta, Kdint
+inline constexpr Range kSurgeSpeed = above(0.0, 10.0);     ///< U, Mission.surge_speed, m/s
+/// r_max, rad/s: 90 deg/s, beyond the turn rate of any vehicle mpcg steers (a
+/// guidance bound above the vehicle's is a reference its controller refuses,
+/// or worse, one a third-party controller passes on).
+inline constexpr Range kYawRateBound = above(0.0, kPi / 2);
 inline constexpr Range kHeadingErrorBound = above(0.0, kPi);  ///< beta_bound, rad
 inline constexpr Range kCurrentSpeed = within(-5.0, 5.0);     ///< nu_hat, current-x/y, m/s
 inline constexpr Range kDintZone = within(0.0, 1000.0);       ///< d_int_zone, m
