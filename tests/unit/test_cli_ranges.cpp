@@ -67,7 +67,7 @@ TEST(ScenarioRanges, OutOfRangeFlagsAreRefusedNamingTheKey) {
   EXPECT_EQ(message_of([] {
               test::scenario_from_flags({"--rmax-deg", "1e9"});
             }),
-            "rmax-deg: must be in (0, 180] deg/s, got 1000000000");
+            "rmax-deg: must be in (0, 90] deg/s, got 1000000000");
 }
 
 TEST(ScenarioRanges, TheSameRangesHoldInYaml) {
@@ -135,7 +135,7 @@ TEST(CommandLineHelp, NumbersShowTheirTypeDefaultUnitAndRange) {
   EXPECT_NE(help.find("--Tp NUMBER=15"), std::string::npos) << help;
   EXPECT_NE(help.find("--Nsteps INT=10"), std::string::npos);
   EXPECT_NE(help.find("--rmax-deg NUMBER=20"), std::string::npos);
-  EXPECT_NE(help.find("prediction horizon [s], in (0, 300]"), std::string::npos);
+  EXPECT_NE(help.find("prediction horizon [s], in [0.1, 300]"), std::string::npos);
   EXPECT_EQ(help.find("--Tp TEXT"), std::string::npos);
 }
 

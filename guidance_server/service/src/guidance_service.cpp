@@ -25,6 +25,8 @@ namespace {
 // A flood of bad messages (thousands of vehicle ids, each line different)
 // gets this many lines a second, then a count of the ones left out.
 constexpr int kLogLinesPerSecond = 5;
+// Kinds of rejection (message and field) remembered for their own budget.
+constexpr std::size_t kLogKinds = 64;
 
 double log_clock() {
   using namespace std::chrono;
@@ -50,8 +52,20 @@ VehicleSession* GuidanceService::open_session(const std::string& vehicle_id,
   return slot.get();
 }
 
-bool GuidanceService::log_allowed() {
+// A line a second per kind of rejection (a flood of one kind does not hide
+// another, say an out-of-range GuidanceConfig among unknown vehicles'
+// NavStates); kinds beyond the table share kLogLinesPerSecond.
+bool GuidanceService::log_allowed(const std::string& kind) {
   const double now = log_clock();
+  const auto known = log_kinds_.find(kind);
+  if (known != log_kinds_.end() || log_kinds_.size() < kLogKinds) {
+    if (known != log_kinds_.end() && now - known->second < 1.0) {
+      ++log_suppressed_;
+      return false;
+    }
+    log_kinds_[kind] = now;
+    return true;
+  }
   if (now - log_window_start_ >= 1.0) {
     log_window_start_ = now;
     log_lines_ = 0;
@@ -79,7 +93,14 @@ void GuidanceService::reject(const std::string& vehicle_id, const std::string& w
   // Many different ones (a flood of vehicle ids) get a few lines a second.
   repeats_ = text == last_logged_ ? repeats_ + 1 : 0;
   last_logged_ = text;
-  if (repeats_ % 100 != 0 || !log_allowed()) return;
+  // The kind: the field named, or the reason up to its details (no vehicle
+  // id in it: a flood of ids is one kind), and the message: every NavState
+  // is one, a Mission or GuidanceConfig counts by its id (each one an
+  // operator's action).
+  const bool stream = what.rfind("NavState", 0) == 0;
+  const std::string kind = (stream ? std::string("NavState") : what) + "|" +
+                           reason.substr(0, std::min(reason.find_first_of(":('"), std::size_t{48}));
+  if (repeats_ % 100 != 0 || !log_allowed(kind)) return;
   std::string suffix;
   if (repeats_) suffix += " (repeated " + std::to_string(repeats_) + " times)";
   if (log_suppressed_) {
@@ -238,7 +259,7 @@ std::vector<std::string> GuidanceService::close_idle_sessions(double now) {
     ++capacity_.expired;
     total_.last_problem = "session of '" + it->first + "' closed: no NavState for " +
                           std::to_string(options_.session_timeout) + " s";
-    if (log_allowed()) {
+    if (log_allowed("session closed")) {
       spdlog::warn("guidance: vehicle '{}': no NavState for {:.1f} s: session closed ({} so far)",
                    it->first, silence, capacity_.expired);
     }

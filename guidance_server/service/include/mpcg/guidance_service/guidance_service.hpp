@@ -180,12 +180,14 @@ class GuidanceService {
   std::string last_logged_;
   std::uint64_t repeats_ = 0;
   CapacityCounters capacity_;
-  // Log lines of rejections in the current second, and those left out.
+  // Log lines of rejections: when each kind was last logged, the lines of
+  // kinds beyond the table in the current second, and those left out.
+  std::map<std::string, double> log_kinds_;
   double log_window_start_ = -1.0;
   int log_lines_ = 0;
   std::uint64_t log_suppressed_ = 0;
 
-  bool log_allowed();
+  bool log_allowed(const std::string& kind);
 };
 
 }  // namespace mpcg::guidance_service
