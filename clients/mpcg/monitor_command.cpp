@@ -25,6 +25,7 @@
 
 #include "mpcg/common/angles.hpp"
 #include "mpcg/process/process_options.hpp"
+#include "mpcg/process/standby.hpp"
 #include "mpcg/ros2/diagnostics.hpp"
 #include "mpcg/ros2/profile.hpp"
 #include "system_commands.hpp"
@@ -438,8 +439,30 @@ class NativeMonitor {
     }
   }
 
+  /// Two guidance servers of the same strength: one stream still (DDS's
+  /// tie rule), but no standby, and an operator should know.
+  void print_tie(double t) {
+    const auto tie =
+        process::tied_strongest(participant_->discovered_writers(dds::kTopicYawRateReference));
+    if (!tie) return;
+    if (o_.json) {
+      const nlohmann::json line = {{"t", t},
+                                   {"event", "ownership_tie"},
+                                   {"strength", tie->strength},
+                                   {"writers", tie->writers},
+                                   {"topic", dds::kTopicYawRateReference}};
+      std::printf("%s\n", line.dump().c_str());
+      return;
+    }
+    std::printf(
+        "%8.1f s  WARNING: %zu guidance servers publish references at the same strength %ld: "
+        "one is used (DDS's tie rule), none is a standby; give the standby a lower --strength\n",
+        t, tie->writers, tie->strength);
+  }
+
   void print_all(double t) {
     print_events(t, *events_, o_.json, o_.process.lockstep);
+    print_tie(t);
     for (const auto& [process, s] : processes_) print_process(t, *s.value, t - s.at, o_.json);
     for (const auto& [id, v] : vehicles_) {
       if (o_.json) {

@@ -69,6 +69,11 @@ int main(int argc, char** argv) {
                  "wall time without NavState before safe references [s]")
       ->check(process::in_range(0.0, 3600.0, "s", true))
       ->default_str("0.5, lock-step 2");
+  app.add_option("--strength", options.strength,
+                 "ownership strength of this server's references: the controllers take the "
+                 "strongest live server's, a weaker one is a hot standby (docs/reliability.md)")
+      ->check(process::in_range(0.0, static_cast<double>(dds::kMaxOwnershipStrength), ""))
+      ->capture_default_str();
   app.add_option("--namespace", options.namespaces,
                  "--ros2: a vehicle namespace to serve (repeatable; the vehicle id)");
   app.add_option("--frame-id", options.frame_id, "--ros2: the map frame of odometry and paths")
@@ -97,6 +102,11 @@ int main(int argc, char** argv) {
     options.nav_frame = navigation::parse_nav_frame_settings(nav_frame, heading, datum);
     if (options.process.ros2) {
       refuse_nav_frame_flags(app);
+      if (app.count("--strength") > 0) {
+        throw InputError("strength",
+                         "is for the native topics: the ROS 2 profile's cmd_vel is shared "
+                         "ownership, ROS 2's default (docs/ros2.md)");
+      }
       prepare_ros2(app, options, scenario_options);
       return guidance_server::run_ros2_server(options);
     }

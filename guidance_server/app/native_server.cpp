@@ -5,13 +5,17 @@
 // republishes an unanswered NavState every few ms); Status about once a
 // second (process-wide under vehicle_id "", and per vehicle); the
 // CurrentEstimate of each vehicle that estimates the current, after each of
-// its references.
+// its references. References and estimates carry --strength (exclusive
+// ownership): beside a stronger server this one is a hot standby that
+// computes the same and is heard only when that one stops; it logs its role
+// and warns of a server of the same strength (docs/reliability.md).
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/navigation/nav_frame.hpp"
+#include "mpcg/process/standby.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "server_options.hpp"
 
@@ -30,14 +34,14 @@ class GuidanceServer {
         missions_(participant_->create_reader<msg::Mission>()),
         configs_(participant_->create_reader<msg::GuidanceConfig>()),
         navs_(participant_->create_reader<msg::NavState>()),
-        references_(participant_->create_writer<msg::YawRateReference>(process::stream_qos(
-            *participant_, dds::MessageType::kYawRateReference, options.process.lockstep))),
-        estimates_(process::optional_entity(
-            dds::kTopicCurrentEstimate,
-            [&] {
-              return participant_->create_writer<msg::CurrentEstimate>(process::stream_qos(
-                  *participant_, dds::MessageType::kCurrentEstimate, options.process.lockstep));
-            })),
+        references_(participant_->create_writer<msg::YawRateReference>(
+            owned_qos(dds::MessageType::kYawRateReference))),
+        estimates_(
+            process::optional_entity(dds::kTopicCurrentEstimate,
+                                     [&] {
+                                       return participant_->create_writer<msg::CurrentEstimate>(
+                                           owned_qos(dds::MessageType::kCurrentEstimate));
+                                     })),
         status_(*participant_, "guidance_server") {
     missions_.set_on_data([this] { wakeup_.notify(); });
     configs_.set_on_data([this] { wakeup_.notify(); });
@@ -45,8 +49,9 @@ class GuidanceServer {
   }
 
   void run() {
-    spdlog::info("guidance_server: {} on domain {}, {}", options_.process.dds,
-                 options_.process.domain, options_.process.lockstep ? "lock-step" : "real time");
+    spdlog::info("guidance_server: {} on domain {}, {}, strength {}", options_.process.dds,
+                 options_.process.domain, options_.process.lockstep ? "lock-step" : "real time",
+                 options_.strength);
     double next_tick = process::monotonic_seconds() + options_.ts;
     while (!process::stop_requested()) {
       wakeup_.wait(10ms);
@@ -73,12 +78,34 @@ class GuidanceServer {
           write(ref);
         }
       }
+      if (status_.due()) watch_peers();
       publish_status(false);
     }
     publish_status(true);
   }
 
  private:
+  /// A per-vehicle stream of this server: exclusive ownership, --strength.
+  dds::QosProfile owned_qos(dds::MessageType type) const {
+    dds::QosProfile qos = process::stream_qos(*participant_, type, options_.process.lockstep);
+    qos.ownership_strength = options_.strength;
+    return qos;
+  }
+
+  /// Once a second: the other servers' reference writers; a change of role
+  /// is logged, a server of the same strength is a warning (and the
+  /// process-wide Status's last problem) for as long as it is there.
+  void watch_peers() {
+    const process::StandbyPeers peers = process::standby_peers(
+        participant_->discovered_writers(dds::kTopicYawRateReference), options_.strength);
+    if (peers != peers_) {
+      const std::string line = process::describe_standby("guidance_server", peers);
+      spdlog::log(peers.equal > 0 ? spdlog::level::warn : spdlog::level::info, "{}", line);
+      tie_problem_ = peers.equal > 0 ? line.substr(line.find(": ") + 2) : "";
+      peers_ = peers;
+    }
+  }
+
   bool serves(const std::string& vehicle) const {
     return options_.vehicle.empty() || vehicle == options_.vehicle;
   }
@@ -133,6 +160,7 @@ class GuidanceServer {
     total.rejected += nav.invalid_samples + missions_.status().invalid_samples +
                       configs_.status().invalid_samples + frame_rejections_;
     if (!frame_problem_.empty()) total.last_problem = frame_problem_;
+    if (!tie_problem_.empty()) total.last_problem = tie_problem_;
     total.deadline_misses += nav.deadline_missed;
     const msg::ProcessState state =
         service_.degraded() ? msg::ProcessState::kDegraded : msg::ProcessState::kRunning;
@@ -156,6 +184,8 @@ class GuidanceServer {
   navigation::NavFrame frame_{options_.nav_frame};
   std::uint64_t frame_rejections_ = 0;
   std::string frame_problem_;
+  process::StandbyPeers peers_{options_.strength};
+  std::string tie_problem_;  // while a server of the same strength is there
 };
 
 }  // namespace

@@ -22,6 +22,10 @@ struct ServerOptions {
   /// --datum; docs/navigation.md): turned into the local ENU frame on input,
   /// the references' r_ref and psi_ref back into the heading convention.
   navigation::NavFrameSettings nav_frame;
+  /// --strength: the ownership strength of the references and current
+  /// estimates (hot standby, docs/reliability.md): the controllers take the
+  /// strongest live server's. Native topics only.
+  long strength = 0;
 
   // The ROS 2 profile (--ros2, docs/ros2.md).
   std::vector<std::string> namespaces;  ///< the vehicles served, normalized

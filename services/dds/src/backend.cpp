@@ -225,4 +225,15 @@ bool poll_until(const std::function<bool()>& done, std::chrono::nanoseconds time
   }
 }
 
+std::string hex_bytes(const unsigned char* bytes, std::size_t size) {
+  static const char kDigits[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(2 * size);
+  for (std::size_t i = 0; i < size; ++i) {
+    out += kDigits[bytes[i] >> 4];
+    out += kDigits[bytes[i] & 0xf];
+  }
+  return out;
+}
+
 }  // namespace mpcg::dds::detail

@@ -2,6 +2,7 @@
 #include <dds/dds.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -44,7 +45,9 @@ std::string policy_name(std::uint32_t id) {
 
 dds_duration_t to_duration(double seconds) {
   if (seconds <= 0.0) return DDS_INFINITY;
-  return static_cast<dds_duration_t>(seconds * 1e9);
+  // Rounded to whole ns, as the Fast DDS side does: 2.4 * 0.125 s must be
+  // the same duration on both, or the deadlines do not match.
+  return static_cast<dds_duration_t>(std::llround(seconds * 1e9));
 }
 
 // ------------------------------------------------------------------ domains
@@ -132,6 +135,8 @@ QosPtr make_qos(const QosProfile& profile, bool writer) {
   dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, profile.history_depth);
   dds_qset_deadline(qos.get(), to_duration(profile.deadline));
   dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, to_duration(profile.liveliness_lease));
+  dds_qset_ownership(qos.get(), profile.ownership == Ownership::kExclusive ? DDS_OWNERSHIP_EXCLUSIVE
+                                                                           : DDS_OWNERSHIP_SHARED);
   // Plain CDR (XCDR1): the only encoding Fast DDS 2.9 speaks.
   dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos.get(), 1, &xcdr1);
@@ -143,6 +148,7 @@ QosPtr make_qos(const QosProfile& profile, bool writer) {
     // Deleting a writer unregisters its instances, it does not dispose them
     // (Cyclone's default would), the same as the Fast DDS writers here.
     dds_qset_writer_data_lifecycle(qos.get(), false);
+    dds_qset_ownership_strength(qos.get(), static_cast<int32_t>(profile.ownership_strength));
   }
   return qos;
 }
@@ -186,6 +192,42 @@ class CycloneParticipant final
   Vendor vendor() const override { return Vendor::kCyclone; }
   dds_entity_t handle() const { return participant_; }
 
+  std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) override {
+    std::lock_guard<std::mutex> lock(discovery_mutex_);
+    // Made on first use: Cyclone fills a built-in reader with what discovery
+    // knows already, and the processes that never ask pay nothing.
+    if (publications_ == 0) {
+      const dds_entity_t reader =
+          dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+      if (reader < 0) fail("cannot read the discovered publications", reader);
+      publications_ = reader;
+    }
+    dds_guid_t own{};
+    if (dds_get_guid(participant_, &own) != DDS_RETCODE_OK) fail("no participant GUID", -1);
+    constexpr std::size_t kBatch = 1024;
+    std::vector<void*> buffer(kBatch, nullptr);
+    std::vector<dds_sample_info_t> infos(kBatch);
+    const dds_return_t n = dds_read(publications_, buffer.data(), infos.data(), kBatch, kBatch);
+    if (n < 0) fail("read of the discovered publications failed", n);
+    std::vector<DiscoveredWriter> out;
+    for (dds_return_t i = 0; i < n; ++i) {
+      const auto& info = infos[static_cast<std::size_t>(i)];
+      if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) continue;
+      const auto* endpoint =
+          static_cast<const dds_builtintopic_endpoint_t*>(buffer[static_cast<std::size_t>(i)]);
+      if (topic != endpoint->topic_name) continue;
+      if (std::equal(own.v, own.v + 12, endpoint->participant_key.v)) continue;
+      dds_ownership_kind_t kind = DDS_OWNERSHIP_SHARED;
+      int32_t strength = 0;
+      dds_qget_ownership(endpoint->qos, &kind);
+      dds_qget_ownership_strength(endpoint->qos, &strength);
+      out.push_back(DiscoveredWriter{topic, kind == DDS_OWNERSHIP_EXCLUSIVE, strength,
+                                     hex_bytes(endpoint->participant_key.v, 12)});
+    }
+    if (n > 0) dds_return_loan(publications_, buffer.data(), n);
+    return out;
+  }
+
   dds_entity_t topic(MessageType type, const std::string& name,
                      const dds_topic_descriptor_t* descriptor) {
     return topics_.find_or_create(name, type, [&] {
@@ -200,6 +242,8 @@ class CycloneParticipant final
   dds_entity_t participant_ = 0;
   bool registered_ = false;
   TopicTable<dds_entity_t> topics_;
+  std::mutex discovery_mutex_;
+  dds_entity_t publications_ = 0;  // built-in DCPSPublication reader, guarded by it
 };
 
 // ------------------------------------------------------------------ writer

@@ -9,9 +9,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -24,6 +26,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -72,7 +75,11 @@ std::string policy_name(fdds::QosPolicyId_t id) {
 
 frtps::Duration_t to_duration(double seconds) {
   if (seconds <= 0.0) return frtps::c_TimeInfinite;
-  return frtps::Duration_t(static_cast<long double>(seconds));
+  // Rounded to whole ns, as the Cyclone side does (docs/dds.md: 2.4 * 0.125 s
+  // must be the same duration on both, or the deadlines do not match).
+  const long long ns = std::llround(seconds * 1e9);
+  return frtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000LL),
+                           static_cast<std::uint32_t>(ns % 1000000000LL));
 }
 
 // The RTPS well-known port of the unicast discovery (metatraffic) locator
@@ -202,6 +209,8 @@ void apply_common(const QosProfile& profile, EndpointQos& qos) {
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = profile.history_depth;
   qos.deadline().period = to_duration(profile.deadline);
+  qos.ownership().kind = profile.ownership == Ownership::kExclusive ? fdds::EXCLUSIVE_OWNERSHIP_QOS
+                                                                    : fdds::SHARED_OWNERSHIP_QOS;
   qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = to_duration(profile.liveliness_lease);
   // Must be below the lease; Fast DDS advises < 0.7 of it.
@@ -223,6 +232,7 @@ fdds::DataWriterQos writer_qos(fdds::Publisher* publisher, const QosProfile& pro
   apply_common(profile, qos);
   // Deleting a writer unregisters its instances, it does not dispose them.
   qos.writer_data_lifecycle().autodispose_unregistered_instances = false;
+  qos.ownership_strength().value = static_cast<std::uint32_t>(profile.ownership_strength);
   // Repair and late-joiner delivery at Cyclone's pace (100 ms), not 3 s.
   qos.reliable_writer_qos().times.heartbeatPeriod = frtps::Duration_t(0, 100000000);
   return qos;
@@ -295,7 +305,9 @@ class FastDdsParticipant final
           free_participant_index(domain_id, options.interface_address);
     }
     if (options.explicit_network()) apply_explicit_network(options, domain_id, qos);
-    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
+    // The listener only hears discovery (no status of any entity).
+    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
+                                               &discovery_, fdds::StatusMask::none());
     if (participant_ == nullptr) {
       fail("cannot create a participant on domain " + std::to_string(domain_id));
     }
@@ -311,6 +323,10 @@ class FastDdsParticipant final
 
   Vendor vendor() const override { return Vendor::kFastDds; }
   fdds::Publisher* publisher() const { return publisher_; }
+
+  std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) override {
+    return discovery_.writers(topic, participant_->guid().guidPrefix);
+  }
   fdds::Subscriber* subscriber() const { return subscriber_; }
 
   template <class Msg>
@@ -339,6 +355,47 @@ class FastDdsParticipant final
     participant_ = nullptr;
   }
 
+  /// The writers discovery reports, by GUID (on_publisher_discovery).
+  class Discovery final : public fdds::DomainParticipantListener {
+   public:
+    void on_publisher_discovery(fdds::DomainParticipant* /*participant*/,
+                                frtps::rtps::WriterDiscoveryInfo&& info) override {
+      const auto& data = info.info;
+      const std::string guid =
+          hex_bytes(data.guid().guidPrefix.value, 12) + hex_bytes(data.guid().entityId.value, 4);
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (info.status == frtps::rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+        writers_.erase(guid);
+        return;
+      }
+      Entry& entry = writers_[guid];
+      entry.prefix = data.guid().guidPrefix;
+      entry.writer.topic = data.topicName().to_string();
+      entry.writer.exclusive = data.m_qos.m_ownership.kind == fdds::EXCLUSIVE_OWNERSHIP_QOS;
+      entry.writer.strength = static_cast<long>(data.m_qos.m_ownershipStrength.value);
+      entry.writer.participant = hex_bytes(data.guid().guidPrefix.value, 12);
+    }
+
+    std::vector<DiscoveredWriter> writers(const std::string& topic,
+                                          const frtps::rtps::GuidPrefix_t& own) const {
+      std::lock_guard<std::mutex> lock(mutex_);
+      std::vector<DiscoveredWriter> out;
+      for (const auto& [guid, entry] : writers_) {
+        if (entry.writer.topic == topic && !(entry.prefix == own)) out.push_back(entry.writer);
+      }
+      return out;
+    }
+
+   private:
+    struct Entry {
+      frtps::rtps::GuidPrefix_t prefix;
+      DiscoveredWriter writer;
+    };
+    mutable std::mutex mutex_;
+    std::map<std::string, Entry> writers_;
+  };
+
+  Discovery discovery_;  // outlives participant_ (destroyed in destroy())
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

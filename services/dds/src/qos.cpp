@@ -1,5 +1,6 @@
 #include "mpcg/dds/qos.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mpcg/common/input_error.hpp"
@@ -54,6 +55,8 @@ void validate(const QosTiming& timing) {
   require_non_negative("qos.deadline_periods", timing.deadline_periods);
   require_non_negative("qos.liveliness_lease", timing.liveliness_lease);
   require_non_negative("qos.status_deadline", timing.status_deadline);
+  require_non_negative("qos.reference_deadline_periods", timing.reference_deadline_periods);
+  require_non_negative("qos.reference_lease", timing.reference_lease);
 }
 
 void validate(const QosProfile& qos) {
@@ -66,12 +69,27 @@ void validate(const QosProfile& qos) {
   require_non_negative("qos.deadline", qos.deadline);
   require_non_negative("qos.liveliness_lease", qos.liveliness_lease);
   require_non_negative("qos.max_blocking_time", qos.max_blocking_time);
+  if (qos.ownership_strength < 0 || qos.ownership_strength > kMaxOwnershipStrength) {
+    throw InputError("qos.ownership_strength",
+                     "must be in [0, " + std::to_string(kMaxOwnershipStrength) + "], got " +
+                         std::to_string(qos.ownership_strength));
+  }
   // Both vendors keep durations as 32-bit seconds.
   constexpr double kMaxSeconds = 2.0e9;
   if (qos.deadline > kMaxSeconds) throw InputError("qos.deadline", "too large");
   if (qos.liveliness_lease > kMaxSeconds) throw InputError("qos.liveliness_lease", "too large");
   if (qos.max_blocking_time > kMaxSeconds) throw InputError("qos.max_blocking_time", "too large");
 }
+
+namespace {
+
+/// s: what hands a Fast DDS reader over to a standby (it does not notice a
+/// killed writer's lease, only its participant's, 10-20 s).
+double reference_deadline(const QosTiming& timing) {
+  return std::min(timing.deadline_periods, timing.reference_deadline_periods) * timing.ts;
+}
+
+}  // namespace
 
 QosProfile default_qos(MessageType type, const QosTiming& timing) {
   validate(timing);
@@ -80,11 +98,17 @@ QosProfile default_qos(MessageType type, const QosTiming& timing) {
   qos.history_depth = 1;
   switch (type) {
     case MessageType::kNavState:
-    case MessageType::kYawRateReference:
     case MessageType::kActuatorCommand:
       qos.durability = Durability::kVolatile;
       qos.deadline = timing.deadline_periods * timing.ts;
       qos.liveliness_lease = timing.liveliness_lease;
+      break;
+    case MessageType::kYawRateReference:
+      // Hot standby: the strongest live guidance_server's stream only.
+      qos.durability = Durability::kVolatile;
+      qos.deadline = reference_deadline(timing);
+      qos.liveliness_lease = timing.reference_lease;
+      qos.ownership = Ownership::kExclusive;
       break;
     case MessageType::kMission:
     case MessageType::kGuidanceConfig:
@@ -98,11 +122,13 @@ QosProfile default_qos(MessageType type, const QosTiming& timing) {
       qos.liveliness_lease = timing.liveliness_lease;
       break;
     case MessageType::kCurrentEstimate:
-      // Only while estimation is on: a deadline would count a vehicle that
-      // never estimates, so there is none.
+      // Only while estimation is on; the deadline, which counts only the
+      // vehicles that have estimated, is what hands a Fast DDS reader over
+      // to a standby.
       qos.durability = Durability::kVolatile;
-      qos.deadline = 0.0;
-      qos.liveliness_lease = timing.liveliness_lease;
+      qos.deadline = reference_deadline(timing);
+      qos.liveliness_lease = timing.reference_lease;
+      qos.ownership = Ownership::kExclusive;
       break;
     case MessageType::kRos2Odometry:
     case MessageType::kRos2Path:

@@ -279,6 +279,12 @@ class Participant : public std::enable_shared_from_this<Participant> {
   void set_event_handler(DdsEventHandler handler) { events_->set_handler(std::move(handler)); }
   /// The events so far, over all readers and writers.
   DdsEventTotals event_totals() const { return events_->totals(); }
+  /// The writers on `topic` of the other participants (not this one's) that
+  /// discovery knows now, with their ownership: how guidance_server and
+  /// mpcg monitor see a second server of the same strength. Fast DDS keeps a
+  /// deleted Cyclone writer until its participant's lease ends (docs/dds.md).
+  virtual std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) = 0;
+
   /// Internal: where the vendors' entities report their events.
   const std::shared_ptr<detail::EventSink>& event_sink() const { return events_; }
 

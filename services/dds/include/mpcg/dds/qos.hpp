@@ -9,6 +9,15 @@ namespace mpcg::dds {
 
 enum class Reliability { kBestEffort, kReliable };
 enum class Durability { kVolatile, kTransientLocal };
+/// Shared: a reader takes every writer's samples. Exclusive: per instance
+/// (key), only the samples of the strongest alive writer (DDS's tie rule
+/// picks one of equal strength); readers and writers must agree, or they do
+/// not match (policy "ownership").
+enum class Ownership { kShared, kExclusive };
+
+/// Largest ownership strength: both vendors' range (Cyclone int32, Fast DDS
+/// uint32).
+inline constexpr long kMaxOwnershipStrength = 2147483647L;
 
 /// Matching rules (DDS request/offer): a reader matches a writer only if the
 /// writer's reliability and durability are at least the reader's, the
@@ -22,6 +31,9 @@ struct QosProfile {
   double liveliness_lease = 0.0;   ///< s, automatic liveliness; 0 = infinite
   double max_blocking_time = 0.1;  ///< s, reliable writers
   int max_instances = 1024;        ///< keys per writer/reader (Fast DDS limit)
+  Ownership ownership = Ownership::kShared;
+  /// Writers with exclusive ownership: 0..kMaxOwnershipStrength, highest wins.
+  long ownership_strength = 0;
 };
 
 /// The timing the default profiles are derived from.
@@ -32,15 +44,26 @@ struct QosTiming {
   double deadline_periods = 4.0;
   double liveliness_lease = 1.0;  ///< s, of the streaming topics and Status; 0 = infinite
   double status_deadline = 3.0;   ///< s, of the Status heartbeat; 0 = none
+  /// What guidance_server publishes per vehicle (YawRateReference,
+  /// CurrentEstimate) must hand over to a standby within 2 samples when the
+  /// primary dies: Cyclone readers notice by the liveliness lease, Fast DDS
+  /// readers only by the deadline (docs/reliability.md, "Standby").
+  /// Its deadline in units of ts, at most deadline_periods (so 0 = none).
+  double reference_deadline_periods = 2.4;
+  double reference_lease = 0.2;  ///< s, its liveliness lease; 0 = infinite
 };
 
 /// The per-topic profiles (docs/dds.md):
-/// - NavState, YawRateReference, ActuatorCommand: reliable, volatile,
-///   keep-last 1, deadline = deadline_periods * ts, liveliness lease;
+/// - NavState, ActuatorCommand: reliable, volatile, keep-last 1,
+///   deadline = deadline_periods * ts, liveliness lease;
+/// - YawRateReference: as NavState but exclusive ownership (hot standby,
+///   docs/reliability.md), deadline min(deadline_periods,
+///   reference_deadline_periods) * ts and the reference_lease;
 /// - Mission, GuidanceConfig: reliable, transient-local, keep-last 1 per key,
 ///   no deadline, infinite liveliness;
 /// - Status: reliable, volatile, keep-last 1, status_deadline, lease;
-/// - CurrentEstimate: reliable, volatile, keep-last 1, no deadline, lease.
+/// - CurrentEstimate: reliable, volatile, keep-last 1, exclusive
+///   ownership, the references' deadline and lease.
 /// Throws mpcg::InputError for a bad timing.
 QosProfile default_qos(MessageType type, const QosTiming& timing = {});
 

@@ -66,6 +66,14 @@ std::string describe(const DdsEvent& event);
 
 using DdsEventHandler = std::function<void(const DdsEvent&)>;
 
+/// Another participant's writer, as this participant's discovery knows it.
+struct DiscoveredWriter {
+  std::string topic;
+  bool exclusive = false;   ///< ownership kind EXCLUSIVE
+  long strength = 0;        ///< ownership strength (meaningful when exclusive)
+  std::string participant;  ///< its participant's GUID prefix, 24 hex digits
+};
+
 /// A participant's events so far, over all its readers and writers.
 struct DdsEventTotals {
   std::uint64_t incompatible_qos = 0;  ///< requested and offered

@@ -152,4 +152,7 @@ class ReaderBackend {
 /// Polls `done` every few milliseconds until it is true or `timeout` passed.
 bool poll_until(const std::function<bool()>& done, std::chrono::nanoseconds timeout);
 
+/// Lower-case hex of `size` bytes (a GUID prefix in DiscoveredWriter).
+std::string hex_bytes(const unsigned char* bytes, std::size_t size);
+
 }  // namespace mpcg::dds::detail
