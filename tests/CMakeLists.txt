@@ -62,6 +62,7 @@ mpcg_add_unit_test(test_message_checks SOURCES unit/test_message_checks.cpp LIBS
 mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cpp LIBS mpcg_vehicle_service)
 mpcg_add_unit_test(test_ros2_profile SOURCES unit/test_ros2_profile.cpp LIBS mpcg_ros2)
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
+mpcg_add_unit_test(test_standby SOURCES unit/test_standby.cpp LIBS mpcg_process)
 add_subdirectory(dds)
 
 # The layering of docs/architecture.md, on the sources and the binaries.

@@ -102,6 +102,9 @@ int main(int argc, char** argv) {
                                             "mpcg/yaw_rate_reference", NULL, NULL);
   dds_qos_t* qos = stream_qos();
   dds_entity_t writer = dds_create_writer(participant, nav_topic, qos, NULL);
+  /* References are exclusive (hot standby): the strongest live server's only.
+     A shared reader would not match them. */
+  dds_qset_ownership(qos, DDS_OWNERSHIP_EXCLUSIVE);
   dds_entity_t reader = dds_create_reader(participant, ref_topic, qos, NULL);
   dds_delete_qos(qos);
   if (writer < 0 || reader < 0) {
