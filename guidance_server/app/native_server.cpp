@@ -105,88 +105,87 @@ class GuidanceServer {
       role_ = line;
     }
   }
-}
 
   bool serves(const std::string& vehicle) const {
-  return options_.vehicle.empty() || vehicle == options_.vehicle;
-}
-
-/// The input boundary: positions and headings in the local ENU frame
-/// (--nav-frame, --heading, --datum); false, counted as a rejection, for a
-/// geodetic position out of range.
-bool to_local_frame(msg::NavState& nav) {
-  if (frame_.identity()) return true;
-  try {
-    const navigation::LocalPose local = frame_.to_local({nav.x, nav.y, nav.psi, nav.r});
-    nav.x = local.x;
-    nav.y = local.y;
-    nav.psi = local.psi;
-    nav.r = local.r;
-    return true;
-  } catch (const InputError& error) {
-    ++frame_rejections_;
-    frame_problem_ = "NavState." + std::string(error.what());
-    spdlog::warn("guidance_server: {}: {} refused", nav.vehicle_id, frame_problem_);
-    return false;
+    return options_.vehicle.empty() || vehicle == options_.vehicle;
   }
-}
 
-/// The reference in the navigation's heading convention.
-void write(msg::YawRateReference ref) {
-  ref.r_ref = frame_.rate_from_local(ref.r_ref);
-  ref.psi_ref = frame_.heading_from_local(ref.psi_ref);
-  try {
-    references_.write(ref);
-  } catch (const std::exception& error) {
-    spdlog::error("guidance_server: reference not published: {}", error.what());
+  /// The input boundary: positions and headings in the local ENU frame
+  /// (--nav-frame, --heading, --datum); false, counted as a rejection, for a
+  /// geodetic position out of range.
+  bool to_local_frame(msg::NavState& nav) {
+    if (frame_.identity()) return true;
+    try {
+      const navigation::LocalPose local = frame_.to_local({nav.x, nav.y, nav.psi, nav.r});
+      nav.x = local.x;
+      nav.y = local.y;
+      nav.psi = local.psi;
+      nav.r = local.r;
+      return true;
+    } catch (const InputError& error) {
+      ++frame_rejections_;
+      frame_problem_ = "NavState." + std::string(error.what());
+      spdlog::warn("guidance_server: {}: {} refused", nav.vehicle_id, frame_problem_);
+      return false;
+    }
   }
-}
 
-// Before its reference: a recorder that stops at the reference completing
-// the mission then mostly has the estimate of that sample already.
-void write_estimate(const std::string& vehicle_id) {
-  const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
-  if (!estimate || !estimates_) return;
-  try {
-    estimates_.write(*estimate);
-  } catch (const std::exception& error) {
-    spdlog::error("guidance_server: current estimate not published: {}", error.what());
+  /// The reference in the navigation's heading convention.
+  void write(msg::YawRateReference ref) {
+    ref.r_ref = frame_.rate_from_local(ref.r_ref);
+    ref.psi_ref = frame_.heading_from_local(ref.psi_ref);
+    try {
+      references_.write(ref);
+    } catch (const std::exception& error) {
+      spdlog::error("guidance_server: reference not published: {}", error.what());
+    }
   }
-}
 
-void publish_status(bool force) {
-  if (!force && !status_.due()) return;
-  service::Counters total = service_.counters();
-  const dds::ReaderStatus nav = navs_.status();
-  total.rejected += nav.invalid_samples + missions_.status().invalid_samples +
-                    configs_.status().invalid_samples + frame_rejections_;
-  if (!frame_problem_.empty()) total.last_problem = frame_problem_;
-  if (!tie_problem_.empty()) total.last_problem = tie_problem_;
-  total.deadline_misses += nav.deadline_missed;
-  const msg::ProcessState state =
-      service_.degraded() ? msg::ProcessState::kDegraded : msg::ProcessState::kRunning;
-  status_.publish("", total, force ? msg::ProcessState::kStopping : state, true);
-  for (const std::string& id : service_.vehicle_ids()) {
-    status_.publish(id, service_.vehicle_counters(id), state, true);
+  // Before its reference: a recorder that stops at the reference completing
+  // the mission then mostly has the estimate of that sample already.
+  void write_estimate(const std::string& vehicle_id) {
+    const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
+    if (!estimate || !estimates_) return;
+    try {
+      estimates_.write(*estimate);
+    } catch (const std::exception& error) {
+      spdlog::error("guidance_server: current estimate not published: {}", error.what());
+    }
   }
-  status_.mark_published();
-}
 
-ServerOptions options_;
-std::shared_ptr<dds::Participant> participant_;
-guidance_service::GuidanceService service_;
-dds::Reader<msg::Mission> missions_;
-dds::Reader<msg::GuidanceConfig> configs_;
-dds::Reader<msg::NavState> navs_;
-dds::Writer<msg::YawRateReference> references_;
-dds::Writer<msg::CurrentEstimate> estimates_;
-process::StatusPublisher status_;
-process::Wakeup wakeup_;
-navigation::NavFrame frame_{options_.nav_frame};
-std::uint64_t frame_rejections_ = 0;
-std::string frame_problem_;
-std::string role_ = process::describe_standby("guidance_server", {options_.strength});
-std::string tie_problem_;  // while a server of the same strength is there
+  void publish_status(bool force) {
+    if (!force && !status_.due()) return;
+    service::Counters total = service_.counters();
+    const dds::ReaderStatus nav = navs_.status();
+    total.rejected += nav.invalid_samples + missions_.status().invalid_samples +
+                      configs_.status().invalid_samples + frame_rejections_;
+    if (!frame_problem_.empty()) total.last_problem = frame_problem_;
+    if (!tie_problem_.empty()) total.last_problem = tie_problem_;
+    total.deadline_misses += nav.deadline_missed;
+    const msg::ProcessState state =
+        service_.degraded() ? msg::ProcessState::kDegraded : msg::ProcessState::kRunning;
+    status_.publish("", total, force ? msg::ProcessState::kStopping : state, true);
+    for (const std::string& id : service_.vehicle_ids()) {
+      status_.publish(id, service_.vehicle_counters(id), state, true);
+    }
+    status_.mark_published();
+  }
+
+  ServerOptions options_;
+  std::shared_ptr<dds::Participant> participant_;
+  guidance_service::GuidanceService service_;
+  dds::Reader<msg::Mission> missions_;
+  dds::Reader<msg::GuidanceConfig> configs_;
+  dds::Reader<msg::NavState> navs_;
+  dds::Writer<msg::YawRateReference> references_;
+  dds::Writer<msg::CurrentEstimate> estimates_;
+  process::StatusPublisher status_;
+  process::Wakeup wakeup_;
+  navigation::NavFrame frame_{options_.nav_frame};
+  std::uint64_t frame_rejections_ = 0;
+  std::string frame_problem_;
+  std::string role_ = process::describe_standby("guidance_server", {options_.strength});
+  std::string tie_problem_;  // while a server of the same strength is there
 };
 
 }  // namespace

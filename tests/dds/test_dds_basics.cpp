@@ -72,9 +72,14 @@ TEST(DdsQos, ProfilesFollowTheSystemDesign) {
     EXPECT_EQ(qos.reliability, Reliability::kReliable);
     EXPECT_EQ(qos.durability, Durability::kVolatile);
     EXPECT_EQ(qos.history_depth, 1);
-    EXPECT_DOUBLE_EQ(qos.deadline, 0.5);  // 4 Ts
-    EXPECT_DOUBLE_EQ(qos.liveliness_lease, 1.0);
+    const bool reference = type == MessageType::kYawRateReference;
+    // The reference: exclusive, handed to a standby within 2 samples.
+    EXPECT_DOUBLE_EQ(qos.deadline, reference ? 0.3 : 0.5);  // 2.4 Ts, 4 Ts
+    EXPECT_DOUBLE_EQ(qos.liveliness_lease, reference ? 0.2 : 1.0);
+    EXPECT_EQ(qos.ownership, reference ? Ownership::kExclusive : Ownership::kShared);
   }
+  EXPECT_EQ(default_qos(MessageType::kCurrentEstimate, timing).ownership, Ownership::kExclusive);
+  EXPECT_EQ(default_qos(MessageType::kStatus, timing).ownership, Ownership::kShared);
   for (MessageType type : {MessageType::kMission, MessageType::kGuidanceConfig}) {
     const QosProfile qos = default_qos(type, timing);
     EXPECT_EQ(qos.reliability, Reliability::kReliable);
@@ -86,6 +91,7 @@ TEST(DdsQos, ProfilesFollowTheSystemDesign) {
   QosTiming lockstep;
   lockstep.deadline_periods = 0.0;
   EXPECT_EQ(default_qos(MessageType::kNavState, lockstep).deadline, 0.0);
+  EXPECT_EQ(default_qos(MessageType::kYawRateReference, lockstep).deadline, 0.0);
   EXPECT_STREQ(default_topic(MessageType::kNavState), "mpcg/nav_state");
   EXPECT_STREQ(type_name(MessageType::kYawRateReference), "mpcg::YawRateReference");
 }
@@ -103,6 +109,9 @@ TEST(DdsQos, RejectsBadProfiles) {
   qos = QosProfile{};
   qos.max_instances = 0;
   expect_input_error("qos.max_instances", [&] { validate(qos); });
+  qos = QosProfile{};
+  qos.ownership_strength = -1;
+  expect_input_error("qos.ownership_strength", [&] { validate(qos); });
 }
 
 TEST(DdsMessages, TimeConvertsToAndFromSeconds) {
