@@ -122,11 +122,12 @@ QosProfile default_qos(MessageType type, const QosTiming& timing) {
       qos.liveliness_lease = timing.liveliness_lease;
       break;
     case MessageType::kCurrentEstimate:
-      // Only while estimation is on; the deadline, which counts only the
-      // vehicles that have estimated, is what hands a Fast DDS reader over
-      // to a standby.
+      // Only while estimation is on: a deadline would count a vehicle that
+      // stopped estimating, so there is none. Without it a Fast DDS reader
+      // (recorder, monitor) takes the standby's estimates only when the
+      // dead primary's participant lease ends (docs/reliability.md, 7).
       qos.durability = Durability::kVolatile;
-      qos.deadline = reference_deadline(timing);
+      qos.deadline = 0.0;
       qos.liveliness_lease = timing.reference_lease;
       qos.ownership = Ownership::kExclusive;
       break;

@@ -44,13 +44,14 @@ struct QosTiming {
   double deadline_periods = 4.0;
   double liveliness_lease = 1.0;  ///< s, of the streaming topics and Status; 0 = infinite
   double status_deadline = 3.0;   ///< s, of the Status heartbeat; 0 = none
-  /// What guidance_server publishes per vehicle (YawRateReference,
-  /// CurrentEstimate) must hand over to a standby within 2 samples when the
-  /// primary dies: Cyclone readers notice by the liveliness lease, Fast DDS
-  /// readers only by the deadline (docs/reliability.md, "Standby").
+  /// The YawRateReference must hand over to a standby within 2 samples
+  /// when the primary dies: Cyclone readers notice by the liveliness lease,
+  /// Fast DDS readers only by the deadline (docs/reliability.md, section 7).
   /// Its deadline in units of ts, at most deadline_periods (so 0 = none).
   double reference_deadline_periods = 2.4;
-  double reference_lease = 0.2;  ///< s, its liveliness lease; 0 = infinite
+  /// s, the liveliness lease of the YawRateReference and CurrentEstimate;
+  /// 0 = infinite.
+  double reference_lease = 0.2;
 };
 
 /// The per-topic profiles (docs/dds.md):
@@ -62,8 +63,8 @@ struct QosTiming {
 /// - Mission, GuidanceConfig: reliable, transient-local, keep-last 1 per key,
 ///   no deadline, infinite liveliness;
 /// - Status: reliable, volatile, keep-last 1, status_deadline, lease;
-/// - CurrentEstimate: reliable, volatile, keep-last 1, exclusive
-///   ownership, the references' deadline and lease.
+/// - CurrentEstimate: reliable, volatile, keep-last 1, no deadline,
+///   exclusive ownership, reference_lease.
 /// Throws mpcg::InputError for a bad timing.
 QosProfile default_qos(MessageType type, const QosTiming& timing = {});
 
