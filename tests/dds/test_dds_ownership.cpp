@@ -221,7 +221,12 @@ TEST(DdsOwnership, LivelinessLossOfTheStrongestHandsOverWithinTwoSamples) {
     EXPECT_LE(both_fastdds.repeats(), 2u);
     EXPECT_LE(4 * both_fastdds.from(0.005), both_fastdds.got.size()) << "most from the strong one";
 
-    SeqLog after_cyclone = both_cyclone, after_fastdds = both_fastdds;
+    ASSERT_FALSE(both_cyclone.got.empty());
+    ASSERT_FALSE(both_fastdds.got.empty());
+    // From the last sample before the kill on: the handover only.
+    SeqLog after_cyclone, after_fastdds;
+    after_cyclone.got.push_back(both_cyclone.got.back());
+    after_fastdds.got.push_back(both_fastdds.got.back());
     strong.kill_now();
     collect(after_cyclone, after_fastdds, 2s);
     for (const SeqLog* log : {&after_cyclone, &after_fastdds}) {
