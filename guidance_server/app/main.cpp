@@ -91,6 +91,11 @@ int main(int argc, char** argv) {
                  "references, its instances unregistered) [s]; 0: never")
       ->check(process::in_range(0.0, 86400.0, "s"))
       ->capture_default_str();
+  app.add_option("--strength", options.strength,
+                 "ownership strength of this server's references: the controllers take the "
+                 "strongest live server's, a weaker one is a hot standby (docs/reliability.md)")
+      ->check(process::in_range(0.0, static_cast<double>(dds::kMaxOwnershipStrength), ""))
+      ->capture_default_str();
   app.add_option("--namespace", options.namespaces,
                  "--ros2: a vehicle namespace to serve (repeatable; the vehicle id)");
   app.add_option("--frame-id", options.frame_id, "--ros2: the map frame of odometry and paths")
@@ -122,6 +127,11 @@ int main(int argc, char** argv) {
       // A Path carries no mission id to tell a restarted mission from a new one.
       if (app.count("--state-file") > 0) {
         throw InputError("state-file", "is for the native topics (a ROS 2 Path has no mission id)");
+      }
+      if (app.count("--strength") > 0) {
+        throw InputError("strength",
+                         "is for the native topics: the ROS 2 profile's cmd_vel is shared "
+                         "ownership, ROS 2's default (docs/ros2.md)");
       }
       prepare_ros2(app, options, scenario_options);
       return guidance_server::run_ros2_server(options);
