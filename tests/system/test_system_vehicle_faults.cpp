@@ -445,6 +445,12 @@ TEST(Monitor, PrintsEachVehicleOfALockstepRun) {
   for (std::string line; std::getline(text_out, line);) {
     if (line.rfind('[', 0) == 0) continue;
     if (line.find("(no reference yet)") != std::string::npos) continue;
+    // An event of the monitor's readers: the lock-step server's writers go
+    // when its run ends, which the 0.2 s reference lease shows at once.
+    if (line.find("liveliness lost on ") != std::string::npos ||
+        line.find("incompatible QoS on ") != std::string::npos) {
+      continue;
+    }
     SCOPED_TRACE(line);
     const std::optional<TextLine> l = parse_text_line(line);
     ASSERT_TRUE(l.has_value());
