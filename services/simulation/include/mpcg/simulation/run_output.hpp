@@ -87,7 +87,6 @@ const std::vector<std::string>& run_result_files();
 void prepare_run_directory(const std::filesystem::path& directory, const std::string& flag,
                            const std::vector<std::string>& results = run_result_files());
 
-
 /// Writes log.csv and summary.json into `directory` (created if needed).
 void write_run(const std::filesystem::path& directory, const scenarios::Scenario& scenario,
                const RunResult& result);
