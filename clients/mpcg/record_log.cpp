@@ -52,7 +52,6 @@ RecordLog::Outcome RecordLog::finish(const scenarios::Scenario& scenario, bool m
   writer_->flush();
   Outcome outcome;
   outcome.written = writer_->rows();
-  rows_at_end_ = outcome.written;
   writer_.reset();
 
   simulation::RunResult& result = outcome.result;

@@ -36,7 +36,8 @@ class RecordLog {
   /// Makes what was written durable on disk (call once per batch).
   void flush();
 
-  std::size_t rows() const { return writer_ ? writer_->rows() : rows_at_end_; }
+  /// Rows written so far (while recording; finish() reports the total).
+  std::size_t rows() const { return writer_ ? writer_->rows() : 0; }
   std::size_t marked_rows() const { return marked_rows_; }
   /// t of the latest row written (run time), if any.
   std::optional<double> last_t() const { return last_t_; }
@@ -66,7 +67,6 @@ class RecordLog {
   std::optional<double> last_t_;
   std::map<std::string, std::size_t> marked_;  // rows per mark
   std::size_t marked_rows_ = 0;
-  std::size_t rows_at_end_ = 0;
 };
 
 }  // namespace mpcg::cli

@@ -83,7 +83,8 @@ class GuidanceServer {
         for (const msg::YawRateReference& ref : service_.stale_references(round_start)) {
           write(ref);
         }
-        state_file_.save(service_.progress());  // once a Ts: a leg switch is on disk within one
+        if (state_file_.enabled())
+          state_file_.save(service_.progress());  // once a Ts: a leg switch is on disk within one
       }
       if (status_.due()) watch_peers();
       publish_status(false);

@@ -64,6 +64,8 @@ std::vector<guidance_service::VehicleProgress> read_state_file(const std::string
 class StateFile {
  public:
   explicit StateFile(std::string file, std::vector<guidance_service::VehicleProgress> known = {});
+  /// Whether there is a file to keep (--state-file given).
+  bool enabled() const { return !file_.empty(); }
   void save(const std::vector<guidance_service::VehicleProgress>& progress);
 
  private:

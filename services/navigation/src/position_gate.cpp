@@ -33,26 +33,28 @@ double PositionGate::reach(double elapsed) const {
 PositionGate::Verdict PositionGate::judge(double x, double y, double dt) {
   dt = std::max(dt, 0.0);
   if (!accepted_) {
-    accepted_ = Fix{x, y, 0.0};
+    accepted_ = Fix{x, y};
+    since_accepted_ = 0.0;
     last_distance_ = last_reach_ = 0.0;
     return Verdict::kAccepted;
   }
-  accepted_->since += dt;
+  since_accepted_ += dt;
   last_distance_ = std::hypot(x - accepted_->x, y - accepted_->y);
-  last_reach_ = reach(accepted_->since);
+  last_reach_ = reach(since_accepted_);
   if (last_distance_ <= last_reach_) {
-    accepted_ = Fix{x, y, 0.0};
+    accepted_ = Fix{x, y};
+    since_accepted_ = 0.0;
     candidate_.reset();
     candidate_samples_ = 0;
     return Verdict::kAccepted;
   }
   // Beyond reach: the start, or the next step, of a run of refused samples.
-  const bool follows = candidate_ && std::hypot(x - candidate_->x, y - candidate_->y) <=
-                                         reach(candidate_->since + dt);
+  const bool follows = candidate_ && std::hypot(x - candidate_->x, y - candidate_->y) <= reach(dt);
   candidate_samples_ = follows ? candidate_samples_ + 1 : 1;
-  candidate_ = Fix{x, y, 0.0};
+  candidate_ = Fix{x, y};
   if (candidate_samples_ < settings_.confirm_samples) return Verdict::kRefused;
   accepted_ = candidate_;
+  since_accepted_ = 0.0;
   candidate_.reset();
   candidate_samples_ = 0;
   return Verdict::kMoved;

@@ -50,13 +50,13 @@ class PositionGate {
  private:
   struct Fix {
     double x = 0.0, y = 0.0;
-    double since = 0.0;  // s since it was judged
   };
   double reach(double elapsed) const;
 
   PositionGateSettings settings_;
   std::optional<Fix> accepted_;
-  std::optional<Fix> candidate_;  // the newest refused one
+  double since_accepted_ = 0.0;   // s since accepted_ was judged
+  std::optional<Fix> candidate_;  // the newest refused one, judged dt ago
   int candidate_samples_ = 0;
   double last_distance_ = 0.0;
   double last_reach_ = 0.0;
