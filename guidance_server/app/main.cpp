@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/common/range.hpp"
 #include "mpcg/process/command_line.hpp"
 #include "mpcg/ros2/profile.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
@@ -81,6 +82,12 @@ int main(int argc, char** argv) {
                  "navigation noise and corrections the position gate allows on top [m]")
       ->check(process::in_range(0.0, 10000.0, "m"))
       ->capture_default_str();
+  app.add_option("--max-solve-time", options.max_solve_time,
+                 "wall-time budget per solve, the most a vehicle's GuidanceConfig may ask for: "
+                 "the vehicles are solved one after another [s]")
+      ->check(process::in_range(ranges::kSolveTime.low, ranges::kSolveTime.high, "s",
+                                ranges::kSolveTime.low_open))
+      ->default_str("0.1, lock-step 2");
   app.add_option("--max-vehicles", options.max_vehicles,
                  "the fleet served: sessions at most; a new vehicle id beyond it is refused, "
                  "logged and counted")

@@ -30,6 +30,7 @@ guidance_service::GuidanceServiceOptions service_options(const ServerOptions& o)
   s.mpc_defaults = preset.mpc;
   if (!o.process.lockstep)
     s.mpc_defaults.ipopt.max_solve_time = mpc::IpoptSettings{}.max_solve_time;
+  if (o.max_solve_time > 0.0) s.mpc_defaults.ipopt.max_solve_time = o.max_solve_time;
   if (preset.current_estimation) s.estimator_defaults = preset.current_estimator;
   s.detect_stale = true;
   s.max_vehicles = o.max_vehicles;

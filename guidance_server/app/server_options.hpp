@@ -18,6 +18,9 @@ struct ServerOptions {
   std::string vehicle;        ///< native: empty serves every vehicle
   double stale_after = -1.0;  ///< < 0: the mode's default (real time 0.5 s, lock-step 2 s)
   double ts = 0.125;
+  /// s, the solve budget (--max-solve-time), a GuidanceConfig's cap too;
+  /// <= 0: the mode's (real time 0.1 s, lock-step the simulator's 2 s).
+  double max_solve_time = -1.0;
   /// --state-file: each vehicle's mission progress, written as it changes
   /// and read back at start (native topics only); "" for none.
   std::string state_file;

@@ -129,10 +129,19 @@ bool GuidanceService::on_mission(const msg::Mission& mission) {
     reject(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id), error.what());
     return false;
   }
+  const bool was_open = find(mission.vehicle_id) != nullptr;
   VehicleSession* opened =
       open_session(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id));
   if (!opened) return false;
   VehicleSession& vehicle = *opened;
+  // A closed vehicle sending its mission again goes on from where it was;
+  // its configuration comes back with it unless it sends one after.
+  const auto closed = closed_.find(mission.vehicle_id);
+  if (!was_open && closed != closed_.end()) {
+    resume_.emplace(mission.vehicle_id, closed->second.progress);
+    if (closed->second.config) on_config(*closed->second.config);
+    closed_.erase(mission.vehicle_id);
+  }
   const auto known = resume_.find(mission.vehicle_id);
   if (known != resume_.end()) {
     if (!vehicle.has_mission() && known->second.mission_id == mission.mission_id) {
@@ -153,11 +162,16 @@ bool GuidanceService::on_config(const msg::GuidanceConfig& config) {
     // U arrives with the mission; any positive value validates the rest.
     settings = checks::to_mpc_settings(config, options_.mpc_defaults, options_.mpc_defaults.U);
     estimator = checks::to_estimator_settings(config);
+    // A closed vehicle's mission comes back first: the turns are checked against it.
+    if (!reopen(config.vehicle_id, "GuidanceConfig " + std::to_string(config.config_id))) {
+      return false;
+    }
     check_turns(config, settings, estimator.has_value());
   } catch (const InputError& error) {
     reject(config.vehicle_id, "GuidanceConfig " + std::to_string(config.config_id), error.what());
     return false;
   }
+  cap_solve_budget(config, settings);
   VehicleSession* opened =
       open_session(config.vehicle_id, "GuidanceConfig " + std::to_string(config.config_id));
   if (!opened) return false;
@@ -196,6 +210,7 @@ std::optional<msg::YawRateReference> GuidanceService::on_nav_state(const msg::Na
     reject(nav.vehicle_id, "NavState " + std::to_string(nav.seq), error.what());
     return std::nullopt;
   }
+  if (!reopen(nav.vehicle_id, "NavState " + std::to_string(nav.seq))) return std::nullopt;
   const auto found = sessions_.find(nav.vehicle_id);
   if (found == sessions_.end() || !found->second->has_mission()) {
     reject(nav.vehicle_id, "NavState " + std::to_string(nav.seq),
@@ -264,9 +279,68 @@ std::vector<std::string> GuidanceService::close_idle_sessions(double now) {
                    it->first, silence, capacity_.expired);
     }
     closed.push_back(it->first);
+    keep_closed(it->first, *it->second);
     it = sessions_.erase(it);
   }
   return closed;
+}
+
+void GuidanceService::keep_closed(const std::string& vehicle_id, const VehicleSession& session) {
+  const std::optional<VehicleProgress> progress = session.progress();
+  if (!progress) return;  // nothing to go on with: no mission
+  if (closed_.size() >= options_.max_vehicles && closed_.count(vehicle_id) == 0) {
+    auto oldest = closed_.begin();
+    for (auto it = closed_.begin(); it != closed_.end(); ++it) {
+      if (it->second.order < oldest->second.order) oldest = it;
+    }
+    closed_.erase(oldest);
+  }
+  closed_[vehicle_id] =
+      ClosedSession{*session.mission(), session.config(), *progress, ++closed_count_};
+}
+
+bool GuidanceService::reopen(const std::string& vehicle_id, const std::string& what) {
+  const auto closed = closed_.find(vehicle_id);
+  if (closed == closed_.end() || sessions_.count(vehicle_id) > 0) return true;
+  const ClosedSession kept = closed->second;
+  if (sessions_.size() >= options_.max_vehicles) {
+    open_session(vehicle_id, what);  // refused, counted, logged
+    return false;
+  }
+  closed_.erase(closed);
+  spdlog::info("guidance: vehicle '{}' is back: session reopened with mission {} on segment {}",
+               vehicle_id, kept.mission.mission_id, kept.progress.segment);
+  resume_[vehicle_id] = kept.progress;
+  if (kept.config) on_config(*kept.config);
+  on_mission(kept.mission);
+  return true;
+}
+
+// One vehicle's long solve is every other vehicle's delay: a configuration
+// gets the server's budget at most.
+void GuidanceService::cap_solve_budget(const msg::GuidanceConfig& config,
+                                       mpc::MpcSettings& settings) {
+  const double budget = options_.mpc_defaults.ipopt.max_solve_time;
+  if (settings.ipopt.max_solve_time <= budget) return;
+  if (log_allowed("solve budget capped")) {
+    spdlog::warn(
+        "guidance: vehicle '{}': GuidanceConfig {}: max_solve_time {} s capped at the server's "
+        "budget {} s (--max-solve-time)",
+        config.vehicle_id, config.config_id, settings.ipopt.max_solve_time, budget);
+  }
+  settings.ipopt.max_solve_time = budget;
+}
+
+std::optional<mpc::MpcSettings> GuidanceService::config_settings(
+    const std::string& vehicle_id) const {
+  const VehicleSession* known = find(vehicle_id);
+  return known ? known->config_settings() : std::nullopt;
+}
+
+std::vector<std::string> GuidanceService::closed_vehicle_ids() const {
+  std::vector<std::string> ids;
+  for (const auto& entry : closed_) ids.push_back(entry.first);
+  return ids;
 }
 
 CapacityCounters GuidanceService::capacity() const {
@@ -288,10 +362,13 @@ std::vector<std::string> GuidanceService::vehicle_ids() const {
 }
 
 std::vector<VehicleProgress> GuidanceService::progress() const {
-  std::vector<VehicleProgress> out;
+  std::map<std::string, VehicleProgress> by_id;
+  for (const auto& [id, closed] : closed_) by_id.emplace(id, closed.progress);
   for (const auto& [id, vehicle] : sessions_) {
-    if (std::optional<VehicleProgress> p = vehicle->progress()) out.push_back(std::move(*p));
+    if (std::optional<VehicleProgress> p = vehicle->progress()) by_id.emplace(id, std::move(*p));
   }
+  std::vector<VehicleProgress> out;
+  for (auto& entry : by_id) out.push_back(std::move(entry.second));
   return out;
 }
 

@@ -32,6 +32,9 @@ class VehicleSession {
   /// Where the vehicle is in its mission; nothing without one.
   std::optional<VehicleProgress> progress() const;
   const std::optional<msg::Mission>& mission() const { return mission_; }
+  const std::optional<msg::GuidanceConfig>& config() const { return config_; }
+  /// The configuration's settings as checked (U set when guidance builds).
+  const std::optional<mpc::MpcSettings>& config_settings() const { return config_settings_; }
   /// rad/s, the yaw-rate bound of the configuration in use.
   double r_max() const;
   /// m/s, the current the turn-radius check allows for (guidance_service.hpp).

@@ -51,9 +51,19 @@
 // and never memory. close_idle_sessions() closes a session that answered no
 // NavState for session_timeout (a vehicle that never sent one: from the
 // first pass after its session opened): no more stale references for it,
-// its mission and solver freed; a vehicle that comes back needs its mission
-// again. A session holds one mission (at most msg::kMaxWaypoints waypoints),
-// one configuration and one solver, so memory is bounded per vehicle.
+// its solver freed, its room given to another vehicle. The closed session's
+// mission, configuration and active segment are kept (for max_vehicles
+// closed vehicles at most, the longest closed forgotten first): a vehicle
+// that comes back (its NavState, or a GuidanceConfig) gets its session
+// again, on the leg it was on, without sending its mission again. A session
+// holds one mission (at most msg::kMaxWaypoints waypoints), one
+// configuration and one solver, so memory is bounded per vehicle.
+//
+// Solve budget: a GuidanceConfig may ask for less wall time per solve than
+// mpc_defaults.ipopt.max_solve_time (the server's budget, guidance_server
+// --max-solve-time), never more: the server solves its vehicles one after
+// another, so one vehicle's budget is every other's delay. A larger one is
+// capped at the server's and logged.
 //
 // NavState that arrives overtaken by a newer one (delayed, reordered; at
 // most VehicleSession::kLateWindow samples back) is dropped and counted
@@ -152,11 +162,17 @@ class GuidanceService {
 
   /// Totals over every vehicle and the messages no vehicle could be named for.
   const Counters& counters() const { return total_; }
+  /// The MPC settings of a vehicle's GuidanceConfig as the session uses
+  /// them (the solve budget capped); nothing without one.
+  std::optional<mpc::MpcSettings> config_settings(const std::string& vehicle_id) const;
+  /// Ids of the closed sessions kept for their vehicle's return.
+  std::vector<std::string> closed_vehicle_ids() const;
   /// One vehicle's counters (zeros for an unknown id).
   Counters vehicle_counters(const std::string& vehicle_id) const;
   std::vector<std::string> vehicle_ids() const;
 
-  /// Every vehicle's mission, active segment and completion (for --state-file).
+  /// Every vehicle's mission, active segment and completion, the closed
+  /// sessions' too (for --state-file).
   std::vector<VehicleProgress> progress() const;
   /// What a previous server had (its state file): a vehicle's first mission
   /// with the mission id named goes on from that segment.
@@ -172,10 +188,25 @@ class GuidanceService {
   void check_turns(const msg::GuidanceConfig& config, const mpc::MpcSettings& settings,
                    bool estimation) const;
   void reject(const std::string& vehicle_id, const std::string& what, const std::string& reason);
+  /// A closed session's vehicle is back (`what` arrived): its session
+  /// again, with its configuration and mission, on the segment it was on.
+  /// False only if it was closed and there is no room (refused, counted).
+  bool reopen(const std::string& vehicle_id, const std::string& what);
+  void keep_closed(const std::string& vehicle_id, const VehicleSession& session);
+  void cap_solve_budget(const msg::GuidanceConfig& config, mpc::MpcSettings& settings);
 
   GuidanceServiceOptions options_;
   std::map<std::string, std::unique_ptr<VehicleSession>> sessions_;
   std::map<std::string, VehicleProgress> resume_;  // by vehicle id, until its first mission
+  // A closed session: what its vehicle's return needs.
+  struct ClosedSession {
+    msg::Mission mission;
+    std::optional<msg::GuidanceConfig> config;
+    VehicleProgress progress;
+    std::uint64_t order = 0;  // when it closed; the smallest is forgotten first
+  };
+  std::map<std::string, ClosedSession> closed_;
+  std::uint64_t closed_count_ = 0;
   Counters total_;
   std::string last_logged_;
   std::uint64_t repeats_ = 0;
