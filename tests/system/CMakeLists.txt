@@ -51,7 +51,8 @@ gtest_discover_tests(test_system_health DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "
 # test_system_capacity.cpp: issue 17's flood of vehicle ids (a plain Cyclone
 # C participant, plain_flood_writer.hpp) beside one real vehicle, with the
 # server on Cyclone and on Fast DDS; fixed domains 4 and 5.
-add_executable(test_system_capacity test_system_capacity.cpp)
+# test_system_session_return.cpp: a vehicle back after --session-timeout, domain 108.
+add_executable(test_system_capacity test_system_capacity.cpp test_system_session_return.cpp)
 target_link_libraries(test_system_capacity PRIVATE mpcg_process mpcg_idl_cyclone
                                                    nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_system_capacity PRIVATE MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
