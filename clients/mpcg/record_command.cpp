@@ -113,27 +113,12 @@ class Recorder {
     commands_.set_on_data([this] { wakeup_.notify(); });
   }
 
-  int run() {
-    const double start = process::monotonic_seconds();
-    last_progress_ = start;
-    while (!process::stop_requested() && !finished_) {
-      if (process::monotonic_seconds() - start > o_.timeout) {
-        spdlog::error("mpcg record: timed out after {} s", o_.timeout);
-        break;
-      }
-      wakeup_.wait(20ms);
-      drain();
-      write_ready(false);
-      progress();
-    }
-    if (!finished_) {
-      drain();
-      write_ready(true);  // stopped or timed out: what came is kept
-    }
-    return finish(process::monotonic_seconds() - start);
-  }
+  int run() { return run_recording(*this, wakeup_, o_.timeout); }
 
  private:
+  template <class Recorder>
+  friend int cli::run_recording(Recorder& recorder, process::Wakeup& wakeup, double timeout);
+  bool finished() const { return finished_; }
   void drain() {
     for (auto& m : missions_.take()) {
       if (m.vehicle_id != o_.vehicle) continue;
@@ -476,7 +461,7 @@ class Recorder {
   std::size_t resent_ = 0;  // NavStates that came again, same seq and stamp
   std::size_t answered_ = 0;
   std::size_t solver_failures_ = 0;
-  double last_progress_ = 0.0;
+  double last_progress_ = process::monotonic_seconds();
   std::map<std::pair<std::string, std::string>, msg::Status> last_status_;
 };
 

@@ -6,6 +6,9 @@
 // log.csv read back, as `mpcg evaluate` reads it, and written atomically.
 #pragma once
 
+#include <spdlog/spdlog.h>
+
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -13,6 +16,8 @@
 #include <optional>
 #include <string>
 
+#include "mpcg/process/runtime.hpp"
+#include "mpcg/process/wakeup.hpp"
 #include "mpcg/scenario/scenario.hpp"
 #include "mpcg/simulation/run_output.hpp"
 
@@ -68,5 +73,32 @@ class RecordLog {
   std::map<std::string, std::size_t> marked_;  // rows per mark
   std::size_t marked_rows_ = 0;
 };
+
+/// The loop of both recorders: until the recorder is finished, a stop is
+/// asked for or `timeout` s pass, wait for data (20 ms at most), take it,
+/// write the rows that are ready and report progress; then write whatever
+/// is left (stopped or timed out: what came is kept) and finish. The
+/// recorder gives drain(), write_ready(bool everything), progress(),
+/// finished() and finish(wall_s) (its exit status).
+template <class Recorder>
+int run_recording(Recorder& recorder, process::Wakeup& wakeup, double timeout) {
+  using namespace std::chrono_literals;
+  const double start = process::monotonic_seconds();
+  while (!process::stop_requested() && !recorder.finished()) {
+    if (process::monotonic_seconds() - start > timeout) {
+      spdlog::error("mpcg record: timed out after {} s", timeout);
+      break;
+    }
+    wakeup.wait(20ms);
+    recorder.drain();
+    recorder.write_ready(false);
+    recorder.progress();
+  }
+  if (!recorder.finished()) {
+    recorder.drain();
+    recorder.write_ready(true);
+  }
+  return recorder.finish(process::monotonic_seconds() - start);
+}
 
 }  // namespace mpcg::cli

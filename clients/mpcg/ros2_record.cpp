@@ -125,27 +125,12 @@ class Ros2Recorder {
     diagnostics_.set_on_data([this] { wakeup_.notify(); });
   }
 
-  int run() {
-    const double start = process::monotonic_seconds();
-    last_progress_ = start;
-    while (!process::stop_requested() && !finished_) {
-      if (process::monotonic_seconds() - start > o_.timeout) {
-        spdlog::error("mpcg record: timed out after {} s", o_.timeout);
-        break;
-      }
-      wakeup_.wait(20ms);
-      drain();
-      write_ready(false);
-      progress();
-    }
-    if (!finished_) {
-      drain();
-      write_ready(true);  // stopped or timed out: what came is kept
-    }
-    return finish(process::monotonic_seconds() - start);
-  }
+  int run() { return run_recording(*this, wakeup_, o_.timeout); }
 
  private:
+  template <class Recorder>
+  friend int cli::run_recording(Recorder& recorder, process::Wakeup& wakeup, double timeout);
+  bool finished() const { return finished_; }
   // What the topics said about one odometry stamp.
   struct Entry {
     msg::NavState nav;
@@ -502,7 +487,7 @@ class Ros2Recorder {
   std::size_t resent_ = 0;  // odometry that came again with the same stamp
   std::size_t answered_rows_ = 0;
   int line_ = 0;
-  double last_progress_ = 0.0;
+  double last_progress_ = process::monotonic_seconds();
 };
 
 }  // namespace
