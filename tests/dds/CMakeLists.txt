@@ -9,7 +9,8 @@ add_executable(test_dds
   test_dds_events.cpp
   test_dds_ros2.cpp
   test_dds_health.cpp
-  test_dds_ownership.cpp)
+  test_dds_ownership.cpp
+  test_dds_partitions.cpp)
 target_link_libraries(test_dds PRIVATE mpcg_dds mpcg_process_runtime GTest::gtest_main)
 # A reference writer in a process of its own, killed by test_dds_ownership.
 add_executable(ownership_peer ownership_peer.cpp)

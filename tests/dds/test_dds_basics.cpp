@@ -114,6 +114,35 @@ TEST(DdsQos, RejectsBadProfiles) {
   expect_input_error("qos.ownership_strength", [&] { validate(qos); });
 }
 
+TEST(DdsQos, PartitionsAreCheckedByName) {
+  QosProfile qos;
+  qos.partitions = {"asv-1", "*", "fleet/a?"};
+  EXPECT_NO_THROW(validate(qos));
+  qos.partitions = {"asv-1", ""};
+  expect_input_error("qos.partitions[1]", [&] { validate(qos); });
+  qos.partitions = {"asv 1"};
+  expect_input_error("qos.partitions[0]", [&] { validate(qos); });
+  qos.partitions = {"asv\\1"};  // an escape one vendor's fnmatch would take, the other's not
+  expect_input_error("qos.partitions[0]", [&] { validate(qos); });
+  qos.partitions = {std::string(kMaxPartitionLength, 'p')};
+  EXPECT_NO_THROW(validate(qos));
+  qos.partitions = {std::string(kMaxPartitionLength + 1, 'p')};
+  expect_input_error("qos.partitions[0]", [&] { validate(qos); });
+  qos.partitions = {"asv-1", "asv-2", "asv-1"};
+  expect_input_error("qos.partitions[2]", [&] { validate(qos); });
+  // The participant's partitions, for its default profiles, the same way;
+  // refused before any participant exists.
+  ParticipantOptions options;
+  options.partitions = {"asv-1", "asv-1"};
+  expect_input_error("qos.partitions[1]",
+                     [&] { make_participant(Vendor::kCyclone, 139, options); });
+  options.partitions = {"asv-1"};
+  EXPECT_EQ(make_participant(Vendor::kCyclone, 139, options)
+                ->default_qos(MessageType::kNavState)
+                .partitions,
+            std::vector<std::string>{"asv-1"});
+}
+
 TEST(DdsMessages, TimeConvertsToAndFromSeconds) {
   EXPECT_EQ(msg::Time::from_seconds(12.125), (msg::Time{12, 125000000}));
   EXPECT_EQ(msg::Time::from_seconds(-0.5), (msg::Time{-1, 500000000}));

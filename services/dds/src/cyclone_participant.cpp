@@ -233,6 +233,27 @@ class CycloneParticipant final
     return out;
   }
 
+  /// The parent of a writer (publisher) or reader (subscriber) in
+  /// `partitions`: the participant itself for the default partition (its
+  /// implicit publisher and subscriber, as before partitions), else one
+  /// publisher or subscriber per partition set.
+  dds_entity_t parent(const std::vector<std::string>& partitions, bool writer) {
+    if (partitions.empty()) return participant_;
+    auto create = [&](const std::vector<std::string>& sorted) {
+      QosPtr qos(dds_create_qos());
+      std::vector<const char*> names;
+      for (const std::string& name : sorted) names.push_back(name.c_str());
+      dds_qset_partition(qos.get(), static_cast<uint32_t>(names.size()), names.data());
+      const dds_entity_t entity = writer ? dds_create_publisher(participant_, qos.get(), nullptr)
+                                         : dds_create_subscriber(participant_, qos.get(), nullptr);
+      if (entity < 0)
+        fail(writer ? "cannot create a publisher" : "cannot create a subscriber", entity);
+      return entity;
+    };
+    return writer ? publishers_.find_or_create(partitions, create)
+                  : subscribers_.find_or_create(partitions, create);
+  }
+
   dds_entity_t topic(MessageType type, const std::string& name,
                      const dds_topic_descriptor_t* descriptor) {
     return topics_.find_or_create(name, type, [&] {
@@ -247,6 +268,8 @@ class CycloneParticipant final
   dds_entity_t participant_ = 0;
   bool registered_ = false;
   TopicTable<dds_entity_t> topics_;
+  PartitionTable<dds_entity_t> publishers_;
+  PartitionTable<dds_entity_t> subscribers_;
   std::mutex discovery_mutex_;
   dds_entity_t publications_ = 0;  // built-in DCPSPublication reader, guarded by it
 };
@@ -267,9 +290,10 @@ class CycloneWriter final : public WriterBackend {
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_offered_incompatible_qos(listener, &CycloneWriter::on_incompatible_qos);
     dds_lset_liveliness_lost(listener, &CycloneWriter::on_liveliness_lost);
-    writer_ = dds_create_writer(participant_->handle(), t, qos.get(), listener);
+    writer_ =
+        dds_create_writer(participant_->parent(profile.partitions, true), t, qos.get(), listener);
     dds_delete_listener(listener);
-    if (writer_ < 0) fail("cannot create a writer on '" + topic + "'", writer_);
+    if (writer_ < 0) fail("cannot create a writer on '" + topic + "'" + where(profile), writer_);
   }
 
   ~CycloneWriter() override { dds_delete(writer_); }
@@ -365,9 +389,10 @@ class CycloneReader final : public ReaderBackend {
     dds_lset_data_available(listener, &CycloneReader::on_data_available);
     dds_lset_liveliness_changed(listener, &CycloneReader::on_liveliness_changed);
     dds_lset_requested_incompatible_qos(listener, &CycloneReader::on_incompatible_qos);
-    reader_ = dds_create_reader(participant_->handle(), t, qos.get(), listener);
+    reader_ =
+        dds_create_reader(participant_->parent(profile.partitions, false), t, qos.get(), listener);
     dds_delete_listener(listener);
-    if (reader_ < 0) fail("cannot create a reader on '" + topic + "'", reader_);
+    if (reader_ < 0) fail("cannot create a reader on '" + topic + "'" + where(profile), reader_);
     unread_ = dds_create_readcondition(
         reader_, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE);
     if (unread_ < 0) {

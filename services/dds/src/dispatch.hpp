@@ -3,10 +3,12 @@
 // them for every vendor alike.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "mpcg/dds/messages.hpp"
 #include "mpcg/dds/participant.hpp"
@@ -93,6 +95,43 @@ class TopicTable {
   };
   std::mutex mutex_;
   std::map<std::string, Entry> topics_;
+};
+
+/// " in partition 'a', 'b'" for an error message; "" for the default one.
+inline std::string where(const std::vector<std::string>& partitions) {
+  if (partitions.empty()) return "";
+  std::string out = partitions.size() == 1 ? " in partition " : " in partitions ";
+  for (std::size_t i = 0; i < partitions.size(); ++i) {
+    out += (i > 0 ? ", '" : "'") + partitions[i] + "'";
+  }
+  return out;
+}
+inline std::string where(const QosProfile& qos) {
+  return where(qos.partitions);
+}
+
+/// A participant's publishers (or subscribers), one per partition set:
+/// partition is a Publisher/Subscriber policy in DDS. Made on first use,
+/// kept until the participant goes (a handful: a process serves few sets).
+template <class Handle>
+class PartitionTable {
+ public:
+  /// The entity of `partitions` (in any order), made by `create(sorted)`
+  /// under the table's lock the first time.
+  template <class Create>
+  Handle find_or_create(std::vector<std::string> partitions, Create&& create) {
+    std::sort(partitions.begin(), partitions.end());
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = entities_.find(partitions);
+    if (it != entities_.end()) return it->second;
+    const Handle handle = create(partitions);
+    entities_.emplace(std::move(partitions), handle);
+    return handle;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::vector<std::string>, Handle> entities_;
 };
 
 /// Equality of two C strings at compile time (for the static_asserts that tie

@@ -332,12 +332,32 @@ class FastDdsParticipant final
   ~FastDdsParticipant() override { destroy(); }
 
   Vendor vendor() const override { return Vendor::kFastDds; }
-  fdds::Publisher* publisher() const { return publisher_; }
+  /// The publisher (subscriber) of `partitions`: the default one for the
+  /// default partition, else one per partition set, made on first use.
+  fdds::Publisher* publisher(const std::vector<std::string>& partitions) {
+    if (partitions.empty()) return publisher_;
+    return publishers_.find_or_create(partitions, [&](const std::vector<std::string>& sorted) {
+      fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
+      for (const std::string& name : sorted) qos.partition().push_back(name.c_str());
+      fdds::Publisher* made = participant_->create_publisher(qos);
+      if (made == nullptr) fail("cannot create a publisher" + where(partitions));
+      return made;
+    });
+  }
+  fdds::Subscriber* subscriber(const std::vector<std::string>& partitions) {
+    if (partitions.empty()) return subscriber_;
+    return subscribers_.find_or_create(partitions, [&](const std::vector<std::string>& sorted) {
+      fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+      for (const std::string& name : sorted) qos.partition().push_back(name.c_str());
+      fdds::Subscriber* made = participant_->create_subscriber(qos);
+      if (made == nullptr) fail("cannot create a subscriber" + where(partitions));
+      return made;
+    });
+  }
 
   std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) override {
     return discovery_.writers(topic, participant_->guid().guidPrefix);
   }
-  fdds::Subscriber* subscriber() const { return subscriber_; }
 
   template <class Msg>
   fdds::Topic* topic(const std::string& name) {
@@ -410,6 +430,8 @@ class FastDdsParticipant final
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
   TopicTable<fdds::Topic*> topics_;
+  PartitionTable<fdds::Publisher*> publishers_;
+  PartitionTable<fdds::Subscriber*> subscribers_;
   std::set<MessageType> registered_;  // guarded by the topic table's lock
 };
 
@@ -426,12 +448,14 @@ class FastDdsWriter final : public WriterBackend {
         participant_(std::move(participant)),
         listener_(*this) {
     fdds::Topic* t = participant_->template topic<Msg>(topic);
-    writer_ = participant_->publisher()->create_datawriter(
-        t, writer_qos(participant_->publisher(), profile), &listener_);
-    if (writer_ == nullptr) fail("cannot create a writer on '" + topic + "'");
+    publisher_ = participant_->publisher(profile.partitions);
+    writer_ = publisher_->create_datawriter(t, writer_qos(publisher_, profile), &listener_);
+    // Under DDS Security: also when the permissions do not grant the topic
+    // in these partitions.
+    if (writer_ == nullptr) fail("cannot create a writer on '" + topic + "'" + where(profile));
   }
 
-  ~FastDdsWriter() override { participant_->publisher()->delete_datawriter(writer_); }
+  ~FastDdsWriter() override { publisher_->delete_datawriter(writer_); }
 
   void write(const void* sample) override {
     Generated generated;
@@ -503,6 +527,7 @@ class FastDdsWriter final : public WriterBackend {
 
   std::shared_ptr<FastDdsParticipant> participant_;
   Listener listener_;
+  fdds::Publisher* publisher_ = nullptr;  // the participant's, of this writer's partitions
   fdds::DataWriter* writer_ = nullptr;
 };
 
@@ -519,12 +544,12 @@ class FastDdsReader final : public ReaderBackend {
         participant_(std::move(participant)),
         listener_(*this) {
     fdds::Topic* t = participant_->template topic<Msg>(topic);
-    reader_ = participant_->subscriber()->create_datareader(
-        t, reader_qos(participant_->subscriber(), profile), &listener_);
-    if (reader_ == nullptr) fail("cannot create a reader on '" + topic + "'");
+    subscriber_ = participant_->subscriber(profile.partitions);
+    reader_ = subscriber_->create_datareader(t, reader_qos(subscriber_, profile), &listener_);
+    if (reader_ == nullptr) fail("cannot create a reader on '" + topic + "'" + where(profile));
   }
 
-  ~FastDdsReader() override { participant_->subscriber()->delete_datareader(reader_); }
+  ~FastDdsReader() override { subscriber_->delete_datareader(reader_); }
 
   void fetch(void* out, bool take) override {
     auto& samples = *static_cast<std::vector<Sample<Msg>>*>(out);
@@ -608,6 +633,7 @@ class FastDdsReader final : public ReaderBackend {
 
   std::shared_ptr<FastDdsParticipant> participant_;
   Listener listener_;
+  fdds::Subscriber* subscriber_ = nullptr;  // the participant's, of this reader's partitions
   fdds::DataReader* reader_ = nullptr;
 };
 

@@ -59,6 +59,22 @@ void validate(const QosTiming& timing) {
   require_non_negative("qos.reference_lease", timing.reference_lease);
 }
 
+void validate_partition(const std::string& name, const std::string& field) {
+  if (name.empty()) {
+    throw InputError(field, "empty (the default partition is an empty list, not an empty name)");
+  }
+  if (name.size() > kMaxPartitionLength) {
+    throw InputError(field, "longer than " + std::to_string(kMaxPartitionLength) + " characters");
+  }
+  for (const char c : name) {
+    // Printable ASCII: the permissions XML and both vendors' fnmatch take it
+    // as it is; '\\' would escape a wildcard on one vendor and not the other.
+    if (c <= ' ' || c > '~' || c == '\\') {
+      throw InputError(field, "'" + name + "': only printable ASCII without spaces or '\\'");
+    }
+  }
+}
+
 void validate(const QosProfile& qos) {
   if (qos.history_depth < 1) {
     throw InputError("qos.history_depth", "must be >= 1, got " + std::to_string(qos.history_depth));
@@ -74,6 +90,15 @@ void validate(const QosProfile& qos) {
     throw InputError("qos.ownership_strength",
                      "must be in [0, " + std::to_string(kMaxOwnershipStrength) + "], got " +
                          std::to_string(qos.ownership_strength));
+  }
+  for (std::size_t i = 0; i < qos.partitions.size(); ++i) {
+    const std::string field = "qos.partitions[" + std::to_string(i) + "]";
+    validate_partition(qos.partitions[i], field);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (qos.partitions[j] == qos.partitions[i]) {
+        throw InputError(field, "'" + qos.partitions[i] + "' given twice");
+      }
+    }
   }
   // Both vendors keep durations as 32-bit seconds.
   constexpr double kMaxSeconds = 2.0e9;

@@ -96,6 +96,9 @@ std::shared_ptr<Participant> make_participant(Vendor vendor, int domain_id,
   validate(options.timing);
   if (options.name.empty()) throw InputError("participant.name", "must not be empty");
   if (options.security.enabled()) options.security.check("secure");
+  QosProfile partitions;
+  partitions.partitions = options.partitions;
+  validate(partitions);
   switch (vendor) {
     case Vendor::kCyclone:
       return detail::make_cyclone_participant(domain_id, options);

@@ -123,6 +123,11 @@ struct ParticipantOptions {
   /// block in the domain configuration (one per domain and process, like the
   /// rest of it); Fast DDS: dds.sec.* participant properties.
   SecurityFiles security;
+  /// The partitions of default_qos(): every reader and writer made with the
+  /// participant's default profiles (a process serving one vehicle under
+  /// --vehicle-partitions: that vehicle's id). Empty: the default partition.
+  /// Checked as QosProfile::partitions are.
+  std::vector<std::string> partitions;
 
   /// Defaults, with the network from $MPCG_DDS_NETWORK if set.
   static ParticipantOptions from_environment();
@@ -277,8 +282,12 @@ class Participant : public std::enable_shared_from_this<Participant> {
   int domain_id() const { return domain_id_; }
   const ParticipantOptions& options() const { return options_; }
 
-  /// The per-topic profile from options().timing.
-  QosProfile default_qos(MessageType type) const { return dds::default_qos(type, options_.timing); }
+  /// The per-topic profile from options().timing, in options().partitions.
+  QosProfile default_qos(MessageType type) const {
+    QosProfile qos = dds::default_qos(type, options_.timing);
+    qos.partitions = options_.partitions;
+    return qos;
+  }
 
   /// Calls `handler` for every incompatible-QoS and liveliness-lost event
   /// of this participant's readers and writers, made before or after (on a

@@ -3,6 +3,9 @@
 // default to reliable transient-local, readers to best-effort volatile).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "mpcg/dds/topics.hpp"
 
 namespace mpcg::dds {
@@ -41,7 +44,19 @@ struct QosProfile {
   Ownership ownership = Ownership::kShared;
   /// Writers with exclusive ownership: 0..kMaxOwnershipStrength, highest wins.
   long ownership_strength = 0;
+  /// DDS partitions (a Publisher/Subscriber policy; each backend keeps one
+  /// publisher and subscriber per partition set). Empty: the default
+  /// partition. A reader and a writer match only if they share a partition;
+  /// "*" and "?" are wildcards (fnmatch) on one side. Under DDS Security the
+  /// permissions may grant an identity some partitions only: --vehicle-
+  /// partitions puts each vehicle's traffic in a partition named after it
+  /// (docs/security.md).
+  std::vector<std::string> partitions;
 };
+
+/// The longest partition name accepted (the vendors take any length; a
+/// bound keeps a discovery message small).
+inline constexpr std::size_t kMaxPartitionLength = 64;
 
 /// The timing the default profiles are derived from.
 struct QosTiming {
@@ -76,7 +91,11 @@ struct QosTiming {
 QosProfile default_qos(MessageType type, const QosTiming& timing = {});
 
 /// Throws mpcg::InputError naming the bad field ("qos.history_depth", ...).
+/// Partitions: each non-empty, at most kMaxPartitionLength characters,
+/// printable ASCII without spaces or the escape character '\\', no duplicates.
 void validate(const QosProfile& qos);
+/// The check of one partition name; InputError(field).
+void validate_partition(const std::string& name, const std::string& field = "qos.partitions");
 void validate(const QosTiming& timing);
 
 }  // namespace mpcg::dds
