@@ -149,6 +149,12 @@ subject_of() {  # CERT -> RFC 2253 subject, as the permissions file needs it
   openssl x509 -in "$1" -noout -subject -nameopt RFC2253 | sed 's/^subject=//'
 }
 
+partitions_xml() {  # "a,b" -> <partition>a</partition><partition>b</partition>
+  local list="$1" partition
+  IFS=',' read -ra partitions <<<"$list"
+  for partition in "${partitions[@]}"; do printf '<partition>%s</partition>' "$partition"; done
+}
+
 topics_xml() {  # "a,b,c" -> <topic>a</topic>...
   local list="$1" topic
   [[ "$list" == "-" || -z "$list" ]] && return 0
@@ -159,13 +165,30 @@ topics_xml() {  # "a,b,c" -> <topic>a</topic>...
 not_before="$(date -u -d '-1 day' +%Y-%m-%dT%H:%M:%S)"
 not_after="$(date -u -d '+10 years' +%Y-%m-%dT%H:%M:%S)"
 
-# permissions NAME PUBLISH SUBSCRIBE CERT... > XML: one grant per certificate.
+# criteria ELEMENT TOPICS PARTITIONS -> <publish>/<subscribe> elements: one
+# without <partitions> (the default partition only) unless PARTITIONS is
+# set, then one with them; a "-" among them keeps the default one too.
+criteria() {
+  local element="$1" topics="$2" partitions="$3" named=""
+  [[ "$topics" == "-" ]] && return 0
+  if [[ -z "$partitions" || ",$partitions," == *,-,* ]]; then
+    printf '<%s><topics>%s</topics></%s>' "$element" "$(topics_xml "$topics")" "$element"
+  fi
+  named="$(echo "$partitions" | tr ',' '\n' | { grep -v '^-$' || true; } | paste -sd, -)"
+  [[ -z "$named" ]] && return 0
+  # The XSD's order: topics, then partitions.
+  printf '<%s><topics>%s</topics><partitions>%s</partitions></%s>' "$element" \
+    "$(topics_xml "$topics")" "$(partitions_xml "$named")" "$element"
+}
+
+# permissions NAME PUBLISH SUBSCRIBE PARTITIONS CERT... > XML: one grant per
+# certificate.
 permissions() {
-  local name="$1" publish="$2" subscribe="$3" cert rule
-  shift 3
+  local name="$1" publish="$2" subscribe="$3" partitions="$4" cert rule
+  shift 4
   rule="<domains><id_range><min>0</min><max>230</max></id_range></domains>"
-  [[ "$publish" != "-" ]] && rule+="<publish><topics>$(topics_xml "$publish")</topics></publish>"
-  [[ "$subscribe" != "-" ]] && rule+="<subscribe><topics>$(topics_xml "$subscribe")</topics></subscribe>"
+  rule+="$(criteria publish "$publish" "$partitions")"
+  rule+="$(criteria subscribe "$subscribe" "$partitions")"
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"' \
     'xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">'
@@ -199,17 +222,18 @@ sign "$out/private/permissions_ca.key" "$out/permissions_ca.pem" "$out/governanc
   "$out/governance.p7s"
 
 # --- one identity per line of grants.txt, and the intruder
-while read -r name publish subscribe; do
+while read -r name publish subscribe partitions; do
   [[ -z "$name" || "$name" == \#* ]] && continue
   publish="${publish#publish=}"
   subscribe="${subscribe#subscribe=}"
+  partitions="${partitions#partitions=}"
   certs=()
   for vendor in "${vendors[@]}"; do
     issue "$out/private/identity_ca.key" "$out/identity_ca.pem" "$name" "$vendor" \
       "$out/$name.$vendor"
     certs+=("$out/$name.$vendor.cert")
   done
-  permissions "$name" "$publish" "$subscribe" "${certs[@]}" >"$out/permissions-$name.xml"
+  permissions "$name" "$publish" "$subscribe" "$partitions" "${certs[@]}" >"$out/permissions-$name.xml"
   sign "$out/private/permissions_ca.key" "$out/permissions_ca.pem" \
     "$out/permissions-$name.xml" "$out/permissions-$name.p7s"
 done < <(cat "$templates/grants.txt"; echo "intruder publish=- subscribe=-")
@@ -231,7 +255,7 @@ for vendor in "${vendors[@]}"; do
   cp "$out/intruder.$vendor.cert" "$out/intruder.$vendor.key" "$out/forged/"
   certs+=("$out/forged/intruder.$vendor.cert")
 done
-permissions intruder "$all" "$all" "${certs[@]}" >"$out/forged/permissions-intruder.xml"
+permissions intruder "$all" "$all" "-,*" "${certs[@]}" >"$out/forged/permissions-intruder.xml"
 sign "$rogue_key" "$rogue" "$out/forged/permissions-intruder.xml" "$out/forged/permissions-intruder.p7s"
 
 # --- foreign/: identity and permissions both from the rogue CA.
@@ -241,6 +265,6 @@ for vendor in "${vendors[@]}"; do
   issue "$rogue_key" "$rogue" intruder "$vendor" "$out/foreign/intruder.$vendor"
   certs+=("$out/foreign/intruder.$vendor.cert")
 done
-permissions intruder "$all" "$all" "${certs[@]}" >"$out/foreign/permissions-intruder.xml"
+permissions intruder "$all" "$all" "-,*" "${certs[@]}" >"$out/foreign/permissions-intruder.xml"
 sign "$rogue_key" "$rogue" "$out/foreign/permissions-intruder.xml" "$out/foreign/permissions-intruder.p7s"
 

@@ -168,9 +168,17 @@ class Launch {
     std::vector<std::string> mission{mpcg, "mission", "--config", config_, "--vehicle", o_.vehicle};
     with_preset(mission);
     start("mission", mission, o_.dds_mission);
-    start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
-    start("low_level_controller",
-          {(bin_dir() / "low_level_controller").string(), "--config", config_}, o_.dds_controller);
+    // Under --vehicle-partitions the server and the controller serve the
+    // one vehicle, in its partition.
+    std::vector<std::string> server{(bin_dir() / "guidance_server").string()};
+    std::vector<std::string> controller{(bin_dir() / "low_level_controller").string(), "--config",
+                                        config_};
+    if (o_.process.vehicle_partitions) {
+      server.insert(server.end(), {"--vehicle", o_.vehicle});
+      controller.insert(controller.end(), {"--vehicle", o_.vehicle});
+    }
+    start("guidance_server", server, o_.dds_guidance);
+    start("low_level_controller", controller, o_.dds_controller);
     start("recorder", record_argv({"--vehicle", o_.vehicle}), o_.dds_recorder);
     start("vehicle_sim",
           {(bin_dir() / "vehicle_sim").string(), "--config", config_, "--vehicle", o_.vehicle,
@@ -237,6 +245,7 @@ class Launch {
                  "--log-level", o_.process.log_level});
     if (o_.process.lockstep) argv.push_back("--lockstep");
     if (o_.process.ros2) argv.push_back("--ros2");
+    if (o_.process.vehicle_partitions) argv.push_back("--vehicle-partitions");
     // Between hosts: the children use the interface and peers checked here.
     if (!o_.process.interface.empty())
       argv.insert(argv.end(), {"--interface", o_.process.interface});

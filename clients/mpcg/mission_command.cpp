@@ -193,7 +193,7 @@ MissionMessages mission_messages(const MissionOptions& o) {
 
 int run_mission(const MissionOptions& o) {
   const auto [mission, config] = mission_messages(o);
-  auto participant = process::make_participant(o.process, "mpcg-mission");
+  auto participant = process::make_participant(o.process, "mpcg-mission", o.vehicle);
   auto missions = participant->create_writer<msg::Mission>();
   missions.write(mission);
   dds::Writer<msg::GuidanceConfig> configs;

@@ -93,7 +93,7 @@ class Recorder {
  public:
   explicit Recorder(const RecordOptions& o) : o_(o), log_(o.out) {
     scenarios::apply_preset_and_config(scenario_, o.preset, o.config);
-    participant_ = process::make_participant(o.process, "mpcg-record");
+    participant_ = process::make_participant(o.process, "mpcg-record", o.vehicle);
     using dds::MessageType;
     navs_ = participant_->create_reader<msg::NavState>(
         process::stream_qos(*participant_, MessageType::kNavState, true));

@@ -29,7 +29,8 @@ class GuidanceServer {
  public:
   explicit GuidanceServer(const ServerOptions& options)
       : options_(options),
-        participant_(process::make_participant(options.process, "guidance_server")),
+        participant_(
+            process::make_participant(options.process, "guidance_server", options.vehicle)),
         service_(service_options(options)),
         missions_(participant_->create_reader<msg::Mission>()),
         configs_(participant_->create_reader<msg::GuidanceConfig>()),

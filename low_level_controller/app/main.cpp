@@ -31,7 +31,8 @@ class Controller {
   Controller(const ControllerOptions& options, const scenarios::Scenario& scenario)
       : options_(options),
         ts_(scenario.Ts),
-        participant_(process::make_participant(options.process, "low_level_controller")),
+        participant_(
+            process::make_participant(options.process, "low_level_controller", options.vehicle)),
         service_(service_options(options, scenario)),
         navs_(participant_->create_reader<msg::NavState>()),
         references_(participant_->create_reader<msg::YawRateReference>()),

@@ -73,9 +73,10 @@ TEST(SecurityCa, EveryCycloneIdentityHashesBelowEveryFastDdsOne) {
     }
   }
   // guidance_server, vehicle_sim, low_level_controller, mission, record,
-  // monitor, bench_client, intruder, and the foreign intruder.
-  ASSERT_EQ(cyclone.size(), 9u);
-  ASSERT_EQ(fastdds.size(), 9u);
+  // monitor, bench_client, vehicle-asv-1, vehicle-asv-2, intruder, and the
+  // foreign intruder.
+  ASSERT_EQ(cyclone.size(), 11u);
+  ASSERT_EQ(fastdds.size(), 11u);
   // Hex strings of equal length order as the numbers do.
   EXPECT_LT(*std::max_element(cyclone.begin(), cyclone.end()),
             *std::min_element(fastdds.begin(), fastdds.end()));

@@ -49,7 +49,7 @@ class VehicleSim {
   VehicleSim(const SimOptions& options, const scenarios::Scenario& scenario)
       : options_(options),
         scenario_(scenario),
-        participant_(process::make_participant(options.process, "vehicle_sim")),
+        participant_(process::make_participant(options.process, "vehicle_sim", options.vehicle)),
         sim_(scenario, options.vehicle, options.process.lockstep, options.command_timeout),
         navs_(participant_->create_writer<msg::NavState>(process::stream_qos(
             *participant_, dds::MessageType::kNavState, options.process.lockstep))),

@@ -76,6 +76,10 @@ void add_process_flags(CLI::App& app, ProcessOptions& options) {
                  "DDS Security: directory with identity_ca.pem, permissions_ca.pem, "
                  "governance.p7s, <identity>.{cert,key}, permissions-<identity>.p7s "
                  "(default $MPCG_DDS_SECURITY; docs/security.md)");
+  app.add_flag("--vehicle-partitions", options.vehicle_partitions,
+               "each vehicle's traffic in the DDS partition of its id (a process of one "
+               "--vehicle in that one, the others read every one), so that DDS Security "
+               "permissions can grant an identity one vehicle (docs/security.md)");
   app.add_option("--secure-identity", options.secure_identity,
                  "identity in the --secure directory (default: this process's name)");
   add_network_flags(app, options);
@@ -128,8 +132,17 @@ std::string identity_name(const std::string& participant_name) {
                                                 : participant_name;
 }
 
+std::vector<std::string> vehicle_partitions(const ProcessOptions& options,
+                                            const std::string& vehicle) {
+  if (!options.vehicle_partitions) return {};
+  if (vehicle.empty()) return {"*"};
+  dds::validate_partition(vehicle, "vehicle");
+  return {vehicle};
+}
+
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
-                                                   const std::string& name) {
+                                                   const std::string& name,
+                                                   const std::string& vehicle) {
   spdlog::set_level(spdlog::level::from_str(options.log_level));
   check_environment(options);
   const dds::Vendor vendor = dds::parse_vendor(options.dds, "dds");
@@ -152,6 +165,7 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
     participant.security =
         dds::SecurityFiles::from_directory(options.secure, identity, vendor, "secure");
   }
+  participant.partitions = vehicle_partitions(options, vehicle);
   auto made = dds::make_participant(vendor, domain, participant);
   made->set_event_handler(log_dds_event(name));
   return made;

@@ -34,6 +34,10 @@ struct ProcessOptions {
   /// domain then defaults to $ROS_DOMAIN_ID and the network to loopback
   /// under ROS_LOCALHOST_ONLY=1, else the vendor's own configuration.
   bool ros2 = false;
+  /// --vehicle-partitions: each vehicle's traffic in the DDS partition of
+  /// its id, so that DDS Security permissions can grant an identity one
+  /// vehicle (docs/security.md). Off: the default partition, as always.
+  bool vehicle_partitions = false;
   /// --interface NAME|ADDRESS, default $MPCG_DDS_INTERFACE: the network
   /// interface between hosts (docs/integration.md); empty: MPCG_DDS_NETWORK's.
   std::string interface;
@@ -112,8 +116,17 @@ std::string identity_name(const std::string& participant_name);
 /// Lock-step switches the wall-clock deadlines off (QosTiming); --secure
 /// turns DDS Security on (InputError("secure") naming a missing file).
 /// Its DDS events are logged (log_dds_event(name)).
+/// `vehicle`: the one vehicle the process serves ("" for a fleet). Under
+/// --vehicle-partitions the participant's default profiles are in the
+/// partition `vehicle` (InputError("vehicle") for a bad name), or in "*"
+/// (every vehicle's) without one: for the clients that only read.
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
-                                                   const std::string& name);
+                                                   const std::string& name,
+                                                   const std::string& vehicle = "");
+
+/// The partitions of a process serving `vehicle` under `options`.
+std::vector<std::string> vehicle_partitions(const ProcessOptions& options,
+                                            const std::string& vehicle);
 
 /// The handler that logs each DDS event in one line, "NAME: incompatible
 /// QoS on TOPIC: ... (policy P, N so far)" (a warning), liveliness losses
