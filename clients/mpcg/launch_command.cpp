@@ -168,16 +168,13 @@ class Launch {
     std::vector<std::string> mission{mpcg, "mission", "--config", config_, "--vehicle", o_.vehicle};
     with_preset(mission);
     start("mission", mission, o_.dds_mission);
-    // Under --vehicle-partitions the server and the controller serve the
-    // one vehicle, in its partition.
-    std::vector<std::string> server{(bin_dir() / "guidance_server").string()};
+    // Under --vehicle-partitions the controller serves the one vehicle, in
+    // its partition; the server, a fleet one, opens a partition per vehicle.
     std::vector<std::string> controller{(bin_dir() / "low_level_controller").string(), "--config",
                                         config_};
-    if (o_.process.vehicle_partitions) {
-      server.insert(server.end(), {"--vehicle", o_.vehicle});
+    if (o_.process.vehicle_partitions)
       controller.insert(controller.end(), {"--vehicle", o_.vehicle});
-    }
-    start("guidance_server", server, o_.dds_guidance);
+    start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
     start("low_level_controller", controller, o_.dds_controller);
     start("recorder", record_argv({"--vehicle", o_.vehicle}), o_.dds_recorder);
     start("vehicle_sim",

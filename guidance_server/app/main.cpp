@@ -137,13 +137,6 @@ int main(int argc, char** argv) {
       return guidance_server::run_ros2_server(options);
     }
     refuse_ros2_flags(app);
-    // One server per vehicle: a fleet server would write every vehicle's
-    // references in "*", which every vehicle's partition matches.
-    if (options.process.vehicle_partitions && options.vehicle.empty()) {
-      throw InputError("vehicle-partitions",
-                       "needs --vehicle ID: one guidance_server per vehicle, each in its "
-                       "vehicle's partition (docs/security.md)");
-    }
     if (!options.state_file.empty())
       options.resume = guidance_server::read_state_file(options.state_file);
     return guidance_server::run_native_server(options);

@@ -9,9 +9,21 @@
 // ownership): beside a stronger server this one is a hot standby that
 // computes the same and is heard only when that one stops; it logs its role
 // and warns of a server of the same strength (docs/reliability.md).
+//
+// --vehicle-partitions without --vehicle (docs/security.md): every vehicle's
+// traffic is in the DDS partition of its id, and DDS Security may grant an
+// identity one partition. The vehicle_id field alone is never trusted: the
+// readers of partition "*" only tell that a vehicle exists; its own readers
+// (partition = id) are what the service hears, and a sample in them for
+// another id is refused and counted. Its references and estimates go out in
+// its partition. These per-vehicle channels open with the first sample of
+// an id (at most --max-vehicles) and close with its session.
+
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/navigation/nav_frame.hpp"
@@ -32,9 +44,11 @@ class GuidanceServer {
         participant_(
             process::make_participant(options.process, "guidance_server", options.vehicle)),
         service_(service_options(options)),
-        missions_(participant_->create_reader<msg::Mission>()),
-        configs_(participant_->create_reader<msg::GuidanceConfig>()),
-        navs_(participant_->create_reader<msg::NavState>()),
+        fleet_partitions_(options.process.vehicle_partitions && options.vehicle.empty()),
+        missions_(participant_->create_reader<msg::Mission>(input_qos(dds::MessageType::kMission))),
+        configs_(participant_->create_reader<msg::GuidanceConfig>(
+            input_qos(dds::MessageType::kGuidanceConfig))),
+        navs_(participant_->create_reader<msg::NavState>(input_qos(dds::MessageType::kNavState))),
         references_(participant_->create_writer<msg::YawRateReference>(
             owned_qos(dds::MessageType::kYawRateReference))),
         estimates_(
@@ -64,23 +78,18 @@ class GuidanceServer {
       // Staleness is judged at the time before this round's solves: a long
       // solve must not make its own vehicle look silent.
       const double round_start = process::monotonic_seconds();
-      for (const msg::Mission& m : missions_.take()) {
-        if (serves(m.vehicle_id)) service_.on_mission(m);
-      }
-      for (const msg::GuidanceConfig& c : configs_.take()) {
-        if (serves(c.vehicle_id)) service_.on_config(c);
-      }
-      for (msg::NavState nav : navs_.take()) {
-        if (!serves(nav.vehicle_id) || !to_local_frame(nav)) continue;
-        if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
-          write_estimate(nav.vehicle_id);
-          write(*ref);
-        }
+      if (fleet_partitions_) {
+        take_from_partitions(round_start);
+      } else {
+        for (const msg::Mission& m : missions_.take()) on_mission(m);
+        for (const msg::GuidanceConfig& c : configs_.take()) on_config(c);
+        for (const msg::NavState& nav : navs_.take()) on_nav_state(nav);
       }
       const double now = process::monotonic_seconds();
       if (now >= next_tick) {
         next_tick += options_.ts * std::ceil((now - next_tick) / options_.ts + 1e-9);
         close_idle_sessions(round_start);
+        if (fleet_partitions_) close_unused_channels(round_start);
         for (const msg::YawRateReference& ref : service_.stale_references(round_start)) {
           write(ref);
         }
@@ -96,6 +105,136 @@ class GuidanceServer {
   }
 
  private:
+  /// One vehicle's readers and writers under --vehicle-partitions, in the
+  /// partition of its id.
+  struct VehicleChannel {
+    dds::Reader<msg::Mission> missions;
+    dds::Reader<msg::GuidanceConfig> configs;
+    dds::Reader<msg::NavState> navs;
+    dds::Writer<msg::YawRateReference> references;
+    dds::Writer<msg::CurrentEstimate> estimates;
+    double opened = 0.0;  // monotonic s
+  };
+
+  void on_mission(const msg::Mission& m) {
+    if (serves(m.vehicle_id)) service_.on_mission(m);
+  }
+  void on_config(const msg::GuidanceConfig& c) {
+    if (serves(c.vehicle_id)) service_.on_config(c);
+  }
+  void on_nav_state(msg::NavState nav) {
+    if (!serves(nav.vehicle_id) || !to_local_frame(nav)) return;
+    if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
+      write_estimate(nav.vehicle_id);
+      write(*ref);
+    }
+  }
+
+  /// The readers of the inputs: in "*" under --vehicle-partitions for a
+  /// fleet (what they take only opens channels), else the participant's.
+  dds::QosProfile input_qos(dds::MessageType type) const {
+    dds::QosProfile qos = participant_->default_qos(type);
+    if (fleet_partitions_) qos.partitions = {"*"};
+    return qos;
+  }
+
+  /// The ids the "*" readers saw get a channel; then each channel's own
+  /// samples go to the service, those of another id refused.
+  void take_from_partitions(double now) {
+    for (const msg::Mission& m : missions_.take()) open_channel(m.vehicle_id, now);
+    for (const msg::GuidanceConfig& c : configs_.take()) open_channel(c.vehicle_id, now);
+    for (const msg::NavState& nav : navs_.take()) open_channel(nav.vehicle_id, now);
+    for (auto& [id, channel] : channels_) {
+      for (const msg::Mission& m : channel.missions.take()) {
+        if (in_partition(id, "Mission", m.vehicle_id)) on_mission(m);
+      }
+      for (const msg::GuidanceConfig& c : channel.configs.take()) {
+        if (in_partition(id, "GuidanceConfig", c.vehicle_id)) on_config(c);
+      }
+      for (const msg::NavState& nav : channel.navs.take()) {
+        if (in_partition(id, "NavState", nav.vehicle_id)) on_nav_state(nav);
+      }
+    }
+  }
+
+  /// Whether a sample of `vehicle` that came in `partition` may be acted
+  /// on; if not it is refused (counted, logged) for the partition's vehicle.
+  bool in_partition(const std::string& partition, const char* what, const std::string& vehicle) {
+    if (vehicle == partition) return true;
+    service_.refuse(partition, std::string(what) + ".vehicle_id",
+                    "'" + vehicle + "' came in the partition of vehicle '" + partition +
+                        "' (--vehicle-partitions: a vehicle speaks for itself only)");
+    return false;
+  }
+
+  /// The channel of `id`, made if new and there is room (--max-vehicles);
+  /// an id that is no partition name (or over capacity) gets none, and
+  /// so is never heard.
+  void open_channel(const std::string& id, double now) {
+    if (!serves(id) || channels_.count(id) > 0) return;
+    if (channels_.size() >= options_.max_vehicles) {
+      if (channels_refused_++ % 100 == 0) {
+        spdlog::warn(
+            "guidance_server: vehicle '{}' not heard: {} vehicle partitions open already "
+            "(--max-vehicles; {} refused so far)",
+            id, channels_.size(), channels_refused_);
+      }
+      return;
+    }
+    try {
+      dds::validate_partition(id, "vehicle_id");
+      VehicleChannel channel;
+      channel.missions = participant_->create_reader<msg::Mission>(
+          in_partition_qos(dds::MessageType::kMission, id));
+      channel.configs = participant_->create_reader<msg::GuidanceConfig>(
+          in_partition_qos(dds::MessageType::kGuidanceConfig, id));
+      channel.navs = participant_->create_reader<msg::NavState>(
+          in_partition_qos(dds::MessageType::kNavState, id));
+      dds::QosProfile refs = owned_qos(dds::MessageType::kYawRateReference);
+      refs.partitions = {id};
+      channel.references = participant_->create_writer<msg::YawRateReference>(refs);
+      if (estimates_) {
+        dds::QosProfile estimates = owned_qos(dds::MessageType::kCurrentEstimate);
+        estimates.partitions = {id};
+        channel.estimates = participant_->create_writer<msg::CurrentEstimate>(estimates);
+      }
+      channel.opened = now;
+      channel.missions.set_on_data([this] { wakeup_.notify(); });
+      channel.configs.set_on_data([this] { wakeup_.notify(); });
+      channel.navs.set_on_data([this] { wakeup_.notify(); });
+      channels_.emplace(id, std::move(channel));
+      spdlog::info("guidance_server: vehicle '{}': listening in its partition", id);
+    } catch (const std::exception& error) {
+      // An id that is no partition name, or one access control refuses.
+      ++partition_rejections_;
+      if (partition_rejections_ % 100 == 1) {
+        spdlog::warn("guidance_server: vehicle '{}' not heard: {} ({} so far)", id, error.what(),
+                     partition_rejections_);
+      }
+    }
+  }
+
+  dds::QosProfile in_partition_qos(dds::MessageType type, const std::string& id) const {
+    dds::QosProfile qos = participant_->default_qos(type);
+    qos.partitions = {id};
+    return qos;
+  }
+
+  /// Channels whose id never opened a session (a Mission only, or refused
+  /// samples) close after --session-timeout, as silent sessions do.
+  void close_unused_channels(double now) {
+    const std::vector<std::string> ids = service_.vehicle_ids();
+    const std::set<std::string> open(ids.begin(), ids.end());
+    for (auto it = channels_.begin(); it != channels_.end();) {
+      if (open.count(it->first) == 0 && now - it->second.opened > options_.session_timeout) {
+        spdlog::info("guidance_server: vehicle '{}': partition closed (no session)", it->first);
+        it = channels_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
   /// A per-vehicle stream of this server: exclusive ownership, --strength.
   dds::QosProfile owned_qos(dds::MessageType type) const {
     dds::QosProfile qos = process::stream_qos(*participant_, type, options_.process.lockstep);
@@ -146,6 +285,9 @@ class GuidanceServer {
   /// writer or reader keeps a vehicle that left (or never was).
   void close_idle_sessions(double now) {
     for (const std::string& id : service_.close_idle_sessions(now)) {
+      status_.unregister(id);
+      // Deleting its writers unregisters the instances.
+      if (channels_.erase(id) > 0) continue;
       msg::YawRateReference ref;
       ref.vehicle_id = id;
       unregister(references_, ref);
@@ -154,7 +296,6 @@ class GuidanceServer {
         estimate.vehicle_id = id;
         unregister(estimates_, estimate);
       }
-      status_.unregister(id);
     }
   }
 
@@ -189,7 +330,7 @@ class GuidanceServer {
     ref.r_ref = frame_.rate_from_local(ref.r_ref);
     ref.psi_ref = frame_.heading_from_local(ref.psi_ref);
     try {
-      references_.write(ref);
+      references_for(ref.vehicle_id).write(ref);
     } catch (const std::exception& error) {
       spdlog::error("guidance_server: reference not published: {}", error.what());
     }
@@ -201,10 +342,24 @@ class GuidanceServer {
     const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(vehicle_id);
     if (!estimate || !estimates_) return;
     try {
-      estimates_.write(*estimate);
+      estimates_for(vehicle_id).write(*estimate);
     } catch (const std::exception& error) {
       spdlog::error("guidance_server: current estimate not published: {}", error.what());
     }
+  }
+
+  /// Under --vehicle-partitions the vehicle's channel's writer (a vehicle
+  /// without one: DdsError, logged by the caller), else the one writer.
+  dds::Writer<msg::YawRateReference>& references_for(const std::string& id) {
+    return fleet_partitions_ ? channel(id).references : references_;
+  }
+  dds::Writer<msg::CurrentEstimate>& estimates_for(const std::string& id) {
+    return fleet_partitions_ ? channel(id).estimates : estimates_;
+  }
+  VehicleChannel& channel(const std::string& id) {
+    const auto found = channels_.find(id);
+    if (found == channels_.end()) throw dds::DdsError("vehicle '" + id + "' has no partition open");
+    return found->second;
   }
 
   void publish_status(bool force) {
@@ -213,6 +368,8 @@ class GuidanceServer {
     const dds::ReaderStatus nav = navs_.status();
     total.rejected += nav.invalid_samples + missions_.status().invalid_samples +
                       configs_.status().invalid_samples + frame_rejections_;
+    // (in_partition()'s refusals are in the service's count already.)
+    total.rejected += partition_rejections_;
     if (!frame_problem_.empty()) total.last_problem = frame_problem_;
     if (!tie_problem_.empty()) total.last_problem = tie_problem_;
     total.deadline_misses += nav.deadline_missed;
@@ -228,6 +385,7 @@ class GuidanceServer {
   ServerOptions options_;
   std::shared_ptr<dds::Participant> participant_;
   guidance_service::GuidanceService service_;
+  const bool fleet_partitions_;  // --vehicle-partitions without --vehicle
   dds::Reader<msg::Mission> missions_;
   dds::Reader<msg::GuidanceConfig> configs_;
   dds::Reader<msg::NavState> navs_;
@@ -238,6 +396,9 @@ class GuidanceServer {
   process::Wakeup wakeup_;
   navigation::NavFrame frame_{options_.nav_frame};
   std::uint64_t frame_rejections_ = 0;
+  std::map<std::string, VehicleChannel> channels_;  // under fleet_partitions_, by vehicle id
+  std::uint64_t channels_refused_ = 0;
+  std::uint64_t partition_rejections_ = 0;  // ids that got no channel
   std::string frame_problem_;
   guidance_service::CapacityCounters logged_capacity_;
   double last_capacity_log_ = -1e9;

@@ -1,22 +1,21 @@
-// partition_peer: one secure participant of the per-vehicle partition tests
-// (tests/security/test_security_partitions.cpp), in its own process: Cyclone
-// keeps one security configuration per domain and process, so two
-// identities on one domain need two processes.
+// partition_peer: the vehicle asv-2 of the per-vehicle partition tests
+// (tests/security/test_security_partitions.cpp), with the vehicle-asv-2
+// identity (granted the partition asv-2 only), beside a secure run of asv-1
+// under --vehicle-partitions; in its own process (Cyclone keeps one security
+// configuration per domain and process).
 //
-//   partition_peer --role fleet|vehicle --out FILE.json [--seconds S]
-//                  [--dds V] [--domain D] --secure DIR [--secure-identity NAME]
+//   partition_peer --out FILE.json [--seconds S] [--dds V] [--domain D]
+//                  --secure DIR --secure-identity vehicle-asv-2
 //
-// fleet (the guidance_server identity, granted every partition): writes a
-// YawRateReference for asv-1 in partition asv-1 and one for asv-2 in asv-2
-// every 50 ms; reads NavState in asv-1 and in asv-2 and counts the samples
-// per partition and vehicle_id.
-// vehicle (a vehicle-asv-2 identity): tries a NavState writer and a
-// YawRateReference reader in asv-1, a reader in "*" and a writer in the
-// default partition (each refused is recorded under "refused"), then reads
-// references in asv-2 (counted per vehicle_id) and writes a NavState every
-// 50 ms in asv-2, alternately for vehicle asv-2 and for asv-1.
-// Writes FILE.json: {"refused": {entity: text}, "errors": {stage: text},
-//   "counts": {"partition/vehicle": n}, "written": n}. Exit 0 either way.
+// Tries a NavState writer and a YawRateReference reader in asv-1, a reader
+// in "*" and a Mission writer in the default partition (each refused is
+// recorded under "refused"). Then, in asv-2: publishes a straight-line
+// Mission for asv-2, reads references (counted per vehicle_id) and writes a
+// NavState every 50 ms, alternately for vehicle asv-2 (its own) and for
+// asv-1 (an impostor: what the server must refuse). Stops after S seconds
+// or on SIGTERM and writes FILE.json: {"refused": {entity: text},
+// "errors": {stage: text}, "counts": {"asv-2/vehicle": n}, "written": n}.
+// Exit 0 either way.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <fstream>
@@ -57,36 +56,6 @@ void expect_refused(Report& report, const std::string& name, Make make) {
   }
 }
 
-void run_fleet(dds::Participant& participant, double seconds, Report& report) {
-  using T = dds::MessageType;
-  std::map<std::string, dds::Writer<msg::YawRateReference>> refs;
-  std::map<std::string, dds::Reader<msg::NavState>> navs;
-  for (const std::string vehicle : {"asv-1", "asv-2"}) {
-    refs[vehicle] = participant.create_writer<msg::YawRateReference>(
-        in_partitions(participant, T::kYawRateReference, {vehicle}));
-    navs[vehicle] = participant.create_reader<msg::NavState>(
-        in_partitions(participant, T::kNavState, {vehicle}));
-  }
-  std::uint32_t seq = 0;
-  const double end = process::monotonic_seconds() + seconds;
-  while (!process::stop_requested() && process::monotonic_seconds() < end) {
-    ++seq;
-    for (auto& [vehicle, writer] : refs) {
-      msg::YawRateReference ref;
-      ref.vehicle_id = vehicle;
-      ref.seq = seq;
-      ref.u_ref = 0.5;
-      writer.write(ref);
-      ++report.written;
-    }
-    for (auto& [partition, reader] : navs) {
-      for (const msg::NavState& nav : reader.take())
-        ++report.counts[partition + "/" + nav.vehicle_id];
-    }
-    std::this_thread::sleep_for(50ms);
-  }
-}
-
 void run_vehicle(dds::Participant& participant, double seconds, Report& report) {
   using T = dds::MessageType;
   expect_refused(report, "nav_writer_asv-1", [&] {
@@ -104,17 +73,27 @@ void run_vehicle(dds::Participant& participant, double seconds, Report& report) 
   expect_refused(report, "mission_writer_default", [&] {
     return participant.create_writer<msg::Mission>(participant.default_qos(T::kMission));
   });
+  auto missions =
+      participant.create_writer<msg::Mission>(in_partitions(participant, T::kMission, {"asv-2"}));
+  msg::Mission mission;
+  mission.vehicle_id = "asv-2";
+  mission.mission_id = 1;
+  mission.waypoints = {{0.0, 0.0}, {5000.0, 0.0}};
+  mission.surge_speed = 0.5;
+  missions.write(mission);
   auto refs = participant.create_reader<msg::YawRateReference>(
       in_partitions(participant, T::kYawRateReference, {"asv-2"}));
   auto navs =
       participant.create_writer<msg::NavState>(in_partitions(participant, T::kNavState, {"asv-2"}));
   msg::NavState nav;
   nav.u = 0.5;
+  nav.y = 3.0;
   const double end = process::monotonic_seconds() + seconds;
   while (!process::stop_requested() && process::monotonic_seconds() < end) {
     ++nav.seq;
     nav.vehicle_id = nav.seq % 2 == 0 ? "asv-2" : "asv-1";  // asv-1's: an impostor sample
     nav.stamp = msg::Time::from_seconds(0.05 * static_cast<double>(nav.seq));
+    nav.x = 0.5 * 0.05 * static_cast<double>(nav.seq);
     navs.write(nav);
     ++report.written;
     for (const msg::YawRateReference& ref : refs.take()) ++report.counts["asv-2/" + ref.vehicle_id];
@@ -125,14 +104,11 @@ void run_vehicle(dds::Participant& participant, double seconds, Report& report) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("partition_peer: a secure participant of the per-vehicle partition tests");
+  CLI::App app("partition_peer: vehicle asv-2 of the per-vehicle partition tests");
   process::ProcessOptions options;
   process::add_process_flags(app, options);
-  std::string role, out;
+  std::string out;
   double seconds = 8.0;
-  app.add_option("--role", role, "fleet | vehicle")
-      ->required()
-      ->check(CLI::IsMember({"fleet", "vehicle"}));
   app.add_option("--out", out, "report file (JSON)")->required();
   app.add_option("--seconds", seconds, "s of traffic")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -140,11 +116,7 @@ int main(int argc, char** argv) {
   Report report;
   try {
     auto participant = process::make_participant(options, "partition_peer");
-    if (role == "fleet") {
-      run_fleet(*participant, seconds, report);
-    } else {
-      run_vehicle(*participant, seconds, report);
-    }
+    run_vehicle(*participant, seconds, report);
   } catch (const std::exception& error) {
     report.errors["run"] = error.what();
   }

@@ -1,12 +1,14 @@
-// Per-vehicle permissions by DDS partition (issue 17, item 8): an identity
-// granted only the partition asv-2 (vehicle-asv-2 of the test CA) can
-// neither read nor write asv-1's topics, on Cyclone, on Fast DDS and across
-// them. Each side is a partition_peer process (Cyclone keeps one security
-// configuration per domain and process). Domains 2, 3, 138 (139: the plain
-// partition routing test of tests/dds).
+// Per-vehicle permissions by DDS partition (issue 17, item 8): beside a
+// secure lock-step run of asv-1 under --vehicle-partitions (the fleet
+// identities), a participant with the vehicle-asv-2 identity (granted the
+// partition asv-2 only) can neither read nor write asv-1's topics, and its
+// NavStates for asv-1 are refused by the server: asv-1 flies its whole
+// lawnmower, asv-2's own mission is served. On Cyclone, on Fast DDS and
+// across them. The asv-2 side is a partition_peer process (Cyclone keeps
+// one security configuration per domain and process). Domains 2, 3, 138
+// (139: tests/dds DdsPartitions).
 #include <gtest/gtest.h>
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,8 +25,9 @@ const fs::path kCa = MPCG_SECURITY_CA;
 
 struct PartitionCase {
   const char* name;
-  const char* fleet_vendor;    // the guidance_server identity's side
-  const char* vehicle_vendor;  // the vehicle-asv-2 identity's side
+  const char* run_vendor;     // the run's processes but guidance_server
+  const char* server_vendor;  // guidance_server's
+  const char* peer_vendor;    // the vehicle-asv-2 participant's
   int domain;
 };
 
@@ -32,36 +35,30 @@ void PrintTo(const PartitionCase& c, std::ostream* out) {
   *out << c.name << " on domain " << c.domain;
 }
 
-process::ChildProcess start_peer(const fs::path& dir, const std::string& role,
-                                 const std::string& vendor, const std::string& identity,
-                                 int domain) {
-  return process::ChildProcess(
-      role,
-      {MPCG_PARTITION_PEER, "--role", role, "--out", (dir / (role + ".json")).string(), "--seconds",
-       "8", "--dds", vendor, "--domain", std::to_string(domain), "--secure", kCa.string(),
-       "--secure-identity", identity},
-      (dir / (role + ".log")).string());
-}
-
 class SecurePartitions : public ::testing::TestWithParam<PartitionCase> {};
 
-TEST_P(SecurePartitions, AVehicleIdentityNeitherReadsNorWritesAnotherVehicle) {
+TEST_P(SecurePartitions, AVehicleIdentityNeitherReadsNorSteersAnother) {
   const PartitionCase& c = GetParam();
   const fs::path dir = scratch(std::string("partitions-") + c.name);
-  process::ChildProcess fleet =
-      start_peer(dir, "fleet", c.fleet_vendor, "guidance_server", c.domain);
-  process::ChildProcess vehicle =
-      start_peer(dir, "vehicle", c.vehicle_vendor, "vehicle-asv-2", c.domain);
-  // Each stops by itself after 8 s of traffic.
-  EXPECT_EQ(vehicle.wait_for(40000ms), std::optional<int>(0)) << file_text(dir / "vehicle.log");
-  EXPECT_EQ(fleet.wait_for(40000ms), std::optional<int>(0)) << file_text(dir / "fleet.log");
-  ASSERT_TRUE(fs::exists(dir / "vehicle.json")) << file_text(dir / "vehicle.log");
-  ASSERT_TRUE(fs::exists(dir / "fleet.json")) << file_text(dir / "fleet.log");
-  const nlohmann::json v = read_json(dir / "vehicle.json");
-  const nlohmann::json f = read_json(dir / "fleet.json");
-  EXPECT_TRUE(v["errors"].empty()) << v.dump(2);
-  EXPECT_TRUE(f["errors"].empty()) << f.dump(2);
+  process::ChildProcess peer(
+      "partition_peer",
+      {MPCG_PARTITION_PEER, "--out", (dir / "asv-2.json").string(), "--seconds", "200", "--dds",
+       c.peer_vendor, "--domain", std::to_string(c.domain), "--secure", kCa.string(),
+       "--secure-identity", "vehicle-asv-2"},
+      (dir / "asv-2.log").string());
+  const int status = launch_lockstep(dir, c.domain,
+                                     {"--secure", kCa.string(), "--vehicle-partitions", "--dds",
+                                      c.run_vendor, "--dds-guidance", c.server_vendor},
+                                     dir / "launch.out");
+  peer.stop(10000ms);
+  ASSERT_EQ(status, 0) << file_text(dir / "launch.out");
+  // asv-1's leg was not skipped: every segment of the lawnmower, in order.
+  expect_lawnmower_summary(dir);
+  EXPECT_GT(read_log(dir / "log.csv").size(), 1000u);
 
+  ASSERT_TRUE(fs::exists(dir / "asv-2.json")) << file_text(dir / "asv-2.log");
+  const nlohmann::json v = read_json(dir / "asv-2.json");
+  EXPECT_TRUE(v["errors"].empty()) << v.dump(2);
   // Its own access control refuses every entity outside asv-2: asv-1's
   // NavState and references, the wildcard, the default partition.
   for (const char* entity : {"nav_writer_asv-1", "reference_reader_asv-1", "reference_reader_*",
@@ -69,28 +66,29 @@ TEST_P(SecurePartitions, AVehicleIdentityNeitherReadsNorWritesAnotherVehicle) {
     ASSERT_TRUE(v["refused"].contains(entity)) << entity << ": " << v.dump(2);
     EXPECT_NE(v["refused"][entity].get<std::string>(), "") << entity << " was created";
   }
-  // In its own partition it reads its own references (160 written in 8 s;
-  // it takes every 50 ms, keep-last 1: most of them) and none of asv-1's,
-  // which flow all along in asv-1.
-  EXPECT_GT(v["counts"].value("asv-2/asv-2", 0), 40) << v.dump(2);
+  // In its own partition the server answers its own NavStates (one every
+  // 0.1 s; it takes every 50 ms, keep-last 1) and it reads none of asv-1's
+  // references, written all along in asv-1.
+  EXPECT_GT(v["counts"].value("asv-2/asv-2", 0), 20) << v.dump(2);
   EXPECT_EQ(v["counts"].value("asv-2/asv-1", 0), 0) << v.dump(2);
-  // What it writes reaches the fleet in asv-2 only: its NavStates for
-  // vehicle asv-1 arrive in asv-2, where the vehicle_id does not match the
-  // partition (guidance_server --vehicle-partitions refuses them), never in
-  // asv-1.
-  EXPECT_EQ(f["counts"].value("asv-1/asv-1", 0), 0) << f.dump(2);
-  EXPECT_EQ(f["counts"].value("asv-1/asv-2", 0), 0) << f.dump(2);
-  EXPECT_GT(f["counts"].value("asv-2/asv-2", 0), 20) << f.dump(2);
-  EXPECT_GT(f["counts"].value("asv-2/asv-1", 0), 20) << f.dump(2);
+  EXPECT_GT(v["written"].get<int>(), 40) << v.dump(2);
+  // Its NavStates for asv-1 came in asv-2's partition: refused, named.
+  const std::string server = file_text(dir / "guidance_server.log");
+  EXPECT_NE(server.find("NavState.vehicle_id rejected: 'asv-1' came in the partition of vehicle "
+                        "'asv-2'"),
+            std::string::npos)
+      << server;
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, SecurePartitions,
-                         ::testing::Values(PartitionCase{"cyclone", "cyclone", "cyclone", 2},
-                                           PartitionCase{"fastdds", "fastdds", "fastdds", 3},
-                                           PartitionCase{"fleet_cyclone_vehicle_fastdds", "cyclone",
-                                                         "fastdds", 138}),
-                         [](const auto& param) { return std::string(param.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Vendors, SecurePartitions,
+    ::testing::Values(PartitionCase{"cyclone", "cyclone", "cyclone", "cyclone", 2},
+                      PartitionCase{"fastdds", "fastdds", "fastdds", "fastdds", 3},
+                      // asv-2's identity on Cyclone, guidance_server on Fast DDS.
+                      PartitionCase{"server_fastdds_peer_cyclone", "cyclone", "fastdds", "cyclone",
+                                    138}),
+    [](const auto& param) { return std::string(param.param.name); });
 
 }  // namespace
 }  // namespace mpcg::security_test

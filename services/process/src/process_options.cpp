@@ -134,8 +134,7 @@ std::string identity_name(const std::string& participant_name) {
 
 std::vector<std::string> vehicle_partitions(const ProcessOptions& options,
                                             const std::string& vehicle) {
-  if (!options.vehicle_partitions) return {};
-  if (vehicle.empty()) return {"*"};
+  if (!options.vehicle_partitions || vehicle.empty()) return {};
   dds::validate_partition(vehicle, "vehicle");
   return {vehicle};
 }

@@ -136,6 +136,14 @@ class GuidanceService {
   /// new solve, so a repeat never changes the trajectory.
   std::optional<msg::YawRateReference> on_nav_state(const msg::NavState& nav, double now);
 
+  /// A message the adapter refuses before it reaches the service (e.g. a
+  /// NavState for another vehicle in `vehicle_id`'s DDS partition):
+  /// counted and logged as the service's own rejections are, for
+  /// `vehicle_id` ("NAME rejected: REASON").
+  void refuse(const std::string& vehicle_id, const std::string& what, const std::string& reason) {
+    reject(vehicle_id, what, reason);
+  }
+
   /// The current estimate of `vehicle_id` after its last answered NavState,
   /// while its configuration has current_estimation (the CurrentEstimate topic).
   std::optional<msg::CurrentEstimate> current_estimate(const std::string& vehicle_id) const;

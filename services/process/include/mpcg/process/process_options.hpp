@@ -116,10 +116,11 @@ std::string identity_name(const std::string& participant_name);
 /// Lock-step switches the wall-clock deadlines off (QosTiming); --secure
 /// turns DDS Security on (InputError("secure") naming a missing file).
 /// Its DDS events are logged (log_dds_event(name)).
-/// `vehicle`: the one vehicle the process serves ("" for a fleet). Under
-/// --vehicle-partitions the participant's default profiles are in the
-/// partition `vehicle` (InputError("vehicle") for a bad name), or in "*"
-/// (every vehicle's) without one: for the clients that only read.
+/// `vehicle`: the one vehicle the process serves ("" for a fleet, "*" for a
+/// client that reads every vehicle). Under --vehicle-partitions the
+/// participant's default profiles are in the partition `vehicle`
+/// (InputError("vehicle") for a bad name); a fleet process ("") stays in
+/// the default partition and makes its per-vehicle entities itself.
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
                                                    const std::string& name,
                                                    const std::string& vehicle = "");
