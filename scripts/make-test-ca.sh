@@ -13,6 +13,9 @@
 #   governance.xml, governance.p7s           config/security/governance.xml, signed
 #   <name>.<vendor>.cert, <name>.<vendor>.key  per identity and vendor (cyclone, fastdds)
 #   permissions-<name>.xml, permissions-<name>.p7s
+#                                            one per line of grants.txt, with its
+#                                            partitions (vehicle-asv-1, vehicle-asv-2:
+#                                            their vehicle's partition only)
 #   private/                                 the CA keys (test only; keep real ones offline)
 #   intruder.<vendor>.cert/.key, permissions-intruder.p7s
 #                                            signed by the real CAs, but the grant

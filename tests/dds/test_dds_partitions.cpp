@@ -78,6 +78,12 @@ TEST(DdsPartitions, SamplesReachOnlyTheirPartitionOnBothVendorsAndAcross) {
     EXPECT_TRUE(seen[v + " default"].empty()) << v;
     EXPECT_EQ(readers[v + " default"].matched_writers(), 0u) << v;
   }
+  // Other partitions are no QoS mismatch (Cyclone reports them as one,
+  // policy partition; the layer leaves them out): no event, no count.
+  for (auto& [name, reader] : readers) EXPECT_EQ(reader.status().incompatible_qos, 0u) << name;
+  for (auto& [name, writer] : writers) EXPECT_EQ(writer.status().incompatible_qos, 0u) << name;
+  EXPECT_EQ(cyclone->event_totals().incompatible_qos, 0u);
+  EXPECT_EQ(fastdds->event_totals().incompatible_qos, 0u);
 }
 
 }  // namespace

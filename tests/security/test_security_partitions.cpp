@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "mpcg/common/input_error.hpp"
 #include "mpcg/process/child_process.hpp"
+#include "mpcg/process/process_options.hpp"
 #include "support/processes.hpp"
 
 namespace mpcg::security_test {
@@ -35,6 +37,21 @@ void PrintTo(const PartitionCase& c, std::ostream* out) {
   *out << c.name << " on domain " << c.domain;
 }
 
+// No DDS: which partitions a process's participant takes.
+TEST(VehiclePartitions, OneVehicleItsOwnAFleetTheDefault) {
+  process::ProcessOptions options;
+  EXPECT_TRUE(process::vehicle_partitions(options, "asv-1").empty());  // flag off
+  options.vehicle_partitions = true;
+  EXPECT_EQ(process::vehicle_partitions(options, "asv-1"), std::vector<std::string>{"asv-1"});
+  EXPECT_TRUE(process::vehicle_partitions(options, "").empty());  // a fleet server
+  try {
+    process::vehicle_partitions(options, "asv 1");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.field(), "vehicle");
+  }
+}
+
 class SecurePartitions : public ::testing::TestWithParam<PartitionCase> {};
 
 TEST_P(SecurePartitions, AVehicleIdentityNeitherReadsNorSteersAnother) {
@@ -42,9 +59,9 @@ TEST_P(SecurePartitions, AVehicleIdentityNeitherReadsNorSteersAnother) {
   const fs::path dir = scratch(std::string("partitions-") + c.name);
   process::ChildProcess peer(
       "partition_peer",
-      {MPCG_PARTITION_PEER, "--out", (dir / "asv-2.json").string(), "--seconds", "200", "--dds",
-       c.peer_vendor, "--domain", std::to_string(c.domain), "--secure", kCa.string(),
-       "--secure-identity", "vehicle-asv-2"},
+      {MPCG_PARTITION_PEER, "--out", (dir / "asv-2.json").string(), "--seconds", "200",
+       "--lockstep", "--dds", c.peer_vendor, "--domain", std::to_string(c.domain), "--secure",
+       kCa.string(), "--secure-identity", "vehicle-asv-2"},
       (dir / "asv-2.log").string());
   const int status = launch_lockstep(dir, c.domain,
                                      {"--secure", kCa.string(), "--vehicle-partitions", "--dds",

@@ -2,6 +2,7 @@
 #include <dds/dds.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -41,6 +42,15 @@ std::string policy_name(std::uint32_t id) {
     default:
       return qos_policy_name(id);
   }
+}
+
+/// Cyclone reports a reader and a writer in different partitions as an
+/// incompatible QoS (policy partition); Fast DDS does not, and it is no
+/// mismatch of QoS but the partitions doing their job (--vehicle-partitions:
+/// every vehicle's entities meet every other's). Those are counted apart
+/// and left out of the events and the incompatible_qos counts.
+bool is_partition(std::uint32_t policy_id) {
+  return policy_id == DDS_PARTITION_QOS_POLICY_ID;
 }
 
 dds_duration_t to_duration(double seconds) {
@@ -340,7 +350,7 @@ class CycloneWriter final : public WriterBackend {
     }
     dds_offered_incompatible_qos_status_t incompatible{};
     if (dds_get_offered_incompatible_qos_status(writer_, &incompatible) == DDS_RETCODE_OK) {
-      status.incompatible_qos = incompatible.total_count;
+      status.incompatible_qos = incompatible.total_count - partition_mismatches_.load();
     }
     return status;
   }
@@ -348,8 +358,13 @@ class CycloneWriter final : public WriterBackend {
  private:
   static void on_incompatible_qos(dds_entity_t /*writer*/,
                                   const dds_offered_incompatible_qos_status_t status, void* arg) {
-    static_cast<CycloneWriter*>(arg)->offered_incompatible_qos(policy_name(status.last_policy_id),
-                                                               status.total_count);
+    auto* self = static_cast<CycloneWriter*>(arg);
+    if (is_partition(status.last_policy_id)) {
+      self->partition_mismatches_ += status.total_count_change;
+      return;
+    }
+    self->offered_incompatible_qos(policy_name(status.last_policy_id),
+                                   status.total_count - self->partition_mismatches_.load());
   }
 
   static void on_liveliness_lost(dds_entity_t /*writer*/, const dds_liveliness_lost_status_t status,
@@ -359,6 +374,7 @@ class CycloneWriter final : public WriterBackend {
 
   std::shared_ptr<CycloneParticipant> participant_;
   dds_entity_t writer_ = 0;
+  std::atomic<std::uint32_t> partition_mismatches_{0};  // see is_partition()
 };
 
 // ------------------------------------------------------------------ reader
@@ -466,7 +482,7 @@ class CycloneReader final : public ReaderBackend {
     }
     dds_requested_incompatible_qos_status_t incompatible{};
     if (dds_get_requested_incompatible_qos_status(reader_, &incompatible) == DDS_RETCODE_OK) {
-      status.incompatible_qos = incompatible.total_count;
+      status.incompatible_qos = incompatible.total_count - partition_mismatches_.load();
     }
     return status;
   }
@@ -484,15 +500,21 @@ class CycloneReader final : public ReaderBackend {
 
   static void on_incompatible_qos(dds_entity_t /*reader*/,
                                   const dds_requested_incompatible_qos_status_t status, void* arg) {
-    static_cast<CycloneReader*>(arg)->requested_incompatible_qos(policy_name(status.last_policy_id),
-                                                                 status.total_count);
+    auto* self = static_cast<CycloneReader*>(arg);
+    if (is_partition(status.last_policy_id)) {
+      self->partition_mismatches_ += status.total_count_change;
+      return;
+    }
+    self->requested_incompatible_qos(policy_name(status.last_policy_id),
+                                     status.total_count - self->partition_mismatches_.load());
   }
 
   std::shared_ptr<CycloneParticipant> participant_;
   std::size_t batch_;
   dds_entity_t reader_ = 0;
   dds_entity_t unread_ = 0;
-  std::mutex fetch_mutex_;  // guards the buffers below
+  std::atomic<std::uint32_t> partition_mismatches_{0};  // see is_partition()
+  std::mutex fetch_mutex_;                              // guards the buffers below
   std::vector<void*> buffer_;
   std::vector<dds_sample_info_t> infos_;
 };
