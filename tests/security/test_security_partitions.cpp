@@ -9,6 +9,7 @@
 // (139: tests/dds DdsPartitions).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,9 @@ TEST_P(SecurePartitions, AVehicleIdentityNeitherReadsNorSteersAnother) {
   EXPECT_GT(v["counts"].value("asv-2/asv-2", 0), 20) << v.dump(2);
   EXPECT_EQ(v["counts"].value("asv-2/asv-1", 0), 0) << v.dump(2);
   EXPECT_GT(v["written"].get<int>(), 40) << v.dump(2);
+  std::printf("asv-2: %d own references read, %d of asv-1, %d NavStates written (half for asv-1)\n",
+              v["counts"].value("asv-2/asv-2", 0), v["counts"].value("asv-2/asv-1", 0),
+              v["written"].get<int>());
   // Its NavStates for asv-1 came in asv-2's partition: refused, named.
   const std::string server = file_text(dir / "guidance_server.log");
   EXPECT_NE(server.find("NavState.vehicle_id rejected: 'asv-1' came in the partition of vehicle "
