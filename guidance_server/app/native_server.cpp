@@ -21,6 +21,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -114,7 +115,13 @@ class GuidanceServer {
     dds::Writer<msg::YawRateReference> references;
     dds::Writer<msg::CurrentEstimate> estimates;
     double opened = 0.0;  // monotonic s
+    bool heard = false;   // a sample came in its partition
   };
+
+  /// s a channel waits for a first sample in its partition: an id named
+  /// only by samples of other partitions (an impostor's) holds a channel no
+  /// longer than this.
+  static constexpr double kChannelGrace = 5.0;
 
   void on_mission(const msg::Mission& m) {
     if (serves(m.vehicle_id)) service_.on_mission(m);
@@ -146,12 +153,15 @@ class GuidanceServer {
     for (const msg::NavState& nav : navs_.take()) open_channel(nav.vehicle_id, now);
     for (auto& [id, channel] : channels_) {
       for (const msg::Mission& m : channel.missions.take()) {
+        channel.heard = true;
         if (in_partition(id, "Mission", m.vehicle_id)) on_mission(m);
       }
       for (const msg::GuidanceConfig& c : channel.configs.take()) {
+        channel.heard = true;
         if (in_partition(id, "GuidanceConfig", c.vehicle_id)) on_config(c);
       }
       for (const msg::NavState& nav : channel.navs.take()) {
+        channel.heard = true;
         if (in_partition(id, "NavState", nav.vehicle_id)) on_nav_state(nav);
       }
     }
@@ -220,13 +230,17 @@ class GuidanceServer {
     return qos;
   }
 
-  /// Channels whose id never opened a session (a Mission only, or refused
-  /// samples) close after --session-timeout, as silent sessions do.
+  /// Channels whose id opened no session close: after kChannelGrace if
+  /// nothing came in their partition, else after --session-timeout (only
+  /// refused samples), as silent sessions do.
   void close_unused_channels(double now) {
     const std::vector<std::string> ids = service_.vehicle_ids();
     const std::set<std::string> open(ids.begin(), ids.end());
     for (auto it = channels_.begin(); it != channels_.end();) {
-      if (open.count(it->first) == 0 && now - it->second.opened > options_.session_timeout) {
+      const double age = now - it->second.opened;
+      const double limit = it->second.heard ? options_.session_timeout
+                                            : std::min(kChannelGrace, options_.session_timeout);
+      if (open.count(it->first) == 0 && age > limit) {
         spdlog::info("guidance_server: vehicle '{}': partition closed (no session)", it->first);
         it = channels_.erase(it);
       } else {
