@@ -2,6 +2,7 @@
 #include <dds/dds.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -41,6 +42,15 @@ std::string policy_name(std::uint32_t id) {
     default:
       return qos_policy_name(id);
   }
+}
+
+/// Cyclone reports a reader and a writer in different partitions as an
+/// incompatible QoS (policy partition); Fast DDS does not, and it is no
+/// mismatch of QoS but the partitions doing their job (--vehicle-partitions:
+/// every vehicle's entities meet every other's). Those are counted apart
+/// and left out of the events and the incompatible_qos counts.
+bool is_partition(std::uint32_t policy_id) {
+  return policy_id == DDS_PARTITION_QOS_POLICY_ID;
 }
 
 dds_duration_t to_duration(double seconds) {
@@ -233,6 +243,27 @@ class CycloneParticipant final
     return out;
   }
 
+  /// The parent of a writer (publisher) or reader (subscriber) in
+  /// `partitions`: the participant itself for the default partition (its
+  /// implicit publisher and subscriber, as before partitions), else one
+  /// publisher or subscriber per partition set.
+  dds_entity_t parent(const std::vector<std::string>& partitions, bool writer) {
+    if (partitions.empty()) return participant_;
+    auto create = [&](const std::vector<std::string>& sorted) {
+      QosPtr qos(dds_create_qos());
+      std::vector<const char*> names;
+      for (const std::string& name : sorted) names.push_back(name.c_str());
+      dds_qset_partition(qos.get(), static_cast<uint32_t>(names.size()), names.data());
+      const dds_entity_t entity = writer ? dds_create_publisher(participant_, qos.get(), nullptr)
+                                         : dds_create_subscriber(participant_, qos.get(), nullptr);
+      if (entity < 0)
+        fail(writer ? "cannot create a publisher" : "cannot create a subscriber", entity);
+      return entity;
+    };
+    return writer ? publishers_.find_or_create(partitions, create)
+                  : subscribers_.find_or_create(partitions, create);
+  }
+
   dds_entity_t topic(MessageType type, const std::string& name,
                      const dds_topic_descriptor_t* descriptor) {
     return topics_.find_or_create(name, type, [&] {
@@ -247,6 +278,8 @@ class CycloneParticipant final
   dds_entity_t participant_ = 0;
   bool registered_ = false;
   TopicTable<dds_entity_t> topics_;
+  PartitionTable<dds_entity_t> publishers_;
+  PartitionTable<dds_entity_t> subscribers_;
   std::mutex discovery_mutex_;
   dds_entity_t publications_ = 0;  // built-in DCPSPublication reader, guarded by it
 };
@@ -267,9 +300,10 @@ class CycloneWriter final : public WriterBackend {
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_offered_incompatible_qos(listener, &CycloneWriter::on_incompatible_qos);
     dds_lset_liveliness_lost(listener, &CycloneWriter::on_liveliness_lost);
-    writer_ = dds_create_writer(participant_->handle(), t, qos.get(), listener);
+    writer_ =
+        dds_create_writer(participant_->parent(profile.partitions, true), t, qos.get(), listener);
     dds_delete_listener(listener);
-    if (writer_ < 0) fail("cannot create a writer on '" + topic + "'", writer_);
+    if (writer_ < 0) fail("cannot create a writer on '" + topic + "'" + where(profile), writer_);
   }
 
   ~CycloneWriter() override { dds_delete(writer_); }
@@ -316,7 +350,7 @@ class CycloneWriter final : public WriterBackend {
     }
     dds_offered_incompatible_qos_status_t incompatible{};
     if (dds_get_offered_incompatible_qos_status(writer_, &incompatible) == DDS_RETCODE_OK) {
-      status.incompatible_qos = incompatible.total_count;
+      status.incompatible_qos = incompatible.total_count - partition_mismatches_.load();
     }
     return status;
   }
@@ -324,8 +358,13 @@ class CycloneWriter final : public WriterBackend {
  private:
   static void on_incompatible_qos(dds_entity_t /*writer*/,
                                   const dds_offered_incompatible_qos_status_t status, void* arg) {
-    static_cast<CycloneWriter*>(arg)->offered_incompatible_qos(policy_name(status.last_policy_id),
-                                                               status.total_count);
+    auto* self = static_cast<CycloneWriter*>(arg);
+    if (is_partition(status.last_policy_id)) {
+      self->partition_mismatches_ += status.total_count_change;
+      return;
+    }
+    self->offered_incompatible_qos(policy_name(status.last_policy_id),
+                                   status.total_count - self->partition_mismatches_.load());
   }
 
   static void on_liveliness_lost(dds_entity_t /*writer*/, const dds_liveliness_lost_status_t status,
@@ -335,6 +374,7 @@ class CycloneWriter final : public WriterBackend {
 
   std::shared_ptr<CycloneParticipant> participant_;
   dds_entity_t writer_ = 0;
+  std::atomic<std::uint32_t> partition_mismatches_{0};  // see is_partition()
 };
 
 // ------------------------------------------------------------------ reader
@@ -365,9 +405,10 @@ class CycloneReader final : public ReaderBackend {
     dds_lset_data_available(listener, &CycloneReader::on_data_available);
     dds_lset_liveliness_changed(listener, &CycloneReader::on_liveliness_changed);
     dds_lset_requested_incompatible_qos(listener, &CycloneReader::on_incompatible_qos);
-    reader_ = dds_create_reader(participant_->handle(), t, qos.get(), listener);
+    reader_ =
+        dds_create_reader(participant_->parent(profile.partitions, false), t, qos.get(), listener);
     dds_delete_listener(listener);
-    if (reader_ < 0) fail("cannot create a reader on '" + topic + "'", reader_);
+    if (reader_ < 0) fail("cannot create a reader on '" + topic + "'" + where(profile), reader_);
     unread_ = dds_create_readcondition(
         reader_, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE);
     if (unread_ < 0) {
@@ -441,7 +482,7 @@ class CycloneReader final : public ReaderBackend {
     }
     dds_requested_incompatible_qos_status_t incompatible{};
     if (dds_get_requested_incompatible_qos_status(reader_, &incompatible) == DDS_RETCODE_OK) {
-      status.incompatible_qos = incompatible.total_count;
+      status.incompatible_qos = incompatible.total_count - partition_mismatches_.load();
     }
     return status;
   }
@@ -459,15 +500,21 @@ class CycloneReader final : public ReaderBackend {
 
   static void on_incompatible_qos(dds_entity_t /*reader*/,
                                   const dds_requested_incompatible_qos_status_t status, void* arg) {
-    static_cast<CycloneReader*>(arg)->requested_incompatible_qos(policy_name(status.last_policy_id),
-                                                                 status.total_count);
+    auto* self = static_cast<CycloneReader*>(arg);
+    if (is_partition(status.last_policy_id)) {
+      self->partition_mismatches_ += status.total_count_change;
+      return;
+    }
+    self->requested_incompatible_qos(policy_name(status.last_policy_id),
+                                     status.total_count - self->partition_mismatches_.load());
   }
 
   std::shared_ptr<CycloneParticipant> participant_;
   std::size_t batch_;
   dds_entity_t reader_ = 0;
   dds_entity_t unread_ = 0;
-  std::mutex fetch_mutex_;  // guards the buffers below
+  std::atomic<std::uint32_t> partition_mismatches_{0};  // see is_partition()
+  std::mutex fetch_mutex_;                              // guards the buffers below
   std::vector<void*> buffer_;
   std::vector<dds_sample_info_t> infos_;
 };
