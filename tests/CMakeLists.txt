@@ -67,6 +67,7 @@ mpcg_add_unit_test(test_vehicle_simulator SOURCES unit/test_vehicle_simulator.cp
 mpcg_add_unit_test(test_ros2_profile SOURCES unit/test_ros2_profile.cpp LIBS mpcg_ros2)
 mpcg_add_unit_test(test_fault_channel SOURCES unit/test_fault_channel.cpp LIBS mpcg_faults)
 mpcg_add_unit_test(test_standby SOURCES unit/test_standby.cpp LIBS mpcg_process)
+mpcg_add_unit_test(test_match_watch SOURCES unit/test_match_watch.cpp LIBS mpcg_process)
 add_subdirectory(dds)
 
 # The layering of docs/architecture.md, on the sources and the binaries.

@@ -1,0 +1,49 @@
+// Recovery from the secure cross-vendor stall (docs/security.md, "The
+// cross-vendor stall"): an endpoint that discovery shows a counterpart for,
+// but that stays unmatched, is due to be recreated. Plain logic on counts;
+// the process feeds it what its participant reports and recreates what it
+// returns (process::EndpointRecovery).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mpcg::process {
+
+/// One endpoint (or the participant itself) as discovery shows it now.
+struct EndpointSeen {
+  std::string name;              ///< e.g. "reader mpcg/yaw_rate_reference"
+  std::uint32_t discovered = 0;  ///< remote counterparts discovery knows
+  std::uint32_t matched = 0;     ///< of them, matched
+};
+
+/// Times how long each endpoint has had fewer matches than discovered
+/// counterparts. After `bound` seconds of it the endpoint is due; then it
+/// gets twice as long before it is due again (up to 8 x bound), so a peer
+/// that never matches costs one recreation per 8 bounds, not a storm.
+/// Matching everything it discovered resets an endpoint.
+class MatchWatch {
+ public:
+  explicit MatchWatch(double bound_seconds);
+
+  /// The names of the endpoints due at `now` (monotonic seconds), in the
+  /// order given. An endpoint missing from `endpoints` is forgotten.
+  std::vector<std::string> due(double now, const std::vector<EndpointSeen>& endpoints);
+  /// How many endpoints were due so far (each recreation).
+  std::uint64_t recoveries() const { return recoveries_; }
+  double bound() const { return bound_; }
+
+ private:
+  struct Timer {
+    double since = 0.0;  ///< unmatched since
+    double wait = 0.0;   ///< before it is due
+  };
+  double bound_;
+  std::map<std::string, Timer> unmatched_;
+  std::map<std::string, double> backoff_;  ///< the next wait, per endpoint
+  std::uint64_t recoveries_ = 0;
+};
+
+}  // namespace mpcg::process
