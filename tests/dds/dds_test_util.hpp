@@ -217,6 +217,7 @@ inline msg::Status sample_status(const std::string& vehicle = "auv-1",
   s.incompatible_qos = 8;
   s.incompatible_qos_last = "mpcg/nav_state reliability";
   s.liveliness_lost = 9;
+  s.dds_recoveries = 2;
   return s;
 }
 

@@ -2,12 +2,18 @@
 #include <dds/dds.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdlib>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
+#include <shared_mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cyclone_convert.hpp"
@@ -95,6 +101,21 @@ class DomainRegistry {
   std::map<int, Entry> domains_;
 };
 
+/// $MPCG_CYCLONE_TRACE (Cyclone tracing categories, e.g.
+/// "security,discovery") merged after `config`, written to
+/// $MPCG_CYCLONE_TRACE_FILE (default /tmp/cyclone-trace-<pid>.log).
+std::string with_trace(const std::string& config) {
+  const char* categories = std::getenv("MPCG_CYCLONE_TRACE");
+  if (categories == nullptr || *categories == '\0') return config;
+  const char* file = std::getenv("MPCG_CYCLONE_TRACE_FILE");
+  const std::string trace =
+      std::string("<CycloneDDS><Domain id=\"any\"><Tracing><Category>") + categories +
+      "</Category><OutputFile>" +
+      (file != nullptr && *file != '\0' ? file : "/tmp/cyclone-trace-${CYCLONEDDS_PID}.log") +
+      "</OutputFile></Tracing></Domain></CycloneDDS>";
+  return config.empty() ? trace : config + "," + trace;
+}
+
 /// The configuration for dds_create_domain: the given one, else that of the
 /// interface and peers (explicit_network), else the loopback one
 /// (kLoopback) or CYCLONEDDS_URI (kVendorDefault), and the
@@ -107,6 +128,7 @@ std::string domain_config(const ParticipantOptions& options) {
   } else if (config.empty() && options.network == Network::kLoopback) {
     config = cyclone_loopback_config();
   }
+  config = with_trace(config);
   if (!options.security.enabled()) return config;
   if (config.empty()) {
     const char* uri = std::getenv("CYCLONEDDS_URI");
@@ -165,6 +187,15 @@ class CycloneWriter;
 template <class Msg>
 class CycloneReader;
 
+/// A reader or writer whose Cyclone handle is deleted and made again when
+/// its participant is recreated (CycloneParticipant::recreate).
+class CycloneEntity {
+ public:
+  virtual ~CycloneEntity() = default;
+  virtual void detach() = 0;  ///< deletes the handle
+  virtual void attach() = 0;  ///< makes it again, on the participant's new handle
+};
+
 class CycloneParticipant final
     : public TypedParticipant<CycloneParticipant, CycloneWriter, CycloneReader> {
  public:
@@ -175,10 +206,7 @@ class CycloneParticipant final
       DomainRegistry::instance().acquire(domain_id, config);
       registered_ = true;
     }
-    QosPtr qos(dds_create_qos());
-    dds_qset_entity_name(qos.get(), options.name.c_str());
-    participant_ =
-        dds_create_participant(static_cast<dds_domainid_t>(domain_id), qos.get(), nullptr);
+    participant_ = create_participant();
     if (participant_ < 0) {
       if (registered_) DomainRegistry::instance().release(domain_id);
       // With DDS Security, Cyclone logs the plugin's reason (a bad
@@ -187,50 +215,103 @@ class CycloneParticipant final
                (options.security.enabled() ? " (DDS Security refused it, see the log above)" : ""),
            participant_);
     }
+    if (options.peer_watch) watch_ = std::thread([this] { watch_peers(); });
   }
 
   ~CycloneParticipant() override {
+    if (watch_.joinable()) {
+      {
+        std::lock_guard<std::mutex> lock(watch_mutex_);
+        stop_ = true;
+      }
+      watch_cv_.notify_all();
+      watch_.join();
+    }
     dds_delete(participant_);
     if (registered_) DomainRegistry::instance().release(domain_id());
   }
 
   Vendor vendor() const override { return Vendor::kCyclone; }
   dds_entity_t handle() const { return participant_; }
+  /// Shared by every use of a handle of this participant's entities,
+  /// exclusive while recreate() replaces them.
+  std::shared_mutex& handles_mutex() { return handles_mutex_; }
+  void add(CycloneEntity* entity) {
+    std::lock_guard<std::mutex> lock(entities_mutex_);
+    entities_.insert(entity);
+  }
+  void remove(CycloneEntity* entity) {
+    std::lock_guard<std::mutex> lock(entities_mutex_);
+    entities_.erase(entity);
+  }
+
+  std::uint64_t recreations() const override { return recreations_.load(); }
 
   std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) override {
+    std::shared_lock<std::shared_mutex> handles(handles_mutex_);
     std::lock_guard<std::mutex> lock(discovery_mutex_);
-    // Made on first use: Cyclone fills a built-in reader with what discovery
-    // knows already, and the processes that never ask pay nothing.
-    if (publications_ == 0) {
-      const dds_entity_t reader =
-          dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
-      if (reader < 0) fail("cannot read the discovered publications", reader);
-      publications_ = reader;
-    }
-    dds_guid_t own{};
-    if (dds_get_guid(participant_, &own) != DDS_RETCODE_OK) fail("no participant GUID", -1);
-    constexpr std::size_t kBatch = 1024;
-    std::vector<void*> buffer(kBatch, nullptr);
-    std::vector<dds_sample_info_t> infos(kBatch);
-    const dds_return_t n = dds_read(publications_, buffer.data(), infos.data(), kBatch, kBatch);
-    if (n < 0) fail("read of the discovered publications failed", n);
+    const dds_guid_t own = own_guid();
     std::vector<DiscoveredWriter> out;
-    for (dds_return_t i = 0; i < n; ++i) {
-      const auto& info = infos[static_cast<std::size_t>(i)];
-      if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) continue;
-      const auto* endpoint =
-          static_cast<const dds_builtintopic_endpoint_t*>(buffer[static_cast<std::size_t>(i)]);
-      if (topic != endpoint->topic_name) continue;
-      if (std::equal(own.v, own.v + 12, endpoint->participant_key.v)) continue;
-      dds_ownership_kind_t kind = DDS_OWNERSHIP_SHARED;
-      int32_t strength = 0;
-      dds_qget_ownership(endpoint->qos, &kind);
-      dds_qget_ownership_strength(endpoint->qos, &strength);
-      out.push_back(DiscoveredWriter{topic, kind == DDS_OWNERSHIP_EXCLUSIVE, strength,
-                                     hex_bytes(endpoint->participant_key.v, 12)});
-    }
-    if (n > 0) dds_return_loan(publications_, buffer.data(), n);
+    for_each_endpoint(
+        builtin(publications_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION),
+        [&](const dds_builtintopic_endpoint_t& endpoint) {
+          if (topic != endpoint.topic_name) return;
+          if (std::equal(own.v, own.v + 12, endpoint.participant_key.v)) return;
+          dds_ownership_kind_t kind = DDS_OWNERSHIP_SHARED;
+          int32_t strength = 0;
+          dds_qget_ownership(endpoint.qos, &kind);
+          dds_qget_ownership_strength(endpoint.qos, &strength);
+          out.push_back(DiscoveredWriter{topic, kind == DDS_OWNERSHIP_EXCLUSIVE, strength,
+                                         hex_bytes(endpoint.participant_key.v, 12)});
+        });
     return out;
+  }
+
+  std::vector<DiscoveredPeer> discovered_peers() override {
+    std::shared_lock<std::shared_mutex> handles(handles_mutex_);
+    std::lock_guard<std::mutex> lock(discovery_mutex_);
+    const dds_guid_t own = own_guid();
+    std::map<std::string, DiscoveredPeer> peers;
+    read_alive(builtin(participants_, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT), [&](const void* sample) {
+      const auto* p = static_cast<const dds_builtintopic_participant_t*>(sample);
+      if (std::equal(own.v, own.v + 12, p->key.v)) return;
+      DiscoveredPeer peer;
+      peer.key = hex_bytes(p->key.v, 12);
+      char* name = nullptr;
+      if (dds_qget_entity_name(p->qos, &name) && name != nullptr) {
+        peer.name = name;
+        dds_free(name);
+      }
+      peers[peer.key] = peer;
+    });
+    auto count = [&](const dds_builtintopic_endpoint_t& endpoint) {
+      auto it = peers.find(hex_bytes(endpoint.participant_key.v, 12));
+      if (it != peers.end()) ++it->second.endpoints;
+    };
+    for_each_endpoint(builtin(publications_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION), count);
+    for_each_endpoint(builtin(subscriptions_, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION), count);
+    std::vector<DiscoveredPeer> out;
+    for (auto& [key, peer] : peers) out.push_back(std::move(peer));
+    return out;
+  }
+
+  /// A new participant in place of this one's (new GUID, so every peer
+  /// authenticates it afresh), with every reader and writer made again on
+  /// it. Throws DdsError if Cyclone refuses the new one.
+  void recreate() {
+    std::unique_lock<std::shared_mutex> handles(handles_mutex_);
+    std::lock_guard<std::mutex> entities(entities_mutex_);
+    for (CycloneEntity* entity : entities_) entity->detach();
+    {
+      std::lock_guard<std::mutex> lock(discovery_mutex_);
+      participants_ = publications_ = subscriptions_ = 0;  // deleted with the participant
+    }
+    dds_delete(participant_);
+    topics_.clear();
+    participant_ = create_participant();
+    if (participant_ < 0) fail("cannot recreate the participant", participant_);
+    for (CycloneEntity* entity : entities_) entity->attach();
+    recreations_.fetch_add(1);
   }
 
   dds_entity_t topic(MessageType type, const std::string& name,
@@ -244,40 +325,125 @@ class CycloneParticipant final
   }
 
  private:
+  dds_entity_t create_participant() const {
+    QosPtr qos(dds_create_qos());
+    dds_qset_entity_name(qos.get(), options().name.c_str());
+    return dds_create_participant(static_cast<dds_domainid_t>(domain_id()), qos.get(), nullptr);
+  }
+
+  dds_guid_t own_guid() const {
+    dds_guid_t own{};
+    if (dds_get_guid(participant_, &own) != DDS_RETCODE_OK) fail("no participant GUID", -1);
+    return own;
+  }
+
+  /// A built-in topic reader, made on first use: Cyclone fills it with what
+  /// discovery knows already, and the processes that never ask pay nothing.
+  dds_entity_t builtin(dds_entity_t& reader, dds_entity_t topic) {
+    if (reader == 0) {
+      const dds_entity_t made = dds_create_reader(participant_, topic, nullptr, nullptr);
+      if (made < 0) fail("cannot read the discovered entities", made);
+      reader = made;
+    }
+    return reader;
+  }
+
+  /// Calls `visit` on every alive sample `reader` holds (left in it).
+  template <class Visit>
+  static void read_alive(dds_entity_t reader, Visit&& visit) {
+    constexpr std::size_t kBatch = 1024;
+    std::vector<void*> buffer(kBatch, nullptr);
+    std::vector<dds_sample_info_t> infos(kBatch);
+    const dds_return_t n = dds_read(reader, buffer.data(), infos.data(), kBatch, kBatch);
+    if (n < 0) fail("read of the discovered entities failed", n);
+    for (dds_return_t i = 0; i < n; ++i) {
+      const auto& info = infos[static_cast<std::size_t>(i)];
+      if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) continue;
+      visit(buffer[static_cast<std::size_t>(i)]);
+    }
+    if (n > 0) dds_return_loan(reader, buffer.data(), n);
+  }
+
+  template <class Visit>
+  static void for_each_endpoint(dds_entity_t reader, Visit&& visit) {
+    read_alive(reader, [&](const void* sample) {
+      visit(*static_cast<const dds_builtintopic_endpoint_t*>(sample));
+    });
+  }
+
+  /// About once a second: the peers to options().peer_watch, and recreate()
+  /// when it asks. A failure is logged by Cyclone and tried again later.
+  void watch_peers() {
+    std::unique_lock<std::mutex> lock(watch_mutex_);
+    while (!watch_cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; })) {
+      lock.unlock();
+      try {
+        if (options().peer_watch(discovered_peers())) recreate();
+      } catch (const std::exception&) {
+        // Left to the next round; the watch counts only what succeeded.
+      }
+      lock.lock();
+    }
+  }
+
   dds_entity_t participant_ = 0;
   bool registered_ = false;
   TopicTable<dds_entity_t> topics_;
+  std::shared_mutex handles_mutex_;
+  std::mutex entities_mutex_;
+  std::set<CycloneEntity*> entities_;  // guarded by entities_mutex_
   std::mutex discovery_mutex_;
-  dds_entity_t publications_ = 0;  // built-in DCPSPublication reader, guarded by it
+  // Built-in topic readers, guarded by discovery_mutex_.
+  dds_entity_t participants_ = 0, publications_ = 0, subscriptions_ = 0;
+  std::atomic<std::uint64_t> recreations_{0};
+  std::thread watch_;
+  std::mutex watch_mutex_;
+  std::condition_variable watch_cv_;
+  bool stop_ = false;  // guarded by watch_mutex_
 };
 
 // ------------------------------------------------------------------ writer
 
 template <class Msg>
-class CycloneWriter final : public WriterBackend {
+class CycloneWriter final : public WriterBackend, public CycloneEntity {
  public:
   using C = typename CycloneType<Msg>::C;
 
   CycloneWriter(std::shared_ptr<CycloneParticipant> participant, const std::string& topic,
                 const QosProfile& profile)
-      : WriterBackend(topic, participant->event_sink()), participant_(std::move(participant)) {
+      : WriterBackend(topic, participant->event_sink()),
+        participant_(std::move(participant)),
+        profile_(profile) {
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
+    attach();
+    participant_->add(this);
+  }
+
+  ~CycloneWriter() override {
+    participant_->remove(this);
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
+    dds_delete(writer_);
+  }
+
+  void attach() override {
     const dds_entity_t t =
-        participant_->topic(MessageTraits<Msg>::kType, topic, CycloneType<Msg>::descriptor());
-    const QosPtr qos = make_qos(profile, true);
+        participant_->topic(MessageTraits<Msg>::kType, topic(), CycloneType<Msg>::descriptor());
+    const QosPtr qos = make_qos(profile_, true);
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_offered_incompatible_qos(listener, &CycloneWriter::on_incompatible_qos);
     dds_lset_liveliness_lost(listener, &CycloneWriter::on_liveliness_lost);
     writer_ = dds_create_writer(participant_->handle(), t, qos.get(), listener);
     dds_delete_listener(listener);
-    if (writer_ < 0) fail("cannot create a writer on '" + topic + "'", writer_);
+    if (writer_ < 0) fail("cannot create a writer on '" + topic() + "'", writer_);
   }
 
-  ~CycloneWriter() override { dds_delete(writer_); }
+  void detach() override { dds_delete(writer_); }
 
   void write(const void* sample) override {
     C c{};
     CycloneScratch scratch;
     to_c(*static_cast<const Msg*>(sample), c, scratch);
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
     const dds_return_t rc = dds_write(writer_, &c);
     if (rc < 0) fail("write on '" + topic() + "' failed", rc);
     count_written();
@@ -287,6 +453,7 @@ class CycloneWriter final : public WriterBackend {
     C c{};
     CycloneScratch scratch;
     to_c(*static_cast<const Msg*>(sample), c, scratch);
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
     const dds_return_t rc = dds_dispose(writer_, &c);
     if (rc < 0) fail("dispose on '" + topic() + "' failed", rc);
   }
@@ -295,6 +462,7 @@ class CycloneWriter final : public WriterBackend {
     C c{};
     CycloneScratch scratch;
     to_c(*static_cast<const Msg*>(sample), c, scratch);
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
     const dds_return_t rc = dds_unregister_instance(writer_, &c);
     if (rc < 0) fail("unregister on '" + topic() + "' failed", rc);
   }
@@ -302,6 +470,7 @@ class CycloneWriter final : public WriterBackend {
  protected:
   WriterStatus middleware_status() const override {
     WriterStatus status;
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
     dds_publication_matched_status_t matched{};
     if (dds_get_publication_matched_status(writer_, &matched) == DDS_RETCODE_OK) {
       status.matched_readers = matched.current_count;
@@ -334,6 +503,7 @@ class CycloneWriter final : public WriterBackend {
   }
 
   std::shared_ptr<CycloneParticipant> participant_;
+  QosProfile profile_;
   dds_entity_t writer_ = 0;
 };
 
@@ -349,7 +519,7 @@ std::size_t take_batch(const QosProfile& profile) {
 }
 
 template <class Msg>
-class CycloneReader final : public ReaderBackend {
+class CycloneReader final : public ReaderBackend, public CycloneEntity {
  public:
   using C = typename CycloneType<Msg>::C;
 
@@ -357,30 +527,47 @@ class CycloneReader final : public ReaderBackend {
                 const QosProfile& profile)
       : ReaderBackend(topic, participant->event_sink()),
         participant_(std::move(participant)),
+        profile_(profile),
         batch_(take_batch(profile)) {
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
+    attach();
+    participant_->add(this);
+  }
+
+  // Deleting the reader waits for listener calls in progress.
+  ~CycloneReader() override {
+    participant_->remove(this);
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
+    dds_delete(reader_);
+  }
+
+  void attach() override {
     const dds_entity_t t =
-        participant_->topic(MessageTraits<Msg>::kType, topic, CycloneType<Msg>::descriptor());
-    const QosPtr qos = make_qos(profile, false);
+        participant_->topic(MessageTraits<Msg>::kType, topic(), CycloneType<Msg>::descriptor());
+    const QosPtr qos = make_qos(profile_, false);
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_data_available(listener, &CycloneReader::on_data_available);
     dds_lset_liveliness_changed(listener, &CycloneReader::on_liveliness_changed);
     dds_lset_requested_incompatible_qos(listener, &CycloneReader::on_incompatible_qos);
     reader_ = dds_create_reader(participant_->handle(), t, qos.get(), listener);
     dds_delete_listener(listener);
-    if (reader_ < 0) fail("cannot create a reader on '" + topic + "'", reader_);
+    if (reader_ < 0) fail("cannot create a reader on '" + topic() + "'", reader_);
     unread_ = dds_create_readcondition(
         reader_, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE);
     if (unread_ < 0) {
       dds_delete(reader_);
-      fail("cannot create a read condition on '" + topic + "'", unread_);
+      fail("cannot create a read condition on '" + topic() + "'", unread_);
     }
   }
 
-  // Deleting the reader waits for listener calls in progress.
-  ~CycloneReader() override { dds_delete(reader_); }
+  void detach() override { dds_delete(reader_); }
 
   void fetch(void* out, bool take) override {
     auto& samples = *static_cast<std::vector<Sample<Msg>>*>(out);
+    // Not while recreate() replaces the reader: nothing then (a data
+    // callback calls this, and recreate() waits for it to return).
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex(), std::try_to_lock);
+    if (!handles.owns_lock()) return;
     std::lock_guard<std::mutex> fetch_lock(fetch_mutex_);
     std::vector<void*>& buffer = buffer_;
     std::vector<dds_sample_info_t>& infos = infos_;
@@ -418,11 +605,15 @@ class CycloneReader final : public ReaderBackend {
     }
   }
 
-  bool has_unread() override { return dds_triggered(unread_) > 0; }
+  bool has_unread() override {
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex(), std::try_to_lock);
+    return handles.owns_lock() && dds_triggered(unread_) > 0;
+  }
 
  protected:
   ReaderStatus middleware_status() const override {
     ReaderStatus status;
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
     dds_subscription_matched_status_t matched{};
     if (dds_get_subscription_matched_status(reader_, &matched) == DDS_RETCODE_OK) {
       status.matched_writers = matched.current_count;
@@ -464,6 +655,7 @@ class CycloneReader final : public ReaderBackend {
   }
 
   std::shared_ptr<CycloneParticipant> participant_;
+  QosProfile profile_;
   std::size_t batch_;
   dds_entity_t reader_ = 0;
   dds_entity_t unread_ = 0;

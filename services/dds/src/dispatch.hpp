@@ -86,6 +86,12 @@ class TopicTable {
     return handle;
   }
 
+  /// Forgets every topic (their participant was deleted with them).
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    topics_.clear();
+  }
+
  private:
   struct Entry {
     MessageType type;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -271,6 +272,15 @@ void apply_security(const SecurityFiles& security, fdds::DomainParticipantQos& q
   };
   for (const auto& [name, value] : properties) {
     qos.properties().properties().emplace_back(name, value);
+  }
+  // $MPCG_FASTDDS_SECURITY_LOG: the security plugins' log (DDS_LogTopic) to
+  // that file, every level.
+  const char* log = std::getenv("MPCG_FASTDDS_SECURITY_LOG");
+  if (log != nullptr && *log != '\0') {
+    qos.properties().properties().emplace_back("dds.sec.log.plugin", "builtin.DDS_LogTopic");
+    qos.properties().properties().emplace_back("dds.sec.log.builtin.DDS_LogTopic.logging_level",
+                                               "DEBUG_LEVEL");
+    qos.properties().properties().emplace_back("dds.sec.log.builtin.DDS_LogTopic.log_file", log);
   }
 }
 

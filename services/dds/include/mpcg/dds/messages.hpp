@@ -332,12 +332,15 @@ struct Status {
   std::uint64_t incompatible_qos = 0;  ///< peers refused for QoS, requested + offered
   std::string incompatible_qos_last;   ///< "TOPIC POLICY", at most kStatusQosLastMax
   std::uint64_t liveliness_lost = 0;   ///< peers' writers that stopped being alive
+  /// Times the participant was recreated because a peer stayed discovered
+  /// without endpoints (the secure cross-vendor stall, docs/security.md).
+  std::uint64_t dds_recoveries = 0;
 };
 inline constexpr std::size_t kStatusQosLastMax = 64;
 // clang-format off
 #define MPCG_MSG_STATUS_FIELDS(X) X(vehicle_id) X(process) X(stamp) X(state) \
   X(rejected_messages) X(deadline_misses) X(solver_failures) X(published) X(received) \
-  X(text) X(incompatible_qos) X(incompatible_qos_last) X(liveliness_lost)
+  X(text) X(incompatible_qos) X(incompatible_qos_last) X(liveliness_lost) X(dds_recoveries)
 // clang-format on
 MPCG_MSG_CHECK_FIELDS(Status, MPCG_MSG_STATUS_FIELDS);
 

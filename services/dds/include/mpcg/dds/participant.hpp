@@ -98,6 +98,16 @@ struct SecurityFiles {
                                       Vendor vendor, const std::string& field = "secure");
 };
 
+/// Another participant as discovery shows it (Participant::discovered_peers).
+struct DiscoveredPeer {
+  std::string key;              ///< its GUID prefix, hex
+  std::string name;             ///< its participant name, "" if it gave none
+  std::uint32_t endpoints = 0;  ///< its readers and writers that discovery knows
+};
+/// Called about once a second with the peers discovery knows; true asks for
+/// the participant to be recreated (Participant::recreations).
+using PeerWatch = std::function<bool(const std::vector<DiscoveredPeer>& peers)>;
+
 struct ParticipantOptions {
   std::string name = "mpcg";  ///< participant name, shown by discovery tools
   Network network = Network::kLoopback;
@@ -123,6 +133,12 @@ struct ParticipantOptions {
   /// block in the domain configuration (one per domain and process, like the
   /// rest of it); Fast DDS: dds.sec.* participant properties.
   SecurityFiles security;
+  /// Recovery from the secure cross-vendor stall (docs/security.md): where
+  /// the vendor lists its peers (Cyclone), a thread of the participant calls
+  /// it about once a second; when it returns true the participant is
+  /// recreated in place (new GUID, new handshakes; every reader and writer
+  /// made from it keeps working). Empty: no watch.
+  PeerWatch peer_watch;
 
   /// Defaults, with the network from $MPCG_DDS_NETWORK if set.
   static ParticipantOptions from_environment();
@@ -292,6 +308,13 @@ class Participant : public std::enable_shared_from_this<Participant> {
   /// deleted Cyclone writer until its participant's lease ends (docs/dds.md);
   /// a Fast DDS participant under DDS Security lists none.
   virtual std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) = 0;
+
+  /// The other participants discovery knows now, with how many endpoints of
+  /// each it knows. Cyclone only; Fast DDS 2.9 lists none (its API has no
+  /// built-in topic readers).
+  virtual std::vector<DiscoveredPeer> discovered_peers() { return {}; }
+  /// How many times options().peer_watch had this participant recreated.
+  virtual std::uint64_t recreations() const { return 0; }
 
   /// Internal: where the vendors' entities report their events.
   const std::shared_ptr<detail::EventSink>& event_sink() const { return events_; }
