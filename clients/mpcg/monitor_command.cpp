@@ -201,6 +201,7 @@ void print_json(double t, const std::string& id, const VehicleTrack& v) {
   line["solver_failures"] = counter(&msg::Status::solver_failures);
   line["incompatible_qos"] = counter(&msg::Status::incompatible_qos);
   line["liveliness_lost"] = counter(&msg::Status::liveliness_lost);
+  line["dds_recoveries"] = counter(&msg::Status::dds_recoveries);
   line["current_estimate"] = estimate_json(v.estimate.value);
   std::printf("%s\n", line.dump().c_str());
 }
@@ -213,14 +214,17 @@ void print_process(double t, const msg::Status& s, double age, bool json) {
                                  {"incompatible_qos", s.incompatible_qos},
                                  {"incompatible_qos_last", s.incompatible_qos_last},
                                  {"liveliness_lost", s.liveliness_lost},
+                                 {"dds_recoveries", s.dds_recoveries},
                                  {"age_status", age}};
     std::printf("%s\n", line.dump().c_str());
     return;
   }
   std::printf(
-      "%8.1f s  %-12s incompatible QoS %llu (last %s)  liveliness lost %llu  status %.1f s\n", t,
-      s.process.c_str(), static_cast<unsigned long long>(s.incompatible_qos),
-      s.incompatible_qos_last.c_str(), static_cast<unsigned long long>(s.liveliness_lost), age);
+      "%8.1f s  %-12s incompatible QoS %llu (last %s)  liveliness lost %llu  DDS recoveries %llu  "
+      "status %.1f s\n",
+      t, s.process.c_str(), static_cast<unsigned long long>(s.incompatible_qos),
+      s.incompatible_qos_last.c_str(), static_cast<unsigned long long>(s.liveliness_lost),
+      static_cast<unsigned long long>(s.dds_recoveries), age);
 }
 
 /// The monitor's own DDS events, queued by the middleware's threads and
@@ -431,7 +435,9 @@ class NativeMonitor {
       for (auto& e : estimates_.take()) track(e.vehicle_id, now).estimate.update(e, now);
     }
     for (auto& s : statuses_.take()) {
-      if (s.incompatible_qos > 0) processes_[s.process].update(s, now);
+      // A process with a problem of its DDS (incompatible QoS, a stalled
+      // peer it recovered from) gets a line of its own.
+      if (s.incompatible_qos > 0 || s.dds_recoveries > 0) processes_[s.process].update(s, now);
       // guidance_server's per-vehicle Status (not another process's, which
       // may merely know the name).
       if (s.process != "guidance_server" || s.vehicle_id.empty()) continue;
@@ -510,9 +516,11 @@ CommandRunner add_monitor_command(CLI::App& app) {
       "one JSON object per line: t, vehicle, seq, line, d, beta, r_ref, u_ref, solve_time, "
       "iterations, status, complete, state (ok|stale|lost), age_nav, age_reference, age_status "
       "(s), deadline_misses, rejected, solver_failures, incompatible_qos, liveliness_lost, "
+      "dds_recoveries, "
       "current_estimate (nu_x, nu_y, sigma_x, sigma_y, cov_xy, valid, samples, seq); null "
       "before the data; events as {t, event, topic, count, policy, hint} and processes with an "
-      "incompatible QoS as {t, process, incompatible_qos, incompatible_qos_last, ...} (SI units)");
+      "incompatible QoS or DDS recoveries as {t, process, incompatible_qos, "
+      "incompatible_qos_last, dds_recoveries, ...} (SI units)");
   return [command, o]() {
     if (!command->parsed()) return -1;
     process::install_stop_handlers();

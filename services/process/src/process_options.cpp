@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/process/match_watch.hpp"
 
 namespace mpcg::process {
 
@@ -152,9 +153,33 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
     participant.security =
         dds::SecurityFiles::from_directory(options.secure, identity, vendor, "secure");
   }
+  if (participant.security.enabled()) participant.peer_watch = stalled_peer_watch(name);
   auto made = dds::make_participant(vendor, domain, participant);
   made->set_event_handler(log_dds_event(name));
   return made;
+}
+
+dds::PeerWatch stalled_peer_watch(const std::string& name, double bound_seconds) {
+  auto watch = std::make_shared<MatchWatch>(bound_seconds);
+  return [name, watch](const std::vector<dds::DiscoveredPeer>& peers) {
+    std::vector<EndpointSeen> seen;
+    for (const dds::DiscoveredPeer& peer : peers) {
+      // Every mpcg participant has endpoints; discovery shows them within
+      // about a second of the handshake (docs/security.md, Measured).
+      seen.push_back({peer.key, 1, peer.endpoints > 0 ? 1u : 0u});
+    }
+    const std::vector<std::string> due = watch->due(monotonic_seconds(), seen);
+    for (const std::string& key : due) {
+      auto peer = std::find_if(peers.begin(), peers.end(),
+                               [&](const dds::DiscoveredPeer& p) { return p.key == key; });
+      spdlog::warn(
+          "{}: peer participant '{}' ({}) known for {:.0f} s with none of its endpoints "
+          "(the secure cross-vendor stall, docs/security.md): recreating this participant "
+          "(recovery {})",
+          name, peer->name, key, watch->bound(), watch->recoveries());
+    }
+    return !due.empty();
+  };
 }
 
 dds::DdsEventHandler log_dds_event(const std::string& name) {
@@ -266,6 +291,7 @@ void StatusPublisher::publish(const std::string& vehicle_id, const service::Coun
           : (events.last_incompatible_topic + " " + events.last_incompatible_policy)
                 .substr(0, msg::kStatusQosLastMax);
   status.liveliness_lost = events.liveliness_lost;
+  status.dds_recoveries = participant_.recreations();
   try {
     writer_.write(status);
   } catch (const std::exception& error) {

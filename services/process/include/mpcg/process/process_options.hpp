@@ -115,6 +115,18 @@ std::string identity_name(const std::string& participant_name);
 std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options,
                                                    const std::string& name);
 
+/// How long a peer participant may be known without any of its endpoints
+/// before make_participant's watch recreates the participant (secure runs).
+inline constexpr double kStalledPeerBound = 5.0;
+
+/// The watch make_participant gives a secure participant: a peer that
+/// discovery shows for `bound_seconds` with none of its endpoints (the
+/// secure cross-vendor stall, docs/security.md) gets the participant
+/// recreated, logged as a warning naming the peer; MatchWatch's back-off
+/// applies while it lasts.
+dds::PeerWatch stalled_peer_watch(const std::string& name,
+                                  double bound_seconds = kStalledPeerBound);
+
 /// The handler that logs each DDS event in one line, "NAME: incompatible
 /// QoS on TOPIC: ... (policy P, N so far)" (a warning), liveliness losses
 /// at info. A client that shows the events itself replaces it
