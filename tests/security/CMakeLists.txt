@@ -2,7 +2,7 @@
 # CA is made at test time by scripts/make-test-ca.sh into the build tree (a
 # ctest fixture every test requires); nothing generated is committed.
 # Domains 200-214: 200-201 secure lock-step runs with probes, 202-203
-# cross-vendor runs, 204-205 handshake direction.
+# cross-vendor runs, 204-205 handshake direction; 104 the provoked stall.
 set(security_ca ${PROJECT_BINARY_DIR}/tests/security-ca)
 add_test(NAME security.make_ca
          COMMAND sh -c "rm -rf '${security_ca}' && '${PROJECT_SOURCE_DIR}/scripts/make-test-ca.sh' '${security_ca}'")
@@ -28,3 +28,20 @@ mpcg_set_warnings(test_security)
 set_target_properties(test_security PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_security DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS security FIXTURES_REQUIRED security_ca TIMEOUT 240)
+
+# The stall provoked (a handshake Final dropped by an iptables rule on
+# domain 104) and the recovery; starts processes, needs root for iptables.
+add_executable(test_secure_stall test_secure_stall.cpp)
+target_link_libraries(test_secure_stall PRIVATE mpcg_process nlohmann_json::nlohmann_json
+                                                GTest::gtest_main)
+target_include_directories(test_secure_stall PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_secure_stall PRIVATE
+  MPCG_BIN_DIR="$<TARGET_FILE_DIR:mpcg>"
+  MPCG_SECURITY_CA="${security_ca}")
+add_dependencies(test_secure_stall mpcg guidance_server low_level_controller vehicle_sim)
+mpcg_set_warnings(test_secure_stall)
+set_target_properties(test_secure_stall PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+# One test case: registered directly, so that it carries both labels.
+add_test(NAME SecureStall.RecoversFromALostHandshakeFinal COMMAND test_secure_stall)
+set_tests_properties(SecureStall.RecoversFromALostHandshakeFinal PROPERTIES
+                     LABELS "security;system" FIXTURES_REQUIRED security_ca TIMEOUT 240)
