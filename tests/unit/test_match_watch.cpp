@@ -67,5 +67,25 @@ TEST(MatchWatch, EachEndpointHasItsOwnTimerAndAGoneOneIsForgotten) {
   EXPECT_EQ(watch.recoveries(), 3u);
 }
 
+TEST(UnmatchedPeers, OnlyALoopParticipantWithoutEndpointsAndWithoutANamesake) {
+  const std::vector<PeerSeen> peers = {
+      {"a", "vehicle_sim", 0},            // alone without endpoints: the stall
+      {"b", "guidance_server", 3},        // ours, matched
+      {"c", "guidance_server", 0},        // another system's, beside ours
+      {"d", "security_probe", 0},         // not a loop participant
+      {"e", "low_level_controller", 2}};  // matched
+  const std::vector<EndpointSeen> seen = unmatched_peers(peers);
+  ASSERT_EQ(seen.size(), 4u);
+  EXPECT_EQ(seen[0].name, "a");
+  EXPECT_EQ(seen[0].matched, 0u);
+  EXPECT_EQ(seen[1].name, "b");
+  EXPECT_EQ(seen[1].matched, 1u);
+  EXPECT_EQ(seen[2].name, "c");
+  EXPECT_EQ(seen[2].matched, 1u);
+  EXPECT_EQ(seen[3].name, "e");
+  EXPECT_EQ(seen[3].matched, 1u);
+  for (const EndpointSeen& e : seen) EXPECT_EQ(e.discovered, 1u);
+}
+
 }  // namespace
 }  // namespace mpcg::process

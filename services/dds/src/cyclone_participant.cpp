@@ -14,6 +14,7 @@
 #include <shared_mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "cyclone_convert.hpp"
@@ -435,36 +436,28 @@ class CycloneWriter final : public WriterBackend, public CycloneEntity {
     writer_ = dds_create_writer(participant_->handle(), t, qos.get(), listener);
     dds_delete_listener(listener);
     if (writer_ < 0) fail("cannot create a writer on '" + topic() + "'", writer_);
+    // A recreated transient-local writer holds what the old one held (a
+    // mission written once must reach a late joiner still).
+    std::lock_guard<std::mutex> lock(replay_mutex_);
+    for (const auto& [op, sample] : replay_) apply(op, sample);
   }
 
   void detach() override { dds_delete(writer_); }
 
   void write(const void* sample) override {
-    C c{};
-    CycloneScratch scratch;
-    to_c(*static_cast<const Msg*>(sample), c, scratch);
     std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
-    const dds_return_t rc = dds_write(writer_, &c);
-    if (rc < 0) fail("write on '" + topic() + "' failed", rc);
+    record_and_apply(Op::kWrite, *static_cast<const Msg*>(sample));
     count_written();
   }
 
   void dispose(const void* sample) override {
-    C c{};
-    CycloneScratch scratch;
-    to_c(*static_cast<const Msg*>(sample), c, scratch);
     std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
-    const dds_return_t rc = dds_dispose(writer_, &c);
-    if (rc < 0) fail("dispose on '" + topic() + "' failed", rc);
+    record_and_apply(Op::kDispose, *static_cast<const Msg*>(sample));
   }
 
   void unregister(const void* sample) override {
-    C c{};
-    CycloneScratch scratch;
-    to_c(*static_cast<const Msg*>(sample), c, scratch);
     std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
-    const dds_return_t rc = dds_unregister_instance(writer_, &c);
-    if (rc < 0) fail("unregister on '" + topic() + "' failed", rc);
+    record_and_apply(Op::kUnregister, *static_cast<const Msg*>(sample));
   }
 
  protected:
@@ -502,9 +495,51 @@ class CycloneWriter final : public WriterBackend, public CycloneEntity {
     static_cast<CycloneWriter*>(arg)->liveliness_lost(status.total_count);
   }
 
+  enum class Op { kWrite, kDispose, kUnregister };
+
+  /// `op` on the current handle; throws DdsError if Cyclone refuses it.
+  void apply(Op op, const Msg& sample) {
+    C c{};
+    CycloneScratch scratch;
+    to_c(sample, c, scratch);
+    dds_return_t rc = 0;
+    switch (op) {
+      case Op::kWrite:
+        rc = dds_write(writer_, &c);
+        break;
+      case Op::kDispose:
+        rc = dds_dispose(writer_, &c);
+        break;
+      case Op::kUnregister:
+        rc = dds_unregister_instance(writer_, &c);
+        break;
+    }
+    if (rc < 0) {
+      const char* what = op == Op::kWrite ? "write" : op == Op::kDispose ? "dispose" : "unregister";
+      fail(std::string(what) + " on '" + topic() + "' failed", rc);
+    }
+  }
+
+  /// Transient-local writers keep their last kReplayMax operations, for
+  /// attach() after a recreation.
+  void record_and_apply(Op op, const Msg& sample) {
+    if (profile_.durability == Durability::kTransientLocal) {
+      std::lock_guard<std::mutex> lock(replay_mutex_);
+      apply(op, sample);
+      replay_.emplace_back(op, sample);
+      if (replay_.size() > kReplayMax) replay_.erase(replay_.begin());
+      return;
+    }
+    apply(op, sample);
+  }
+
+  static constexpr std::size_t kReplayMax = 256;
+
   std::shared_ptr<CycloneParticipant> participant_;
   QosProfile profile_;
   dds_entity_t writer_ = 0;
+  std::mutex replay_mutex_;
+  std::vector<std::pair<Op, Msg>> replay_;  // guarded by replay_mutex_
 };
 
 // ------------------------------------------------------------------ reader

@@ -5,6 +5,26 @@
 
 namespace mpcg::process {
 
+bool is_loop_participant(const std::string& name) {
+  static const std::set<std::string> kLoop = {"mpcg-mission", "guidance_server",
+                                              "low_level_controller", "vehicle_sim", "mpcg-record"};
+  return kLoop.count(name) > 0;
+}
+
+std::vector<EndpointSeen> unmatched_peers(const std::vector<PeerSeen>& peers) {
+  std::set<std::string> names_with_endpoints;
+  for (const PeerSeen& p : peers) {
+    if (p.endpoints > 0) names_with_endpoints.insert(p.name);
+  }
+  std::vector<EndpointSeen> out;
+  for (const PeerSeen& p : peers) {
+    if (!is_loop_participant(p.name)) continue;
+    const bool matched = p.endpoints > 0 || names_with_endpoints.count(p.name) > 0;
+    out.push_back({p.key, 1, matched ? 1u : 0u});
+  }
+  return out;
+}
+
 MatchWatch::MatchWatch(double bound_seconds) : bound_(bound_seconds) {}
 
 std::vector<std::string> MatchWatch::due(double now, const std::vector<EndpointSeen>& endpoints) {

@@ -162,13 +162,13 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
 dds::PeerWatch stalled_peer_watch(const std::string& name, double bound_seconds) {
   auto watch = std::make_shared<MatchWatch>(bound_seconds);
   return [name, watch](const std::vector<dds::DiscoveredPeer>& peers) {
-    std::vector<EndpointSeen> seen;
+    // Every mpcg participant has endpoints; discovery shows them within
+    // about a second of the handshake (docs/security.md, Measured).
+    std::vector<PeerSeen> seen;
     for (const dds::DiscoveredPeer& peer : peers) {
-      // Every mpcg participant has endpoints; discovery shows them within
-      // about a second of the handshake (docs/security.md, Measured).
-      seen.push_back({peer.key, 1, peer.endpoints > 0 ? 1u : 0u});
+      seen.push_back({peer.key, peer.name, peer.endpoints});
     }
-    const std::vector<std::string> due = watch->due(monotonic_seconds(), seen);
+    const std::vector<std::string> due = watch->due(monotonic_seconds(), unmatched_peers(seen));
     for (const std::string& key : due) {
       auto peer = std::find_if(peers.begin(), peers.end(),
                                [&](const dds::DiscoveredPeer& p) { return p.key == key; });

@@ -19,6 +19,27 @@ struct EndpointSeen {
   std::uint32_t matched = 0;     ///< of them, matched
 };
 
+/// A peer participant as discovery shows it (dds::DiscoveredPeer's fields).
+struct PeerSeen {
+  std::string key;   ///< GUID prefix
+  std::string name;  ///< participant name
+  std::uint32_t endpoints = 0;
+};
+
+/// The mpcg participants a stall is looked for in: the processes of a
+/// guidance loop (mission, guidance_server, low_level_controller,
+/// vehicle_sim, the recorder).
+bool is_loop_participant(const std::string& name);
+
+/// The peers as MatchWatch takes them (discovered 1, matched 1 or 0): a peer
+/// counts as unmatched only if it has no endpoints, its name is a loop
+/// participant's, and no other peer of that name has endpoints. Cyclone
+/// lists peers that failed authentication too (another system's processes
+/// on the domain, an intruder): with those rules, one of them beside ours
+/// or under another name is no reason to recreate anything. Others are
+/// left out.
+std::vector<EndpointSeen> unmatched_peers(const std::vector<PeerSeen>& peers);
+
 /// Times how long each endpoint has had fewer matches than discovered
 /// counterparts. After `bound` seconds of it the endpoint is due; then it
 /// gets twice as long before it is due again (up to 8 x bound), so a peer
