@@ -69,12 +69,13 @@ TEST(MatchWatch, EachEndpointHasItsOwnTimerAndAGoneOneIsForgotten) {
 
 TEST(UnmatchedPeers, OnlyALoopParticipantWithoutEndpointsAndWithoutANamesake) {
   const std::vector<PeerSeen> peers = {
-      {"a", "vehicle_sim", 0},            // alone without endpoints: the stall
-      {"b", "guidance_server", 3},        // ours, matched
-      {"c", "guidance_server", 0},        // another system's, beside ours
-      {"d", "security_probe", 0},         // not a loop participant
-      {"e", "low_level_controller", 2}};  // matched
-  const std::vector<EndpointSeen> seen = unmatched_peers(peers);
+      {"a", "vehicle_sim", 0},           // alone without endpoints: the stall
+      {"b", "guidance_server", 3},       // ours, matched
+      {"c", "guidance_server", 0},       // another system's, beside ours
+      {"d", "security_probe", 0},        // not a loop participant
+      {"e", "low_level_controller", 2},  // matched
+      {"f", "mpcg-record", 0}};          // this process's own name: not needed
+  const std::vector<EndpointSeen> seen = unmatched_peers(peers, "mpcg-record");
   ASSERT_EQ(seen.size(), 4u);
   EXPECT_EQ(seen[0].name, "a");
   EXPECT_EQ(seen[0].matched, 0u);

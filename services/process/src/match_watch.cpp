@@ -11,14 +11,15 @@ bool is_loop_participant(const std::string& name) {
   return kLoop.count(name) > 0;
 }
 
-std::vector<EndpointSeen> unmatched_peers(const std::vector<PeerSeen>& peers) {
+std::vector<EndpointSeen> unmatched_peers(const std::vector<PeerSeen>& peers,
+                                          const std::string& own_name) {
   std::set<std::string> names_with_endpoints;
   for (const PeerSeen& p : peers) {
     if (p.endpoints > 0) names_with_endpoints.insert(p.name);
   }
   std::vector<EndpointSeen> out;
   for (const PeerSeen& p : peers) {
-    if (!is_loop_participant(p.name)) continue;
+    if (!is_loop_participant(p.name) || p.name == own_name) continue;
     const bool matched = p.endpoints > 0 || names_with_endpoints.count(p.name) > 0;
     out.push_back({p.key, 1, matched ? 1u : 0u});
   }

@@ -168,7 +168,8 @@ dds::PeerWatch stalled_peer_watch(const std::string& name, double bound_seconds)
     for (const dds::DiscoveredPeer& peer : peers) {
       seen.push_back({peer.key, peer.name, peer.endpoints});
     }
-    const std::vector<std::string> due = watch->due(monotonic_seconds(), unmatched_peers(seen));
+    const std::vector<std::string> due =
+        watch->due(monotonic_seconds(), unmatched_peers(seen, name));
     for (const std::string& key : due) {
       auto peer = std::find_if(peers.begin(), peers.end(),
                                [&](const dds::DiscoveredPeer& p) { return p.key == key; });

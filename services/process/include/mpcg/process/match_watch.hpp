@@ -33,12 +33,15 @@ bool is_loop_participant(const std::string& name);
 
 /// The peers as MatchWatch takes them (discovered 1, matched 1 or 0): a peer
 /// counts as unmatched only if it has no endpoints, its name is a loop
-/// participant's, and no other peer of that name has endpoints. Cyclone
+/// participant's other than `own_name` (a peer of this process's own name is
+/// never one it needs; after a recreation Cyclone may list its old self for
+/// a while), and no other peer of that name has endpoints. Cyclone
 /// lists peers that failed authentication too (another system's processes
 /// on the domain, an intruder): with those rules, one of them beside ours
 /// or under another name is no reason to recreate anything. Others are
 /// left out.
-std::vector<EndpointSeen> unmatched_peers(const std::vector<PeerSeen>& peers);
+std::vector<EndpointSeen> unmatched_peers(const std::vector<PeerSeen>& peers,
+                                          const std::string& own_name);
 
 /// Times how long each endpoint has had fewer matches than discovered
 /// counterparts. After `bound` seconds of it the endpoint is due; then it
