@@ -11,6 +11,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   openssl libssl-dev
+  iptables  # tests/security SecureStall drops one handshake datagram on loopback
   python3 python3-matplotlib python3-numpy
 )
 # mpcg view (docs/view.md): cpp-httplib, Chromium for its browser tests, and

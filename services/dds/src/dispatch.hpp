@@ -88,6 +88,12 @@ class TopicTable {
     return handle;
   }
 
+  /// Forgets every topic (their participant was deleted with them).
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    topics_.clear();
+  }
+
  private:
   struct Entry {
     MessageType type;
@@ -127,6 +133,11 @@ class PartitionTable {
     const Handle handle = create(partitions);
     entities_.emplace(std::move(partitions), handle);
     return handle;
+  }
+  /// Forgets every entity (their participant deleted them).
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entities_.clear();
   }
 
  private:
