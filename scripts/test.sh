@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds everything and runs the whole test suite; the last lines are
-# ctest's own summary ("100% tests passed, 0 tests failed out of N").
+# "tests that needed a retry: ..." and the suite's summary in ctest's words
+# ("100% tests passed, 0 tests failed out of N").
 #
 # The suite includes the bounded fuzzing run (label fuzz: scripts/fuzz.sh,
 # its own clang build, 60 s a target, about 15 minutes) and, as root (CI, a
@@ -18,9 +19,45 @@ if [[ $(id -u) -ne 0 ]]; then
 fi
 MPCG_CMAKE_ARGS="-DMPCG_DOCKER_TESTS=$docker_tests -DMPCG_FUZZ_TESTS=$fuzz_tests" ./scripts/build.sh
 cd build
-# A failed test runs once more, and counts as failed only if it fails again:
-# the DDS system tests start real processes, and on a busy 2-core machine a
-# secure cross-vendor handshake was seen to stall once in about ten runs
-# (docs/security.md). A test that needed the second run is still listed in
-# the output above the summary.
-ctest --output-on-failure --timeout 900 --repeat until-pass:2 "$@"
+
+# The whole suite runs once, with no retry. Each test that failed then runs
+# once more (ctest --rerun-failed), and the command fails if any fails again.
+# Why a second run at all: the secure cross-vendor handshake between
+# Cyclone 0.10 and Fast DDS 2.9 still stalls about once in ten runs
+# (issue 18, docs/security.md), a vendor interop bug, not a test's race.
+# Every test that needed the second run is named in the last lines, so a
+# retry never goes unseen (docs/reliability.md).
+failed_list=Testing/Temporary/LastTestsFailed.log
+first_output=$(mktemp)
+trap 'rm -f "$first_output"' EXIT
+rm -f "$failed_list"  # ctest leaves it from a former run when all pass
+status=0
+ctest --output-on-failure --timeout 900 "$@" 2>&1 | tee "$first_output" || status=$?
+summary=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests failed out of [0-9]+$' "$first_output" |
+  tail -n 1 || true)
+if [[ $status -eq 0 ]]; then
+  echo "tests that needed a retry: none"
+  [[ -z $summary ]] || echo "$summary"  # ctest's own line, last again
+  exit 0
+fi
+if [[ ! -s $failed_list || -z $summary ]]; then
+  exit "$status"  # ctest itself failed (no test ran): nothing to retry
+fi
+
+join_names() { cut -d: -f2- "$1" | paste -sd, - | sed 's/,/, /g'; }
+retried=$(join_names "$failed_list")
+echo "rerunning once each test that failed: $retried"
+rerun_status=0
+ctest --output-on-failure --timeout 900 "$@" --rerun-failed || rerun_status=$?
+total=$(sed -E 's/.* out of ([0-9]+)$/\1/' <<<"$summary")
+echo "tests that needed a retry: $retried"
+if [[ $rerun_status -eq 0 ]]; then
+  echo "100% tests passed, 0 tests failed out of $total"
+  exit 0
+fi
+echo "tests that failed twice in a row: $(join_names "$failed_list")"
+failed=$(wc -l <"$failed_list")
+percent=$((((total - failed) * 200 + total) / (2 * total)))  # rounded, as ctest does
+((percent < 100)) || percent=99
+echo "$percent% tests passed, $failed tests failed out of $total"
+exit "$rerun_status"

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/fresh_directory.hpp"
 #include "support/run_mpcg.hpp"
 
 namespace {
@@ -18,10 +19,7 @@ using mpcg::test::Outcome;
 using mpcg::test::run_mpcg;
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mpcg_test_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return mpcg::test::fresh_directory("mpcg_test_cli_", name);
 }
 
 void write_file(const fs::path& file, const std::string& text) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/fresh_directory.hpp"
 #include "support/run_mpcg.hpp"
 
 namespace {
@@ -17,10 +18,7 @@ using mpcg::test::Outcome;
 using mpcg::test::run_mpcg;
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mpcg_test_cli_exp_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return mpcg::test::fresh_directory("mpcg_test_cli_exp_", name);
 }
 
 nlohmann::json read_json(const fs::path& file) {

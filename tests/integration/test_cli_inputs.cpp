@@ -2,6 +2,7 @@
 // statuses and messages for values out of range, duplicate YAML keys,
 // mistyped subcommands and flags, --version and --help.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -53,7 +54,8 @@ TEST(CliInputs, MessagesNameTheFlagNotTheInternalKey) {
 }
 
 TEST(CliInputs, ADuplicateYamlKeyIsRefused) {
-  const fs::path file = fs::temp_directory_path() / "mpcg_test_cli_inputs_duplicate.yaml";
+  const fs::path file =
+      fs::temp_directory_path() / ("mpcg_test_cli_inputs_duplicate_" + std::to_string(::getpid()));
   std::ofstream(file) << "Tp: 10\nNsteps: 5\nTp: 20\n";
   const Outcome outcome = run_mpcg("simulate --out /nonexistent/never --config " + file.string());
   EXPECT_EQ(outcome.status, 2);
@@ -63,7 +65,8 @@ TEST(CliInputs, ADuplicateYamlKeyIsRefused) {
 }
 
 TEST(CliInputs, AMistypedYamlKeyGetsASuggestion) {
-  const fs::path file = fs::temp_directory_path() / "mpcg_test_cli_inputs_typo.yaml";
+  const fs::path file =
+      fs::temp_directory_path() / ("mpcg_test_cli_inputs_typo_" + std::to_string(::getpid()));
   std::ofstream(file) << "Nsteps: 5\nd_int_zne: 1\n";
   const Outcome outcome = run_mpcg("simulate --out /nonexistent/never --config " + file.string());
   EXPECT_EQ(outcome.status, 2);
@@ -81,7 +84,8 @@ TEST(CliInputs, ARepeatedWaypointIsRefused) {
 }
 
 TEST(CliInputs, SimulateOutNamingAFileIsRefusedByTheFlag) {
-  const fs::path file = fs::temp_directory_path() / "mpcg_test_cli_inputs_out_file";
+  const fs::path file =
+      fs::temp_directory_path() / ("mpcg_test_cli_inputs_out_file_" + std::to_string(::getpid()));
   std::ofstream(file) << "not a directory\n";
   const Outcome outcome = run_mpcg("simulate --duration 1 --out " + file.string());
   EXPECT_EQ(outcome.status, 2);

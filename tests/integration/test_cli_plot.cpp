@@ -21,8 +21,7 @@ using mpcg::test::run_mpcg;
 // One per process: ctest runs this suite's tests as parallel processes,
 // each simulating the suite's run into its own directory.
 fs::path fresh_directory(const std::string& name) {
-  return mpcg::test::fresh_directory("mpcg_test_cli_plot_" + std::to_string(::getpid()) + "_",
-                                     name);
+  return mpcg::test::fresh_directory("mpcg_test_cli_plot_", name);
 }
 
 // An L of two legs joined by an arc of 5 m: three segments; 30 s at Ts =

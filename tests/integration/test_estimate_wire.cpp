@@ -17,6 +17,7 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/guidance_service/guidance_service.hpp"
 #include "mpcg/simulation/run_output.hpp"
+#include "support/fresh_directory.hpp"
 #include "support/missions.hpp"
 
 namespace mpcg {
@@ -185,8 +186,7 @@ std::string first_line(const fs::path& file) {
 }
 
 TEST(EstimateLog, ColumnsOnlyWithAnEstimateAndReadBack) {
-  const fs::path dir = fs::temp_directory_path() / "mpcg-estimate-log";
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_directory("mpcg-estimate-log", "");
   simulation::RunResult plain;
   plain.log = {row_at(0.0, std::nullopt), row_at(0.125, std::nullopt)};
   simulation::write_log_csv(dir / "plain.csv", plain.log);

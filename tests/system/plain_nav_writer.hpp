@@ -2,7 +2,8 @@
 // plain Fast DDS participant on the generated mpcg types, with the QoS an
 // integrator might pick (here best effort), not mpcg_dds's publish/subscribe
 // layer. Only the loopback set-up is shared: the project's Cyclone
-// configuration text and tests/ros2's Fast DDS port helpers.
+// configuration text (plain_cyclone.hpp) and tests/ros2's Fast DDS port
+// helpers.
 #pragma once
 
 #include <dds/dds.h>
@@ -18,10 +19,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "mpcg/dds/participant.hpp"  // cyclone_loopback_config() only
 #include "mpcg_idl/cyclone/mpcg.h"
 #include "mpcg_idl/fastdds/mpcg.h"
 #include "mpcg_idl/fastdds/mpcgPubSubTypes.h"
+#include "plain_cyclone.hpp"
 #include "ros2/fastdds_node.hpp"  // loopback(), discovery_port(), free_index()
 
 namespace mpcg::system_test {
@@ -38,52 +39,31 @@ class PlainNavWriter {
 
 class PlainCycloneNavWriter final : public PlainNavWriter {
  public:
-  explicit PlainCycloneNavWriter(int domain) {
-    // One domain per id and process: if this process has one already (the
-    // test's own observer), it has this configuration; share it.
-    domain_ = dds_create_domain(static_cast<dds_domainid_t>(domain),
-                                dds::cyclone_loopback_config().c_str());
-    if (domain_ == DDS_RETCODE_PRECONDITION_NOT_MET) domain_ = 0;
-    check(domain_, "create domain");
-    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
-    check(participant_, "create participant");
-    const dds_entity_t topic =
-        dds_create_topic(participant_, &mpcg_NavState_desc, "mpcg/nav_state", nullptr, nullptr);
-    check(topic, "create topic");
-    dds_qos_t* qos = dds_create_qos();
-    dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
-    dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-    dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-    dds_qset_data_representation(qos, 1, &xcdr1);
-    writer_ = dds_create_writer(participant_, topic, qos, nullptr);
-    dds_delete_qos(qos);
-    check(writer_, "create writer");
-  }
-  ~PlainCycloneNavWriter() override { dds_delete(domain_ > 0 ? domain_ : participant_); }
+  explicit PlainCycloneNavWriter(int domain)
+      : participant_(domain),
+        writer_(participant_.create_writer(&mpcg_NavState_desc, "mpcg/nav_state",
+                                           {DDS_RELIABILITY_BEST_EFFORT, 0, DDS_DURABILITY_VOLATILE,
+                                            std::nullopt, std::nullopt})) {}
 
   void write(const std::string& vehicle, std::uint64_t seq) override {
     mpcg_NavState state{};
-    vehicle.copy(state.vehicle_id, sizeof state.vehicle_id - 1);
+    copy_vehicle_id(vehicle, state.vehicle_id);
     state.seq = seq;
     state.u = 0.5;
     state.quality = 1.0;
-    check(dds_write(writer_, &state), "write");
+    cyclone_check(dds_write(writer_, &state), "write");
   }
 
   std::uint32_t incompatible_readers() override {
     dds_offered_incompatible_qos_status_t status{};
-    check(dds_get_offered_incompatible_qos_status(writer_, &status), "incompatible QoS status");
+    cyclone_check(dds_get_offered_incompatible_qos_status(writer_, &status),
+                  "incompatible QoS status");
     return status.total_count;
   }
 
  private:
-  static void check(dds_return_t rc, const std::string& what) {
-    if (rc < 0) throw std::runtime_error("Cyclone: " + what + ": " + dds_strretcode(-rc));
-  }
-  dds_entity_t domain_ = 0;
-  dds_entity_t participant_ = 0;
-  dds_entity_t writer_ = 0;
+  PlainCycloneParticipant participant_;
+  dds_entity_t writer_;
 };
 
 class PlainFastDdsNavWriter final : public PlainNavWriter {

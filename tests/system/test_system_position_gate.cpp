@@ -3,15 +3,14 @@
 // along a one-line mission in real time and sends one NavState 890 m
 // ahead. guidance_server refuses it, names it and counts it; the mission is
 // not completed and the references go on. Fixed domain 103 (docs/dds.md).
-#include <dds/dds.h>
-
 #include <chrono>
 #include <set>
 #include <string>
 #include <thread>
 
-#include "mpcg/dds/participant.hpp"  // cyclone_loopback_config(), default_qos()
+#include "mpcg/dds/participant.hpp"  // default_qos()
 #include "mpcg_idl/cyclone/mpcg.h"
+#include "plain_cyclone.hpp"
 #include "support/missions.hpp"
 #include "system_test_util.hpp"
 
@@ -25,35 +24,13 @@ constexpr int kDomain = 103;
 /// Reliable NavState writer with the QoS the server's reader asks for.
 class PlainReliableNavWriter {
  public:
-  explicit PlainReliableNavWriter(int domain) {
-    domain_ = dds_create_domain(static_cast<dds_domainid_t>(domain),
-                                dds::cyclone_loopback_config().c_str());
-    if (domain_ == DDS_RETCODE_PRECONDITION_NOT_MET) domain_ = 0;  // this process has it
-    check(domain_, "create domain");
-    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
-    check(participant_, "create participant");
-    const dds_entity_t topic =
-        dds_create_topic(participant_, &mpcg_NavState_desc, "mpcg/nav_state", nullptr, nullptr);
-    check(topic, "create topic");
-    const dds::QosProfile wanted = dds::default_qos(dds::MessageType::kNavState, {});
-    dds_qos_t* qos = dds_create_qos();
-    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-    dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-    dds_qset_deadline(qos, static_cast<dds_duration_t>(wanted.deadline * 1e9));
-    dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC,
-                        static_cast<dds_duration_t>(wanted.liveliness_lease * 1e9));
-    dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
-    dds_qset_data_representation(qos, 1, &xcdr1);
-    writer_ = dds_create_writer(participant_, topic, qos, nullptr);
-    dds_delete_qos(qos);
-    check(writer_, "create writer");
-  }
-  ~PlainReliableNavWriter() { dds_delete(domain_ > 0 ? domain_ : participant_); }
+  explicit PlainReliableNavWriter(int domain)
+      : participant_(domain),
+        writer_(participant_.create_writer(&mpcg_NavState_desc, "mpcg/nav_state", wanted_qos())) {}
 
   void write(const std::string& vehicle, std::uint64_t seq, double x, double y) {
     mpcg_NavState state{};
-    vehicle.copy(state.vehicle_id, sizeof state.vehicle_id - 1);
+    copy_vehicle_id(vehicle, state.vehicle_id);
     state.seq = seq;
     const double t = 0.125 * static_cast<double>(seq);
     state.stamp.sec = static_cast<int32_t>(t);
@@ -62,22 +39,25 @@ class PlainReliableNavWriter {
     state.y = y;
     state.u = 0.5;
     state.quality = 1.0;
-    check(dds_write(writer_, &state), "write");
+    cyclone_check(dds_write(writer_, &state), "write");
   }
 
   bool matched() {
     dds_publication_matched_status_t status{};
-    check(dds_get_publication_matched_status(writer_, &status), "matched status");
+    cyclone_check(dds_get_publication_matched_status(writer_, &status), "matched status");
     return status.current_count > 0;
   }
 
  private:
-  static void check(dds_return_t rc, const std::string& what) {
-    if (rc < 0) throw std::runtime_error("Cyclone: " + what + ": " + dds_strretcode(-rc));
+  /// What the server's NavState reader asks for.
+  static PlainWriterQos wanted_qos() {
+    const dds::QosProfile wanted = dds::default_qos(dds::MessageType::kNavState, {});
+    return {DDS_RELIABILITY_RELIABLE, DDS_SECS(1), DDS_DURABILITY_VOLATILE,
+            static_cast<dds_duration_t>(wanted.deadline * 1e9),
+            static_cast<dds_duration_t>(wanted.liveliness_lease * 1e9)};
   }
-  dds_entity_t domain_ = 0;
-  dds_entity_t participant_ = 0;
-  dds_entity_t writer_ = 0;
+  PlainCycloneParticipant participant_;
+  dds_entity_t writer_;
 };
 
 TEST(PositionGate, OneImplausibleNavStateFromOutsideIsRefusedAndNothingCompletes) {
