@@ -117,7 +117,9 @@ TEST_P(DdsCrossVendor, StatusKeyHasTwoFields) {
 TEST_P(DdsCrossVendor, AutomaticLivelinessHoldsWithoutWrites) {
   const Direction dir = GetParam();
   ParticipantOptions options;
-  options.timing.liveliness_lease = 0.5;
+  // 1.5 s: a lease of 0.5 s ran out at load 10 on 2 cores, the vendor's
+  // liveliness thread not scheduled in time.
+  options.timing.liveliness_lease = 1.5;
   auto subscriber = make_participant(dir.reader, domain(3), options);
   auto publisher = make_participant(dir.writer, domain(3), options);
   auto reader = subscriber->create_reader<msg::NavState>();
@@ -130,7 +132,7 @@ TEST_P(DdsCrossVendor, AutomaticLivelinessHoldsWithoutWrites) {
     ASSERT_TRUE(detail::poll_until([&] { return reader.status().alive_writers == 1; }, 2s));
 
     // Three leases without a write: automatic liveliness must keep it alive.
-    std::this_thread::sleep_for(1500ms);
+    std::this_thread::sleep_for(4500ms);
     const ReaderStatus status = reader.status();
     EXPECT_EQ(status.liveliness_lost, 0u);
     EXPECT_EQ(status.alive_writers, 1u);

@@ -32,6 +32,18 @@ mpcg_set_warnings(test_system)
 set_target_properties(test_system PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 gtest_discover_tests(test_system DISCOVERY_TIMEOUT 60 PROPERTIES LABELS system TIMEOUT 300)
 
+# gtest_discover_tests (CMake 3.25) passes no list through PROPERTIES:
+# LABELS "system;dds" came out as the label system alone and cost the
+# TIMEOUT after it. This file, which ctest reads after the discovered tests,
+# gives the tests of `target` both labels.
+function(mpcg_label_system_and_dds target)
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+  file(WRITE ${file} "if(${target}_TESTS)\n"
+                     "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"system;dds\")\n"
+                     "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
+endfunction()
+
 # test_system_health.cpp: QoS mismatches and the monitor's staleness, on
 # both vendors, fixed domains 8-9, 225-226, 228-229 and 102;
 # test_system_position_gate.cpp: an outside NavState jump, domain 103. Its best-effort NavState writer is a
@@ -46,7 +58,8 @@ add_dependencies(test_system_health mpcg guidance_server)
 target_include_directories(test_system_health PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/, ros2/
 mpcg_set_warnings(test_system_health)
 set_target_properties(test_system_health PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_system_health DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)
+gtest_discover_tests(test_system_health DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+mpcg_label_system_and_dds(test_system_health)
 
 # test_system_capacity.cpp: issue 17's flood of vehicle ids (a plain Cyclone
 # C participant, plain_flood_writer.hpp) beside one real vehicle, with the
@@ -60,7 +73,8 @@ add_dependencies(test_system_capacity mpcg guidance_server low_level_controller)
 target_include_directories(test_system_capacity PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 mpcg_set_warnings(test_system_capacity)
 set_target_properties(test_system_capacity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_system_capacity DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)
+gtest_discover_tests(test_system_capacity DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+mpcg_label_system_and_dds(test_system_capacity)
 
 # test_system_limits.cpp (issue 17 items 1, 7): out-of-range GuidanceConfig and
 # Mission from a plain Cyclone C participant (plain_config_writer.hpp) beside
@@ -74,4 +88,5 @@ add_dependencies(test_system_limits mpcg guidance_server low_level_controller ve
 target_include_directories(test_system_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 mpcg_set_warnings(test_system_limits)
 set_target_properties(test_system_limits PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_system_limits DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "system;dds" TIMEOUT 120)
+gtest_discover_tests(test_system_limits DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+mpcg_label_system_and_dds(test_system_limits)

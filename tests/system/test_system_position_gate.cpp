@@ -89,14 +89,28 @@ TEST(PositionGate, OneImplausibleNavStateFromOutsideIsRefusedAndNothingCompletes
     std::this_thread::sleep_for(20ms);
   }
   ASSERT_TRUE(navs.matched()) << file_text(dir / "guidance.log");
+  // Each answer is awaited (bounded) before the next NavState: the
+  // observer's reader keeps the newest reference only, so on a loaded
+  // machine two answers taken late would be one (seqs 96 and 97 were lost
+  // so at load 10 on 2 cores). The jump's answer is waited for as long.
+  const auto await_answer = [&](std::uint64_t seq) {
+    const auto until = std::chrono::steady_clock::now() + 5s;
+    for (take(); answered.count(seq) == 0 && std::chrono::steady_clock::now() < until; take()) {
+      references.wait_for_data(20ms);
+    }
+  };
   for (std::uint64_t seq = 0; seq <= kLast; ++seq) {
+    const auto next = std::chrono::steady_clock::now() + 125ms;  // 8 Hz at most
     const double x = seq == kJump ? 890.0 : 0.0625 * static_cast<double>(seq);
     navs.write(vehicle, seq, x, 1.0);
-    std::this_thread::sleep_for(125ms);
-    take();
+    if (seq == kJump) {
+      std::this_thread::sleep_for(500ms);  // an answer to the jump would be here by now
+      take();
+    } else {
+      await_answer(seq);
+    }
+    std::this_thread::sleep_until(next);
   }
-  std::this_thread::sleep_for(500ms);
-  take();
 
   EXPECT_FALSE(completed);
   EXPECT_EQ(answered.count(kJump), 0u);
