@@ -2,8 +2,10 @@
 // guidance_server (docs/integration.md): its first sample is answered and
 // its stamps agree with its seq. Domain 219 (fixed, see CMakeLists.txt).
 #include <chrono>
+#include <set>
 #include <thread>
 
+#include "mpcg/dds/participant.hpp"
 #include "system_test_util.hpp"
 
 namespace mpcg::system_test {
@@ -45,6 +47,16 @@ TEST(NavFeeder, FirstSampleIsAnswered) {
   ASSERT_TRUE(wait_for_text(dir / "guidance.log", "vehicle 'asv-1': mission 1", 30s))
       << file_text(dir / "guidance.log");
 
+  // The server's answers as a reader of the test's own gets them, each one
+  // (64 deep). The example's reader keeps the newest only: at load 10 on 2
+  // cores the answer to seq 0 (the first solve, the slowest) came after the
+  // example's 125 ms wait, and seq 1's replaced it before it looked again.
+  auto observer = dds::make_participant(dds::Vendor::kCyclone, kFeederDomain);
+  dds::QosProfile every_answer = observer->default_qos(dds::MessageType::kYawRateReference);
+  every_answer.history_depth = 64;
+  auto references = observer->create_reader<msg::YawRateReference>(every_answer);
+  ASSERT_TRUE(references.wait_for_writers(1, 30s)) << file_text(dir / "guidance.log");
+
   const int samples = 24;  // 3 s of NavState
   ASSERT_EQ(
       run("feeder",
@@ -53,8 +65,13 @@ TEST(NavFeeder, FirstSampleIsAnswered) {
       0)
       << file_text(dir / "feeder.log");
   const std::string feeder = file_text(dir / "feeder.log");
+  EXPECT_NE(feeder.find("  line 0  d +2.000 m"), std::string::npos) << feeder;
+  std::set<std::uint64_t> answered;
+  for (const msg::YawRateReference& r : references.take()) {
+    if (r.vehicle_id == "asv-1") answered.insert(r.seq);
+  }
   // Before: seq 0 was written before discovery and lost.
-  EXPECT_NE(feeder.find("seq   0  line"), std::string::npos) << feeder;
+  EXPECT_EQ(answered.count(0), 1u) << feeder;
   // Before: whole-second stamps, 0.875 s off seq x Ts once a second.
   server.stop();
   EXPECT_EQ(file_text(dir / "guidance.log").find("stamps stepped"), std::string::npos)
