@@ -73,7 +73,11 @@ add_dependencies(test_system_capacity mpcg guidance_server low_level_controller)
 target_include_directories(test_system_capacity PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 mpcg_set_warnings(test_system_capacity)
 set_target_properties(test_system_capacity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-gtest_discover_tests(test_system_capacity DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+# RUN_SERIAL: a flood takes a core. Its two cases side by side (ctest -j2)
+# on a machine already at load 10 left the real vehicle 20 samples
+# unanswered, beside another test 3 (the bound is 2).
+gtest_discover_tests(test_system_capacity DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120
+                                                                         RUN_SERIAL TRUE)
 mpcg_label_system_and_dds(test_system_capacity)
 
 # test_system_limits.cpp (issue 17 items 1, 7): out-of-range GuidanceConfig and

@@ -68,17 +68,30 @@ TEST(GuidanceRestart, MissionResumesAndTheControllerHeldSafely) {
   EXPECT_LE(worst_ref, kRmax * (1 + 1e-12));
 
   const std::vector<Row> log = read_log(dir / "log.csv");
-  std::size_t holds = 0, after_holds = 0;
+  // The server's death is the longest run of held rows (28 seen). On a
+  // loaded machine a reference now and then misses the controller's 50 ms
+  // and one row holds, also on line 0 (rows at 12.125 and 14.25 s seen at
+  // load 10), so the line of the first answer after the first hold said
+  // nothing about the restart.
+  std::size_t holds = 0, after_holds = 0, run = 0, longest_run = 0;
   int line_when_resumed = -1;
   for (const Row& row : log) {
     EXPECT_LE(std::abs(number(row, "r_ref")), kRmax * (1 + 1e-12));
     if (row.at("reference_source") == "safe_hold") {
       ++holds;
+      ++run;
       EXPECT_EQ(number(row, "r_ref"), 0.0);  // a kinematic hold: no yaw rate
     } else if (holds > 0 && row.at("solver_status") == "solved") {
-      if (after_holds++ == 0) line_when_resumed = std::stoi(row.at("line"));
+      ++after_holds;
+      if (run > longest_run) {
+        longest_run = run;
+        line_when_resumed = std::stoi(row.at("line"));
+      }
+      run = 0;
     }
   }
+  // 1.5 s and more without a server, a held row per 50 ms timeout: about 30.
+  EXPECT_GE(longest_run, 8u);
   EXPECT_GT(holds, 0u);
   EXPECT_GT(after_holds, 10u);
   EXPECT_TRUE(read_json(dir / "summary.json")["mission_complete"].get<bool>());
