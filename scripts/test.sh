@@ -22,11 +22,11 @@ cd build
 
 # The whole suite runs once, with no retry. Each test that failed then runs
 # once more (ctest --rerun-failed), and the command fails if any fails again.
-# Why a second run at all: the secure cross-vendor handshake between
-# Cyclone 0.10 and Fast DDS 2.9 still stalls about once in ten runs
-# (issue 18, docs/security.md), a vendor interop bug, not a test's race.
+# Why a second run at all: a secure cross-vendor lawnmower (Cyclone 0.10
+# beside Fast DDS 2.9) still stalls about once in ten runs, an interop fault
+# of the vendors' not yet recovered from (issue 18), not a test's race.
 # Every test that needed the second run is named in the last lines, so a
-# retry never goes unseen (docs/reliability.md).
+# retry never goes unseen (docs/reliability.md, section 1).
 failed_list=Testing/Temporary/LastTestsFailed.log
 first_output=$(mktemp)
 trap 'rm -f "$first_output"' EXIT
