@@ -129,19 +129,15 @@ bool GuidanceService::on_mission(const msg::Mission& mission) {
     reject(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id), error.what());
     return false;
   }
-  const bool was_open = find(mission.vehicle_id) != nullptr;
+  // A closed vehicle sending its mission again goes on from where it was;
+  // its configuration comes back with it unless it sends one after.
+  // (Without room the mission is refused below and the closed one kept.)
+  if (!find(mission.vehicle_id) && sessions_.size() < options_.max_vehicles)
+    restore_closed(mission.vehicle_id);
   VehicleSession* opened =
       open_session(mission.vehicle_id, "Mission " + std::to_string(mission.mission_id));
   if (!opened) return false;
   VehicleSession& vehicle = *opened;
-  // A closed vehicle sending its mission again goes on from where it was;
-  // its configuration comes back with it unless it sends one after.
-  const auto closed = closed_.find(mission.vehicle_id);
-  if (!was_open && closed != closed_.end()) {
-    resume_.emplace(mission.vehicle_id, closed->second.progress);
-    if (closed->second.config) on_config(*closed->second.config);
-    closed_.erase(mission.vehicle_id);
-  }
   const auto known = resume_.find(mission.vehicle_id);
   if (known != resume_.end()) {
     if (!vehicle.has_mission() && known->second.mission_id == mission.mission_id) {
@@ -302,18 +298,24 @@ void GuidanceService::keep_closed(const std::string& vehicle_id, const VehicleSe
 bool GuidanceService::reopen(const std::string& vehicle_id, const std::string& what) {
   const auto closed = closed_.find(vehicle_id);
   if (closed == closed_.end() || sessions_.count(vehicle_id) > 0) return true;
-  const ClosedSession kept = closed->second;
+  const ClosedSession& kept = closed->second;
   if (sessions_.size() >= options_.max_vehicles) {
     open_session(vehicle_id, what);  // refused, counted, logged
     return false;
   }
-  closed_.erase(closed);
   spdlog::info("guidance: vehicle '{}' is back: session reopened with mission {} on segment {}",
                vehicle_id, kept.mission.mission_id, kept.progress.segment);
-  resume_[vehicle_id] = kept.progress;
-  if (kept.config) on_config(*kept.config);
-  on_mission(kept.mission);
+  on_mission(*restore_closed(vehicle_id));
   return true;
+}
+
+std::optional<msg::Mission> GuidanceService::restore_closed(const std::string& vehicle_id) {
+  auto node = closed_.extract(vehicle_id);
+  if (!node) return std::nullopt;
+  ClosedSession& kept = node.mapped();
+  resume_[vehicle_id] = kept.progress;  // the next mission of this id goes on from there
+  if (kept.config) on_config(*kept.config);
+  return std::move(kept.mission);
 }
 
 // One vehicle's long solve is every other vehicle's delay: a configuration

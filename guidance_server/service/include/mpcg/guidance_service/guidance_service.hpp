@@ -201,6 +201,10 @@ class GuidanceService {
   /// False only if it was closed and there is no room (refused, counted).
   bool reopen(const std::string& vehicle_id, const std::string& what);
   void keep_closed(const std::string& vehicle_id, const VehicleSession& session);
+  /// Takes a closed session out of the table: its segment to resume from
+  /// and its configuration applied again; its mission returned (nothing if
+  /// it was not closed).
+  std::optional<msg::Mission> restore_closed(const std::string& vehicle_id);
   void cap_solve_budget(const msg::GuidanceConfig& config, mpc::MpcSettings& settings);
 
   GuidanceServiceOptions options_;
