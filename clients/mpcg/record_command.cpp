@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/common/angles.hpp"
@@ -95,12 +96,13 @@ class Recorder {
     scenarios::apply_preset_and_config(scenario_, o.preset, o.config);
     participant_ = process::make_participant(o.process, "mpcg-record", o.vehicle);
     using dds::MessageType;
-    navs_ = participant_->create_reader<msg::NavState>(
-        process::stream_qos(*participant_, MessageType::kNavState, true));
     refs_ = participant_->create_reader<msg::YawRateReference>(
         process::stream_qos(*participant_, MessageType::kYawRateReference, true));
     commands_ = participant_->create_reader<msg::ActuatorCommand>(
         process::stream_qos(*participant_, MessageType::kActuatorCommand, true));
+    if (o.process.lockstep) wait_for_the_loop();
+    navs_ = participant_->create_reader<msg::NavState>(
+        process::stream_qos(*participant_, MessageType::kNavState, true));
     estimates_ = process::optional_entity(dds::kTopicCurrentEstimate, [this] {
       return participant_->create_reader<msg::CurrentEstimate>(
           process::stream_qos(*participant_, dds::MessageType::kCurrentEstimate, true));
@@ -116,6 +118,26 @@ class Recorder {
   int run() { return run_recording(*this, wakeup_, o_.timeout); }
 
  private:
+  /// Lock-step: the vehicle starts once its NavState readers are there, the
+  /// recorder's among them, and does not wait for the recorder after that.
+  /// So the recorder reads NavState only once it hears the references and
+  /// the commands too: a pair that matches late (a secure cross-vendor
+  /// handshake recovered by recreating a participant, docs/security.md)
+  /// delays the run instead of leaving its rows without their answers.
+  void wait_for_the_loop() {
+    constexpr double kJoinWait = 20.0;  // s, below vehicle_sim's wait for its readers
+    const double start = process::monotonic_seconds();
+    while (!process::stop_requested() && process::monotonic_seconds() - start < kJoinWait) {
+      if (refs_.matched_writers() > 0 && commands_.matched_writers() > 0) return;
+      std::this_thread::sleep_for(20ms);
+    }
+    if (!process::stop_requested()) {
+      spdlog::warn(
+          "mpcg record: after {} s, {} reference and {} command writers: recording without them",
+          kJoinWait, refs_.matched_writers(), commands_.matched_writers());
+    }
+  }
+
   template <class Recorder>
   friend int cli::run_recording(Recorder& recorder, process::Wakeup& wakeup, double timeout);
   bool finished() const { return finished_; }

@@ -3,10 +3,11 @@
 // only, hands over to the next one when that writer is deleted or its
 // process dies (liveliness), and an ownership kind that differs does not
 // match and is reported as an incompatible QoS (policy "ownership").
-// Domains 220, 221 and 222, one per test.
+// Domains 220, 221, 222 and 105, one per test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -239,6 +240,67 @@ TEST(DdsOwnership, LivelinessLossOfTheStrongestHandsOverWithinTwoSamples) {
                   log->longest_gap());
     }
     weak.stop();
+  }
+}
+
+// A Cyclone participant recreated in place (the recovery from the secure
+// cross-vendor stall, docs/security.md) with its exclusive reference writer,
+// as in a lock-step run (no deadline): a Fast DDS reader takes the new
+// writer's samples. Fast DDS keeps the deleted writer as a ghost until the
+// participant's lease (4 s) ends and, between writers of one strength, the
+// one with the smaller GUID as the owner; the first participant is the
+// largest of several GUID draws and a successor the first draw below, so
+// the first recreation is heard at once (a larger GUID would fail half of
+// the runs), and every one within the lease. Domain 105.
+TEST(DdsOwnership, AFastDdsReaderTakesARecreatedCycloneWritersSamples) {
+  constexpr int kDomain = 105;
+  constexpr int kRecreations = 4;
+  QosTiming lockstep;
+  lockstep.deadline_periods = 0.0;  // mpcg --lockstep
+  ParticipantOptions options;
+  options.timing = lockstep;
+  auto recreate = std::make_shared<std::atomic<bool>>(false);
+  ParticipantOptions recreated = options;
+  recreated.peer_watch = [recreate](const std::vector<DiscoveredPeer>&) {
+    return recreate->exchange(false);
+  };
+  auto cyclone = make_participant(Vendor::kCyclone, kDomain, recreated);
+  auto fastdds = make_participant(Vendor::kFastDds, kDomain, options);
+  const QosProfile qos = deep(cyclone->default_qos(MessageType::kYawRateReference));
+  ASSERT_EQ(qos.deadline, 0.0);
+  auto writer = cyclone->create_writer<msg::YawRateReference>(qos);
+  auto reader = fastdds->create_reader<msg::YawRateReference>(qos);
+  ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
+  ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
+  std::uint64_t seq = 0;
+  // Writes a sample of `round` every 10 ms until the reader takes one, at
+  // most 8 s; returns how long that took in s (8 on timeout).
+  auto first_of_round = [&](double round) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto since = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    while (since() < 8.0) {
+      writer.write(reference(round, ++seq));
+      std::this_thread::sleep_for(10ms);
+      for (const auto& s : reader.take()) {
+        if (s.r_ref == round) return since();
+      }
+    }
+    return 8.0;
+  };
+  ASSERT_LT(first_of_round(0.0), 5.0) << "no sample before any recreation";
+  for (int i = 1; i <= kRecreations; ++i) {
+    const std::uint64_t before = cyclone->recreations();
+    recreate->store(true);
+    ASSERT_TRUE(detail::poll_until([&] { return cyclone->recreations() > before; }, 5s));
+    const double took = first_of_round(static_cast<double>(i));
+    std::printf("[ measured ] recreation %d: first sample of the new writer after %.2f s\n", i,
+                took);
+    EXPECT_LT(took, 6.0) << "recreation " << i << ": longer than the lease (4 s)";
+    if (i == 1) {
+      EXPECT_LT(took, 1.0) << "the first successor's GUID is not below its ghost's";
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -216,7 +217,7 @@ class CycloneParticipant final
       DomainRegistry::instance().acquire(domain_id, config);
       registered_ = true;
     }
-    participant_ = create_participant();
+    participant_ = create_first();
     if (participant_ < 0) {
       if (registered_) DomainRegistry::instance().release(domain_id);
       // With DDS Security, Cyclone logs the plugin's reason (a bad
@@ -332,6 +333,7 @@ class CycloneParticipant final
   void recreate() {
     std::unique_lock<std::shared_mutex> handles(handles_mutex_);
     std::lock_guard<std::mutex> entities(entities_mutex_);
+    const dds_guid_t old_guid = own_guid();
     for (CycloneEntity* entity : entities_) entity->detach();
     {
       std::lock_guard<std::mutex> lock(discovery_mutex_);
@@ -341,8 +343,7 @@ class CycloneParticipant final
     topics_.clear();
     publishers_.clear();  // deleted with the participant, as the topics
     subscribers_.clear();
-    participant_ = create_participant();
-    if (participant_ < 0) fail("cannot recreate the participant", participant_);
+    participant_ = create_successor(old_guid);
     for (CycloneEntity* entity : entities_) entity->attach();
     recreations_.fetch_add(1);
   }
@@ -364,11 +365,49 @@ class CycloneParticipant final
     return dds_create_participant(static_cast<dds_domainid_t>(domain_id()), qos.get(), nullptr);
   }
 
-  dds_guid_t own_guid() const {
-    dds_guid_t own{};
-    if (dds_get_guid(participant_, &own) != DDS_RETCODE_OK) fail("no participant GUID", -1);
-    return own;
+  static dds_guid_t guid_of(dds_entity_t participant) {
+    dds_guid_t guid{};
+    if (dds_get_guid(participant, &guid) != DDS_RETCODE_OK) fail("no participant GUID", -1);
+    return guid;
   }
+  dds_guid_t own_guid() const { return guid_of(participant_); }
+
+  /// Why the GUIDs are drawn: a Fast DDS 2.9 reader keeps a deleted Cyclone
+  /// writer until the participant's lease ends (docs/dds.md), and of two
+  /// exclusive writers of one strength it takes the one with the smaller
+  /// GUID only. So a recreated writer whose GUID is above its ghost's goes
+  /// unheard there until the lease ends (lock-step runs have no deadline
+  /// to pass the instance on). Cyclone draws a participant's GUID at random
+  /// (bytes 4-11); a participant that may be recreated (a peer watch) starts
+  /// with one in the upper half, and its successor is the first draw below
+  /// it. One participant at a time, as before the draws: Cyclone 0.10 is not
+  /// asked to run two secure participants of one identity side by side.
+  static bool below(const dds_guid_t& a, const dds_guid_t& b) {
+    return std::memcmp(a.v, b.v, sizeof a.v) < 0;  // as RTPS orders GUIDs
+  }
+
+  dds_entity_t create_first() const {
+    if (!options().peer_watch) return create_participant();
+    for (int draw = 1;; ++draw) {
+      const dds_entity_t made = create_participant();
+      if (made < 0 || draw == kFirstDraws || guid_of(made).v[4] >= 0x80) return made;
+      dds_delete(made);
+    }
+  }
+
+  /// The first of kSuccessorDraws participants with a GUID below `old`, else
+  /// the last (the lease then bounds the wait of a Fast DDS reader).
+  dds_entity_t create_successor(const dds_guid_t& old) const {
+    for (int draw = 1;; ++draw) {
+      const dds_entity_t made = create_participant();
+      if (made < 0) fail("cannot recreate the participant", made);
+      if (draw == kSuccessorDraws || below(guid_of(made), old)) return made;
+      dds_delete(made);
+    }
+  }
+
+  static constexpr int kFirstDraws = 8;
+  static constexpr int kSuccessorDraws = 16;
 
   /// A built-in topic reader, made on first use: Cyclone fills it with what
   /// discovery knows already, and the processes that never ask pay nothing.

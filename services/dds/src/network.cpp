@@ -141,19 +141,26 @@ std::string cyclone_network_config(const std::string& interface_address,
   if (!interface_address.empty()) {
     general += "<Interfaces><NetworkInterface address=\"" + interface_address + "\"/></Interfaces>";
   }
-  std::string discovery;
+  // A lease of 4 s instead of 10 s, announced every second: Fast DDS 2.9
+  // notices a Cyclone participant's (or writer's) end only when its lease
+  // runs out, and until then a Fast DDS reader of an exclusive topic can
+  // stay with the gone writer (docs/dds.md, "Fast DDS does not notice").
+  // Four announcements per lease keep it under load.
+  std::string discovery =
+      "<Discovery><LeaseDuration>4s</LeaseDuration><SPDPInterval>1s</SPDPInterval>";
   if (!peers.empty()) {
     general += "<AllowMulticast>false</AllowMulticast>";
-    discovery = "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" +
-                std::to_string(kMaxLocalParticipants - 1) + "</MaxAutoParticipantIndex><Peers>";
+    discovery += "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" +
+                 std::to_string(kMaxLocalParticipants - 1) + "</MaxAutoParticipantIndex><Peers>";
     std::vector<std::string> all = peers;
     if (!interface_address.empty() &&
         std::find(all.begin(), all.end(), interface_address) == all.end()) {
       all.push_back(interface_address);  // this host's other processes
     }
     for (const std::string& peer : all) discovery += "<Peer address=\"" + peer + "\"/>";
-    discovery += "</Peers></Discovery>";
+    discovery += "</Peers>";
   }
+  discovery += "</Discovery>";
   return "<CycloneDDS><Domain id=\"any\">" +
          (general.empty() ? std::string() : "<General>" + general + "</General>") + discovery +
          "<Sizing><ReceiveBufferSize>256KiB</ReceiveBufferSize>"
