@@ -110,7 +110,7 @@ void validate(const QosProfile& qos) {
 namespace {
 
 /// s: what hands a Fast DDS reader over to a standby (it does not notice a
-/// killed writer's lease, only its participant's, 10-20 s).
+/// killed writer's lease, only its participant's: 4 s for Cyclone, 20 s for Fast DDS).
 double reference_deadline(const QosTiming& timing) {
   return std::min(timing.deadline_periods, timing.reference_deadline_periods) * timing.ts;
 }
