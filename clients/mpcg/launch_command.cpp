@@ -174,7 +174,14 @@ class Launch {
                                         config_};
     if (o_.process.vehicle_partitions)
       controller.insert(controller.end(), {"--vehicle", o_.vehicle});
-    start("guidance_server", {(bin_dir() / "guidance_server").string()}, o_.dds_guidance);
+    // Lock-step: the server answers only while the controller and the
+    // recorder read its references, so a pair that matches late pauses the
+    // run instead of leaving the record without them.
+    std::vector<std::string> server{(bin_dir() / "guidance_server").string()};
+    if (o_.process.lockstep) {
+      server.insert(server.end(), {"--wait-readers", "2", "--wait-vehicle", o_.vehicle});
+    }
+    start("guidance_server", server, o_.dds_guidance);
     start("low_level_controller", controller, o_.dds_controller);
     start("recorder", record_argv({"--vehicle", o_.vehicle}), o_.dds_recorder);
     start("vehicle_sim",

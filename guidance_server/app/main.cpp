@@ -103,6 +103,14 @@ int main(int argc, char** argv) {
                  "strongest live server's, a weaker one is a hot standby (docs/reliability.md)")
       ->check(process::in_range(0.0, static_cast<double>(dds::kMaxOwnershipStrength), ""))
       ->capture_default_str();
+  app.add_option("--wait-readers", options.wait_readers,
+                 "--lockstep: answer a vehicle's NavState only while its reference writer has "
+                 "at least this many readers (mpcg launch: the controller and the recorder), so "
+                 "a reader that matches late pauses the loop instead of missing samples")
+      ->check(process::in_range(0.0, 1000.0, ""))
+      ->capture_default_str();
+  app.add_option("--wait-vehicle", options.wait_vehicle,
+                 "--wait-readers applies to this vehicle id only (default: every vehicle)");
   app.add_option("--namespace", options.namespaces,
                  "--ros2: a vehicle namespace to serve (repeatable; the vehicle id)");
   app.add_option("--frame-id", options.frame_id, "--ros2: the map frame of odometry and paths")

@@ -95,7 +95,7 @@ class GuidanceServer {
           write(ref);
         }
         if (state_file_.enabled())
-          state_file_.save(service_.progress());  // once a Ts: a leg switch is on disk within one
+          state_file_.save(service_.progress(), now);  // once a Ts: a leg switch within one
       }
       if (status_.due()) watch_peers();
       publish_status(false);
@@ -131,10 +131,32 @@ class GuidanceServer {
   }
   void on_nav_state(msg::NavState nav) {
     if (!serves(nav.vehicle_id) || !to_local_frame(nav)) return;
+    if (!readers_ready(nav.vehicle_id)) return;  // vehicle_sim sends it again
     if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
       write_estimate(nav.vehicle_id);
       write(*ref);
     }
+  }
+
+  /// Lock-step with --wait-readers: whether the vehicle's reference writer
+  /// has its readers. A reader that matches late (a secure pair recovered
+  /// by recreating a participant, docs/security.md) then pauses the loop
+  /// rather than missing the references meanwhile. Logged as it changes.
+  bool readers_ready(const std::string& vehicle_id) {
+    if (!options_.process.lockstep || options_.wait_readers == 0) return true;
+    if (!options_.wait_vehicle.empty() && vehicle_id != options_.wait_vehicle) return true;
+    const std::uint32_t matched = references_for(vehicle_id).matched_readers();
+    const bool ready = matched >= options_.wait_readers;
+    if (ready != readers_ready_) {
+      if (ready) {
+        spdlog::info("guidance_server: {} reference readers: answering NavState", matched);
+      } else {
+        spdlog::warn("guidance_server: {} of {} reference readers: NavState waits (--wait-readers)",
+                     matched, options_.wait_readers);
+      }
+      readers_ready_ = ready;
+    }
+    return ready;
   }
 
   /// The readers of the inputs: in "*" under --vehicle-partitions for a
@@ -407,6 +429,7 @@ class GuidanceServer {
   dds::Writer<msg::CurrentEstimate> estimates_;
   process::StatusPublisher status_;
   StateFile state_file_;
+  bool readers_ready_ = true;  // as last logged (readers_ready)
   process::Wakeup wakeup_;
   navigation::NavFrame frame_{options_.nav_frame};
   std::uint64_t frame_rejections_ = 0;

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -55,11 +56,24 @@ std::vector<guidance_service::VehicleProgress> read_state_file(const std::string
 StateFile::StateFile(std::string file, std::vector<guidance_service::VehicleProgress> known)
     : file_(std::move(file)), saved_(std::move(known)) {}
 
-void StateFile::save(const std::vector<guidance_service::VehicleProgress>& progress) {
+namespace {
+
+bool same_legs(const std::vector<guidance_service::VehicleProgress>& a,
+               const std::vector<guidance_service::VehicleProgress>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const auto& x, const auto& y) { return x.same_leg(y); });
+}
+
+}  // namespace
+
+void StateFile::save(const std::vector<guidance_service::VehicleProgress>& progress, double now) {
   if (file_.empty() || progress == saved_) return;
+  // A leg switch at once; d_int and the estimate (new every sample) once a second.
+  if (same_legs(progress, saved_) && now - saved_at_ < kLawStateInterval) return;
   try {
     write_file_atomically(file_, guidance_service::progress_text(progress));
     saved_ = progress;
+    saved_at_ = now;
     failed_ = false;
   } catch (const std::exception& error) {
     if (!failed_) spdlog::error("guidance_server: --state-file not written: {}", error.what());

@@ -41,6 +41,10 @@ struct ServerOptions {
   /// estimates (hot standby, docs/reliability.md): the controllers take the
   /// strongest live server's. Native topics only.
   long strength = 0;
+  /// --wait-readers: lock-step only, a NavState is answered only while the
+  /// vehicle's reference writer has this many matched readers (0: always).
+  unsigned wait_readers = 0;
+  std::string wait_vehicle;  ///< --wait-vehicle: the vehicle it applies to; "" every one
 
   // The ROS 2 profile (--ros2, docs/ros2.md).
   std::vector<std::string> namespaces;  ///< the vehicles served, normalized
@@ -62,18 +66,23 @@ guidance_service::GuidanceServiceOptions service_options(const ServerOptions& op
 /// mpcg::InputError naming "state-file" for a file that is not one.
 std::vector<guidance_service::VehicleProgress> read_state_file(const std::string& file);
 
-/// Keeps --state-file up to date: rewrites it (atomically) when the
-/// progress changed since the last write.
+/// Keeps --state-file up to date: rewrites it (atomically) when a vehicle's
+/// leg changed since the last write, and when only the law state (d_int, the
+/// current estimate) did, at most once per kLawStateInterval.
 class StateFile {
  public:
   explicit StateFile(std::string file, std::vector<guidance_service::VehicleProgress> known = {});
   /// Whether there is a file to keep (--state-file given).
   bool enabled() const { return !file_.empty(); }
-  void save(const std::vector<guidance_service::VehicleProgress>& progress);
+  /// `now`: monotonic s.
+  void save(const std::vector<guidance_service::VehicleProgress>& progress, double now);
+
+  static constexpr double kLawStateInterval = 1.0;  // s
 
  private:
   std::string file_;
   std::vector<guidance_service::VehicleProgress> saved_;
+  double saved_at_ = -1e300;
   bool failed_ = false;  // logged once
 };
 

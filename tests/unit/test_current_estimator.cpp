@@ -255,6 +255,55 @@ TEST(CurrentEstimator, ResetsAfterALongGap) {
   EXPECT_EQ(estimator.estimate().rejected, 0);
 }
 
+// A restarted guidance_server's estimator resumed from its predecessor's
+// estimate (60 exact fixes, valid) 3 s later: from its first sample on it has
+// that current, valid, with the covariance grown by the random walk over the
+// 3 s (current_noise^2 x 3 on each variance; the first fix initialises the
+// position only);
+// a fresh one has the prior and no current. Not used after more than max_gap,
+// and a covariance that is none is refused naming it.
+TEST(CurrentEstimator, ResumesFromAnEarlierEstimate) {
+  const Eigen::Vector2d c(0.1414, 0.1414);
+  const double psi = deg_to_rad(45.0);
+  const double vx = 0.5 * std::cos(psi) + c.x(), vy = 0.5 * std::sin(psi) + c.y();
+  CurrentEstimator before({});
+  for (int k = 0; k <= 60; ++k) before.update({k * 1.0, vx * k, vy * k, psi, 0.5});
+  const CurrentEstimate earlier = before.estimate();
+  ASSERT_TRUE(earlier.valid);
+  ASSERT_NEAR(earlier.nu_x, c.x(), 0.02);
+
+  CurrentEstimator resumed({}), fresh({});
+  resumed.resume(earlier, 60.0);
+  const NavigationSample first{63.0, vx * 63.0, vy * 63.0, psi, 0.5};
+  const CurrentEstimate& e = resumed.update(first);
+  EXPECT_NEAR(e.nu_x, earlier.nu_x, 1e-9);  // a first fix carries no news on the current
+  EXPECT_NEAR(e.nu_y, earlier.nu_y, 1e-9);
+  const double q = resumed.settings().filter.current_noise;
+  const double grown = earlier.covariance(0, 0) + q * q * 3.0;
+  EXPECT_NEAR(e.covariance(0, 0), grown, 1e-12);
+  EXPECT_TRUE(e.valid);
+  EXPECT_EQ(e.samples, earlier.samples + 1);
+  const CurrentEstimate& f = fresh.update(first);
+  EXPECT_EQ(f.nu_x, 0.0);
+  EXPECT_DOUBLE_EQ(f.sigma_x, 0.5);  // the prior
+  EXPECT_FALSE(f.valid);
+  // It goes on converging from there.
+  for (int k = 64; k <= 70; ++k) resumed.update({k * 1.0, vx * k, vy * k, psi, 0.5});
+  EXPECT_NEAR(resumed.estimate().nu_x, c.x(), 0.02);
+  EXPECT_TRUE(resumed.estimate().valid);
+
+  CurrentEstimator late({});
+  late.resume(earlier, 60.0);
+  const CurrentEstimate& l = late.update({60.0 + 10.5, 0.0, 0.0, psi, 0.5});  // max_gap 10 s
+  EXPECT_EQ(l.nu_x, 0.0);
+  EXPECT_EQ(l.samples, 1);
+
+  CurrentEstimate bad = earlier;
+  bad.covariance(0, 1) = 1.0;  // not symmetric, not positive definite
+  EXPECT_EQ(test::field_of([&] { CurrentEstimator({}).resume(bad, 60.0); }), "resume.covariance");
+  EXPECT_EQ(test::field_of([&] { CurrentEstimator({}).resume(earlier, kNaN); }), "resume.t");
+}
+
 // Not valid before min_samples, however small the covariance.
 TEST(CurrentEstimator, NotValidBeforeMinSamples) {
   CurrentEstimatorSettings settings;

@@ -122,7 +122,7 @@ TEST(GuidanceCapacity, AClosedVehicleComesBackOnItsLegWithoutSendingItsMissionAg
   EXPECT_TRUE(service.vehicle_ids().empty());
   // Still in the progress (the state file keeps it while it is away).
   ASSERT_EQ(service.progress().size(), 1u);
-  EXPECT_EQ(service.progress()[0], (VehicleProgress{"a", 1, 2, false}));
+  EXPECT_TRUE(service.progress()[0].same_leg(VehicleProgress{"a", 1, 2, false}));
 
   // Back after 20 s at y = 1.5: the leg it was on, not the nearest line (a
   // fresh session takes line 0).

@@ -309,6 +309,55 @@ TEST(GuidanceService, ResumesOnTheLineNearestTheVehicle) {
   EXPECT_EQ(service.on_nav_state(nav_at("a", 101, 10, 5.2, 3.1), 0.0)->active_line, 0);
 }
 
+// The state file carries the MPC's d_int on the active leg: a restarted
+// server's first reference has the predecessor's d_int (a fresh one starts at
+// 0), through the file's text. A file of format 1 (the leg only) is still
+// read; a current estimate whose covariance is none is refused naming the
+// flag.
+TEST(GuidanceService, AStateFileCarriesDIntAcrossARestart) {
+  GuidanceService before;
+  before.on_mission(line_mission("a"));
+  std::uint64_t seq = 1;
+  for (; seq <= 40; ++seq) {
+    before.on_nav_state(nav_at("a", seq, 0.0625 * static_cast<double>(seq), 0.3, 0.0), 0.0);
+  }
+  const std::vector<VehicleProgress> saved = before.progress();
+  ASSERT_EQ(saved.size(), 1u);
+  EXPECT_NEAR(saved[0].stamp, 0.125 * 40, 1e-12);
+  ASSERT_GT(std::abs(saved[0].d_int), 0.1);  // 5 s at d = 0.3 m: about 1.5 m s
+  const msg::NavState next = nav_at("a", seq + 8, 0.0625 * static_cast<double>(seq + 8), 0.3, 0.0);
+
+  GuidanceService restarted;
+  restarted.resume(parse_progress(progress_text(saved), "state-file"));
+  restarted.on_mission(line_mission("a"));
+  const auto first = restarted.on_nav_state(next, 0.0);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_DOUBLE_EQ(first->d_int, saved[0].d_int);
+
+  GuidanceService fresh;
+  fresh.on_mission(line_mission("a"));
+  EXPECT_EQ(fresh.on_nav_state(next, 0.0)->d_int, 0.0);
+
+  const std::string leg_only =
+      R"({"format": "mpcg guidance_server progress 1", "vehicles": [)"
+      R"({"vehicle_id": "a", "mission_id": 1, "segment": 2, "complete": false}]})";
+  const std::vector<VehicleProgress> old = parse_progress(leg_only, "state-file");
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].segment, 2u);
+  EXPECT_EQ(old[0].stamp, 0.0);
+  EXPECT_FALSE(old[0].current.has_value());
+
+  VehicleProgress bad = saved[0];
+  bad.current = CurrentProgress{0.1, 0.1, 1e-4, 1e-4, 1e-3, 40};  // |cov_xy| > sigma_x sigma_y
+  try {
+    parse_progress(progress_text({bad}), "state-file");
+    ADD_FAILURE() << "a covariance that is none was read";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.field(), "state-file");
+    EXPECT_NE(std::string(error.what()).find("covariance"), std::string::npos) << error.what();
+  }
+}
+
 // Issue 17, item 5: an out-and-back mission, the vehicle on its way back
 // (segment 2), 1.5 m from the outbound line and 2.5 m from its own. The
 // nearest-line rule takes the outbound leg; a state file's progress keeps it
@@ -326,7 +375,7 @@ TEST(GuidanceService, AStateFileResumesTheActiveLegNotTheNearestOne) {
   ASSERT_EQ(before.on_nav_state(coming_back, 0.0)->active_line, 2);
   const std::vector<VehicleProgress> saved = before.progress();
   ASSERT_EQ(saved.size(), 1u);
-  EXPECT_EQ(saved[0], (VehicleProgress{"a", 1, 2, false}));
+  EXPECT_TRUE(saved[0].same_leg(VehicleProgress{"a", 1, 2, false}));
 
   // Through the file's text, as a restarted server reads it.
   GuidanceService restarted;

@@ -54,6 +54,26 @@ bool same_sample(const msg::NavState& a, const msg::NavState& b) {
   return a.seq == b.seq && a.stamp == b.stamp;
 }
 
+/// A previous server's law state on `progress`'s segment; nothing if its
+/// file held none (format 1: the leg only).
+std::optional<guidance::LawResume> law_state(const VehicleProgress& progress) {
+  if (progress.stamp == 0.0) return std::nullopt;
+  guidance::LawResume state;
+  state.line = progress.segment;
+  state.t = progress.stamp;
+  state.d_int = progress.d_int;
+  if (progress.current) {
+    const CurrentProgress& c = *progress.current;
+    navigation::CurrentEstimate e;
+    e.nu_x = c.nu_x;
+    e.nu_y = c.nu_y;
+    e.covariance << c.var_x, c.cov_xy, c.cov_xy, c.var_y;
+    e.samples = c.samples;
+    state.current = e;
+  }
+  return state;
+}
+
 }  // namespace
 
 VehicleSession::VehicleSession(std::string vehicle_id, const GuidanceServiceOptions& options)
@@ -71,12 +91,15 @@ bool VehicleSession::set_mission(const msg::Mission& mission, path::Path path) {
   path_ = std::move(path);
   current_line_ = 0;
   complete_ = false;
+  law_resume_.reset();
+  last_stamp_ = last_d_int_ = 0.0;
   if (resume_at_) {
     // A previous server's progress on this very mission: its segment, not
     // the nearest one.
     current_line_ = std::min(resume_at_->segment, path_->segments().size() - 1);
     complete_ = resume_at_->complete;
     start = Start::kCurrent;
+    law_resume_ = law_state(*resume_at_);
     spdlog::info("guidance: vehicle '{}': mission {} resumes on segment {}{} (state file)",
                  vehicle_id_, mission.mission_id, current_line_, complete_ ? ", complete" : "");
     resume_at_.reset();
@@ -114,7 +137,19 @@ void VehicleSession::restart_guidance(Start start) {
 
 std::optional<VehicleProgress> VehicleSession::progress() const {
   if (!mission_) return std::nullopt;
-  return VehicleProgress{vehicle_id_, mission_->mission_id, current_line_, complete_};
+  VehicleProgress p{vehicle_id_, mission_->mission_id, current_line_, complete_};
+  p.stamp = last_stamp_;
+  p.d_int = last_d_int_;
+  if (estimate_ && estimate_->samples > 0) {
+    const msg::CurrentEstimate& e = *estimate_;
+    p.current = CurrentProgress{e.nu_x,
+                                e.nu_y,
+                                e.sigma_x * e.sigma_x,
+                                e.sigma_y * e.sigma_y,
+                                e.cov_xy,
+                                static_cast<int>(e.samples)};
+  }
+  return p;
 }
 
 double VehicleSession::sample_time() const {
@@ -204,6 +239,10 @@ void VehicleSession::build_guidance(path::Point position) {
   law.current_estimator = estimator_;
   guidance_ = guidance::make_guidance(law, follower_from(*path_, mission_->switch_distance, start),
                                       mission_->surge_speed);
+  if (law_resume_) {
+    guidance_->resume(*law_resume_);
+    law_resume_.reset();
+  }
   current_line_ = start;
   if (nearest && start > 0) {
     spdlog::info(
@@ -306,6 +345,8 @@ msg::YawRateReference VehicleSession::solve(const msg::NavState& nav) {
         guidance_->step({guidance_time(nav), nav.x, nav.y, nav.psi, nav.u, nav.r});
     current_line_ = out.line;
     complete_ = out.mission_complete;
+    last_stamp_ = nav.stamp.seconds();
+    last_d_int_ = out.d_int;
     record_estimate(nav);
     if (complete_) {
       spdlog::info("guidance: vehicle '{}': mission {} complete", vehicle_id_,

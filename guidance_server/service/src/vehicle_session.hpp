@@ -86,6 +86,10 @@ class VehicleSession {
   Start next_start_ = Start::kNearest;
   bool complete_ = false;
   std::optional<VehicleProgress> resume_at_;  // for the first mission
+  std::optional<guidance::LawResume> law_resume_;  // from resume_at_, for the next build
+  // The law's state at the last answered NavState (VehicleProgress).
+  double last_stamp_ = 0.0;
+  double last_d_int_ = 0.0;
 
   // The NavState answered last: repeats get the same reference.
   std::optional<msg::NavState> last_nav_;

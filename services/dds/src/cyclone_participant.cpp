@@ -378,9 +378,10 @@ class CycloneParticipant final
   /// GUID only. So a recreated writer whose GUID is above its ghost's goes
   /// unheard there until the lease ends (lock-step runs have no deadline
   /// to pass the instance on). Cyclone draws a participant's GUID at random
-  /// (bytes 4-11); a participant that may be recreated (a peer watch) starts
-  /// with one in the upper half, and its successor is the first draw below
-  /// it. One participant at a time, as before the draws: Cyclone 0.10 is not
+  /// (bytes 4-11; under DDS Security bytes 0-5 are a hash of the identity's
+  /// subject and 6-11 random); a participant that may be recreated (a peer
+  /// watch) starts with one in the upper half, and its successor is the
+  /// first draw below it. One participant at a time, as before the draws: Cyclone 0.10 is not
   /// asked to run two secure participants of one identity side by side.
   static bool below(const dds_guid_t& a, const dds_guid_t& b) {
     return std::memcmp(a.v, b.v, sizeof a.v) < 0;  // as RTPS orders GUIDs
@@ -390,7 +391,9 @@ class CycloneParticipant final
     if (!options().peer_watch) return create_participant();
     for (int draw = 1;; ++draw) {
       const dds_entity_t made = create_participant();
-      if (made < 0 || draw == kFirstDraws || guid_of(made).v[4] >= 0x80) return made;
+      if (made < 0 || draw == kFirstDraws || guid_of(made).v[kFirstRandomByte] >= 0x80) {
+        return made;
+      }
       dds_delete(made);
     }
   }
@@ -407,6 +410,7 @@ class CycloneParticipant final
   }
 
   static constexpr int kFirstDraws = 8;
+  static constexpr int kFirstRandomByte = 6;  // random with and without DDS Security
   static constexpr int kSuccessorDraws = 16;
 
   /// A built-in topic reader, made on first use: Cyclone fills it with what

@@ -40,8 +40,10 @@ void MpcGuidance::step_on_line(const Navigation& navigation, std::optional<doubl
       d_int_ += 0.5 * *dt * (previous_d_ + out.frame.d);
     }
   } else {
-    d_int_ = 0.0;
+    // A new line starts from 0; a resumed one from the predecessor's d_int.
+    d_int_ = resume_ && resume_->line == out.line ? resume_->d_int : 0.0;
   }
+  resume_.reset();
   previous_d_ = out.frame.d;
   out.d_int = d_int_;
 
@@ -73,6 +75,11 @@ mpc::PathPreview MpcGuidance::preview(double s, double path_heading) const {
   }
   preview.curvature = path().curvature_ahead(s, preview.along_speed * settings.Tp);
   return preview;
+}
+
+void MpcGuidance::resume(const LawResume& state) {
+  resume_ = state;
+  if (estimator_ && state.current) estimator_->resume(*state.current, state.t);
 }
 
 std::optional<navigation::CurrentEstimate> MpcGuidance::current_estimate() const {

@@ -77,6 +77,7 @@ const CurrentEstimate& CurrentEstimator::update(const NavigationSample& sample) 
     ++estimate_.out_of_order;  // skipped: the last good sample stays the reference
     return estimate_;
   }
+  const bool resumed = !last_ && apply_resume(sample.t);
   if (last_ && sample.t - last_->t > settings_.max_gap) {
     filter_.reset();
     ++estimate_.resets;
@@ -93,15 +94,40 @@ const CurrentEstimate& CurrentEstimator::update(const NavigationSample& sample) 
       ++estimate_.resets;
       [[fallthrough]];
     case FixOutcome::kInitialised:
-      estimate_.samples = 0;
+      estimate_.samples = resumed ? resume_->earlier.samples : 0;
       [[fallthrough]];
     case FixOutcome::kAccepted:
       ++estimate_.samples;
       ++estimate_.accepted;
       break;
   }
+  if (resumed) resume_.reset();
   refresh();
   return estimate_;
+}
+
+void CurrentEstimator::resume(const CurrentEstimate& earlier, double t) {
+  require_finite("resume.t", t);
+  require_finite("resume.nu_x", earlier.nu_x);
+  require_finite("resume.nu_y", earlier.nu_y);
+  const Eigen::Matrix2d& c = earlier.covariance;
+  if (!c.allFinite() || c(0, 1) != c(1, 0) || c(0, 0) <= 0.0 || c.determinant() <= 0.0) {
+    throw InputError("resume.covariance", "must be symmetric positive definite");
+  }
+  resume_ = Resume{earlier, t};
+}
+
+bool CurrentEstimator::apply_resume(double t) {
+  if (!resume_) return false;
+  const double gap = t - resume_->t;
+  if (resume_->earlier.samples <= 0 || !(gap > 0.0) || gap > settings_.max_gap) {
+    resume_.reset();
+    return false;
+  }
+  const double q = settings_.filter.current_noise * settings_.filter.current_noise * gap;
+  const Eigen::Matrix2d covariance = resume_->earlier.covariance + q * Eigen::Matrix2d::Identity();
+  filter_.set_current_prior({resume_->earlier.nu_x, resume_->earlier.nu_y}, covariance);
+  return true;
 }
 
 void CurrentEstimator::refresh() {

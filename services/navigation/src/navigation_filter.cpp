@@ -43,11 +43,29 @@ void NavigationFilter::predict(double dt, double vx, double vy) {
   covariance_ = F * covariance_ * F.transpose() + Q;
 }
 
+void NavigationFilter::set_current_prior(const Eigen::Vector2d& mean,
+                                         const Eigen::Matrix2d& covariance) {
+  require_finite("filter.current_prior.x", mean.x());
+  require_finite("filter.current_prior.y", mean.y());
+  const Eigen::Matrix2d& c = covariance;
+  if (!c.allFinite() || c(0, 1) != c(1, 0) || c(0, 0) <= 0.0 || c.determinant() <= 0.0) {
+    throw InputError("filter.current_prior.covariance", "must be symmetric positive definite");
+  }
+  current_prior_ = mean;
+  current_prior_covariance_ = covariance;
+  has_current_prior_ = true;
+}
+
 void NavigationFilter::initialise(const Fix& fix) {
   state_ << fix.x, fix.y, 0.0, 0.0;
   const double qc = settings_.initial_current_sigma * settings_.initial_current_sigma;
   covariance_.setZero();
   covariance_.diagonal() << fix_variance_, fix_variance_, qc, qc;
+  if (has_current_prior_) {
+    state_.tail<2>() = current_prior_;
+    covariance_.bottomRightCorner<2, 2>() = current_prior_covariance_;
+    has_current_prior_ = false;
+  }
   initialised_ = true;
   consecutive_rejections_ = 0;
 }

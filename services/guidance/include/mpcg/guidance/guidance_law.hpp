@@ -57,6 +57,15 @@ struct GuidanceOutput {
   double solve_ms = 0.0;
 };
 
+/// What a law carries from sample to sample that a restarted
+/// guidance_server hands to the law it builds (its predecessor's state).
+struct LawResume {
+  std::size_t line = 0;                                ///< the active line the state is on
+  double t = 0.0;                                      ///< s, the sample the state is from
+  double d_int = 0.0;                                  ///< m s, on `line`
+  std::optional<navigation::CurrentEstimate> current;  ///< if it estimated one
+};
+
 class GuidanceLaw {
  public:
   virtual ~GuidanceLaw() = default;
@@ -69,6 +78,10 @@ class GuidanceLaw {
   /// The water current the law estimates, if it runs an estimator (the MPC
   /// with LawSettings::current_estimator); read by the guidance_server.
   virtual std::optional<navigation::CurrentEstimate> current_estimate() const { return {}; }
+  /// Before the first sample: go on from `state` where the law can (the MPC:
+  /// d_int if its first sample is on state.line, and the current estimate).
+  /// A law without such state ignores it.
+  virtual void resume(const LawResume& state) { (void)state; }
 };
 
 /// A law that follows a mission's lines. The base owns the leg switching and

@@ -34,6 +34,7 @@ class MpcGuidance final : public LineFollowingLaw {
   const mpc::MpcSolver& solver() const { return solver_; }
   /// The current estimate, if the law estimates one.
   std::optional<navigation::CurrentEstimate> current_estimate() const override;
+  void resume(const LawResume& state) override;
 
  private:
   void step_on_line(const Navigation& navigation, std::optional<double> dt,
@@ -46,6 +47,7 @@ class MpcGuidance final : public LineFollowingLaw {
   std::optional<navigation::CurrentEstimator> estimator_;
   double d_int_ = 0.0;
   double previous_d_ = 0.0;
+  std::optional<LawResume> resume_;  // until the first sample
 };
 
 }  // namespace mpcg::guidance

@@ -86,13 +86,30 @@ class CurrentEstimator {
   const CurrentEstimate& estimate() const { return estimate_; }
   const CurrentEstimatorSettings& settings() const { return settings_; }
 
+  /// Go on from `earlier`, another estimator's estimate at time `t` (s, the
+  /// samples' clock): a restarted guidance_server and its predecessor's. The
+  /// first sample then starts the filter from that current, its covariance
+  /// grown by the random walk over the time between, and keeps its count of
+  /// fused fixes, so a converged estimate stays valid. Not used if that
+  /// first sample is more than max_gap after `t` (as a gap resets), not
+  /// after it at all, or if `earlier` has fused no fix. Call before update().
+  void resume(const CurrentEstimate& earlier, double t);
+
  private:
   void refresh();
 
   CurrentEstimatorSettings settings_;
   NavigationFilter filter_;
+  /// Applies resume_ to the first sample (true if it was used).
+  bool apply_resume(double t);
+
   std::optional<NavigationSample> last_;
   CurrentEstimate estimate_;
+  struct Resume {
+    CurrentEstimate earlier;
+    double t = 0.0;
+  };
+  std::optional<Resume> resume_;
 };
 
 }  // namespace mpcg::navigation

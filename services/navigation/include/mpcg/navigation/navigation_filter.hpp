@@ -57,6 +57,10 @@ class NavigationFilter {
   FixOutcome update(const Fix& fix);
   /// Forget the estimate: the next fix initialises again (the counters stay).
   void reset() { initialised_ = false; }
+  /// The next initialisation (the first fix) starts the current from this
+  /// mean and covariance instead of zero and the prior; once. For a
+  /// restarted guidance_server going on from its predecessor's estimate.
+  void set_current_prior(const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance);
 
   bool initialised() const { return initialised_; }
   double x() const { return state_(0); }
@@ -76,6 +80,9 @@ class NavigationFilter {
   Eigen::Vector4d state_ = Eigen::Vector4d::Zero();
   Eigen::Matrix4d covariance_ = Eigen::Matrix4d::Zero();
   bool initialised_ = false;
+  bool has_current_prior_ = false;
+  Eigen::Vector2d current_prior_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d current_prior_covariance_ = Eigen::Matrix2d::Zero();
   int consecutive_rejections_ = 0;
   int accepted_ = 0;
   int rejected_ = 0;
