@@ -63,6 +63,10 @@ TEST(HotStandby, PrimaryKilledStandbyTakesOverWithinTwoSamples) {
   dds::QosProfile qos = participant->default_qos(dds::MessageType::kYawRateReference);
   qos.history_depth = 64;
   auto refs = participant->create_reader<msg::YawRateReference>(qos);
+  // What the controller acted on: its commands, one per reference it tracked.
+  dds::QosProfile command_qos = participant->default_qos(dds::MessageType::kActuatorCommand);
+  command_qos.history_depth = 64;
+  auto commands = participant->create_reader<msg::ActuatorCommand>(command_qos);
 
   std::vector<ChildProcess> children;
   auto start = [&](const std::string& name, const std::string& vendor,
@@ -84,6 +88,7 @@ TEST(HotStandby, PrimaryKilledStandbyTakesOverWithinTwoSamples) {
   start("vehicle", "cyclone", {bin("vehicle_sim"), "--config", config, "--wait-readers", "3"});
 
   ReferenceCount count;
+  std::map<std::uint64_t, int> tracked;  // the controller's tracking commands per seq
   std::uint64_t first = 0, killed_at = 0, last = 0;
   bool any = false;
   auto collect = [&](std::chrono::milliseconds wait) {
@@ -94,6 +99,16 @@ TEST(HotStandby, PrimaryKilledStandbyTakesOverWithinTwoSamples) {
       last = std::max(last, r.seq);
       count.add(r);
     }
+    for (const auto& c : commands.take()) {
+      if (c.mode == msg::ActuatorMode::kTracking) ++tracked[c.seq];
+    }
+  };
+  auto commanded_twice = [&](std::uint64_t from, std::uint64_t to) {
+    std::vector<std::uint64_t> seqs;
+    for (const auto& [seq, n] : tracked) {
+      if (seq >= from && seq <= to && n > 1) seqs.push_back(seq);
+    }
+    return seqs;
   };
   // Both alive for 12 s of references.
   const auto give_up = std::chrono::steady_clock::now() + 30s;
@@ -107,15 +122,19 @@ TEST(HotStandby, PrimaryKilledStandbyTakesOverWithinTwoSamples) {
   // samples and lets every lease run out, whoever serves: the check of
   // one reference per sample is then printed, not asserted.
   const bool stalled = file_text(dir / "primary.log").find("no NavState for") != std::string::npos;
-  std::printf("[ measured ] both alive: seq %llu..%llu, repeated %zu, longest gap %zu%s\n",
-              static_cast<unsigned long long>(first), static_cast<unsigned long long>(killed_at),
-              count.repeated(first, killed_at).size(), count.longest_gap(first, killed_at),
-              stalled ? " (the machine stalled: not asserted)" : "");
+  std::printf(
+      "[ measured ] both alive: seq %llu..%llu, references repeated %zu, commanded twice %zu, "
+      "longest gap %zu%s\n",
+      static_cast<unsigned long long>(first), static_cast<unsigned long long>(killed_at),
+      count.repeated(first, killed_at).size(), commanded_twice(first, killed_at).size(),
+      count.longest_gap(first, killed_at), stalled ? " (the machine stalled: not asserted)" : "");
+  // The controller acts on one reference per sample, always. (A reader may
+  // get both servers' sample of one seq when the primary's lease lapses
+  // under load, 0.2 s, and ownership goes to the standby and back: printed
+  // above; the controller drops the second.)
+  EXPECT_EQ(commanded_twice(first, killed_at), std::vector<std::uint64_t>{})
+      << "both alive: one command per sample";
   if (!stalled) {
-    // The vehicle's first seq may have both (no owner before a first
-    // sample: docs/reliability.md, section 11); every later one has one.
-    EXPECT_EQ(count.repeated(first + 1, killed_at), std::vector<std::uint64_t>{})
-        << "both alive: one reference per sample";
     EXPECT_EQ(count.longest_gap(first, killed_at), 0u);
   }
   children[primary].kill_now();

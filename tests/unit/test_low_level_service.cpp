@@ -47,6 +47,29 @@ TEST(LowLevelService, HoldsSafelyWhenReferencesStop) {
   EXPECT_EQ(service.counters().deadline_misses, 1u);
 }
 
+// Real time: two references for one seq (a hot-standby handover, both
+// servers' samples delivered) give one command, also when the second comes
+// after the next seq's; a seq far below (the vehicle restarted) is tracked.
+TEST(LowLevelService, OneCommandPerSampleWhenTwoServersAnswerIt) {
+  LowLevelService service(LowLevelServiceOptions{});
+  service.on_nav_state(nav(7), 0.0);
+  const auto first = service.on_reference(reference(7, 0.2), 0.0);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->seq, 7u);
+  EXPECT_FALSE(service.on_reference(reference(7, 0.21), 0.01).has_value());
+  const auto next = service.on_reference(reference(8, 0.1), 0.125);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->seq, 8u);
+  EXPECT_FALSE(service.on_reference(reference(7, 0.21), 0.13).has_value());  // late
+  EXPECT_EQ(service.counters().published, 2u);
+  service.on_nav_state(nav(8 + LowLevelService::kLateSeqs + 100), 0.2);
+  const auto far = service.on_reference(reference(8 + LowLevelService::kLateSeqs + 100, 0.1), 0.25);
+  ASSERT_TRUE(far.has_value());
+  const auto restarted = service.on_reference(reference(0, 0.1), 0.375);
+  ASSERT_TRUE(restarted.has_value()) << "a seq far below the last: the vehicle restarted";
+  EXPECT_EQ(restarted->seq, 0u);
+}
+
 TEST(LowLevelService, LockstepAnswersEachSeqOnceItsNavStateIsThere) {
   LowLevelServiceOptions options;
   options.lockstep = true;

@@ -62,6 +62,17 @@ std::optional<msg::ActuatorCommand> LowLevelService::on_reference(const msg::Yaw
   v.seen_reference = true;
   v.reference_time = now;
   if (!options_.lockstep) {
+    // Hot standby: at a handover of ownership a reader can get a seq it had
+    // from the other server too, even after a newer one (docs/reliability.md,
+    // section 11). One command per sample: a reference for an answered seq,
+    // or one up to kLateSeqs older, is dropped; further back the vehicle's
+    // source restarted.
+    if (v.answered && v.answered->mode != msg::ActuatorMode::kSafeHold &&
+        ref.seq <= v.answered->seq && v.answered->seq - ref.seq <= kLateSeqs) {
+      spdlog::debug("low_level_controller: vehicle '{}': reference for seq {} after {}: dropped",
+                    ref.vehicle_id, ref.seq, v.answered->seq);
+      return std::nullopt;
+    }
     v.reference = ref;
     return track(v, ref);
   }

@@ -45,9 +45,14 @@ class LowLevelService {
 
   /// A measurement; in lock-step it may complete a command (returned).
   std::optional<msg::ActuatorCommand> on_nav_state(const msg::NavState& nav, double now);
-  /// A reference; the command answering it, unless rejected or (lock-step)
-  /// still waiting for its NavState.
+  /// A reference; the command answering it, unless rejected, (lock-step)
+  /// still waiting for its NavState, or (real time) for a seq answered
+  /// already or up to kLateSeqs older (a second server's, hot standby).
   std::optional<msg::ActuatorCommand> on_reference(const msg::YawRateReference& ref, double now);
+
+  /// Seqs below the last answered one that are taken as late duplicates;
+  /// further back, as a restarted vehicle's source.
+  static constexpr std::uint64_t kLateSeqs = 16;
   /// Safe holds due at `now` (call every Ts in real time, every few ms in lock-step).
   std::vector<msg::ActuatorCommand> poll(double now);
 
