@@ -381,8 +381,8 @@ class CycloneParticipant final
   /// (bytes 4-11; under DDS Security bytes 0-5 are a hash of the identity's
   /// subject and 6-11 random); a participant that may be recreated (a peer
   /// watch) starts with one in the upper half, and its successor is the
-  /// first draw below it. One participant at a time, as before the draws: Cyclone 0.10 is not
-  /// asked to run two secure participants of one identity side by side.
+  /// first draw below it. One participant at a time: with two secure ones of
+  /// one identity side by side, Cyclone 0.10 crashed (docs/security.md).
   static bool below(const dds_guid_t& a, const dds_guid_t& b) {
     return std::memcmp(a.v, b.v, sizeof a.v) < 0;  // as RTPS orders GUIDs
   }
