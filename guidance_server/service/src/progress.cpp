@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/navigation/navigation_filter.hpp"
 
 namespace mpcg::guidance_service {
 
@@ -64,7 +65,8 @@ std::vector<VehicleProgress> parse_progress(const std::string& text, const std::
                                       finite_at(c, "var_x", field),  finite_at(c, "var_y", field),
                                       finite_at(c, "cov_xy", field), c.at("samples").get<int>()};
           const CurrentProgress& k = *p.current;
-          if (!(k.var_x > 0.0 && k.var_y > 0.0 && k.var_x * k.var_y > k.cov_xy * k.cov_xy)) {
+          if (!navigation::is_covariance(
+                  (Eigen::Matrix2d() << k.var_x, k.cov_xy, k.cov_xy, k.var_y).finished())) {
             throw InputError(field, "vehicle '" + p.vehicle_id +
                                         "': \"current\" var_x, var_y, cov_xy are not a "
                                         "covariance (positive definite)");

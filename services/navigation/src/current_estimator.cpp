@@ -110,8 +110,7 @@ void CurrentEstimator::resume(const CurrentEstimate& earlier, double t) {
   require_finite("resume.t", t);
   require_finite("resume.nu_x", earlier.nu_x);
   require_finite("resume.nu_y", earlier.nu_y);
-  const Eigen::Matrix2d& c = earlier.covariance;
-  if (!c.allFinite() || c(0, 1) != c(1, 0) || c(0, 0) <= 0.0 || c.determinant() <= 0.0) {
+  if (!is_covariance(earlier.covariance)) {
     throw InputError("resume.covariance", "must be symmetric positive definite");
   }
   resume_ = Resume{earlier, t};

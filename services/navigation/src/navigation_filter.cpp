@@ -43,12 +43,15 @@ void NavigationFilter::predict(double dt, double vx, double vy) {
   covariance_ = F * covariance_ * F.transpose() + Q;
 }
 
+bool is_covariance(const Eigen::Matrix2d& c) {
+  return c.allFinite() && c(0, 1) == c(1, 0) && c(0, 0) > 0.0 && c.determinant() > 0.0;
+}
+
 void NavigationFilter::set_current_prior(const Eigen::Vector2d& mean,
                                          const Eigen::Matrix2d& covariance) {
   require_finite("filter.current_prior.x", mean.x());
   require_finite("filter.current_prior.y", mean.y());
-  const Eigen::Matrix2d& c = covariance;
-  if (!c.allFinite() || c(0, 1) != c(1, 0) || c(0, 0) <= 0.0 || c.determinant() <= 0.0) {
+  if (!is_covariance(covariance)) {
     throw InputError("filter.current_prior.covariance", "must be symmetric positive definite");
   }
   current_prior_ = mean;

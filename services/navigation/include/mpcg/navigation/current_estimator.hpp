@@ -97,12 +97,11 @@ class CurrentEstimator {
 
  private:
   void refresh();
-
-  CurrentEstimatorSettings settings_;
-  NavigationFilter filter_;
   /// Applies resume_ to the first sample (true if it was used).
   bool apply_resume(double t);
 
+  CurrentEstimatorSettings settings_;
+  NavigationFilter filter_;
   std::optional<NavigationSample> last_;
   CurrentEstimate estimate_;
   struct Resume {

@@ -38,6 +38,9 @@ void validate(const FilterSettings& settings, const std::string& prefix = "filte
 /// (u cos psi, u sin psi), what NavigationFilter::predict takes.
 Eigen::Vector2d mean_water_velocity(double u0, double psi0, double u1, double psi1);
 
+/// Whether `c` is a 2x2 covariance: finite, symmetric, positive definite.
+bool is_covariance(const Eigen::Matrix2d& c);
+
 enum class FixOutcome { kInitialised, kAccepted, kRejected, kReinitialised };
 
 /// A 4-state Kalman filter on (x, y, c_x, c_y): position and the drift of dead
