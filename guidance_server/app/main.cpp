@@ -109,6 +109,12 @@ int main(int argc, char** argv) {
                  "a reader that matches late pauses the loop instead of missing samples")
       ->check(process::in_range(0.0, 1000.0, ""))
       ->capture_default_str();
+  app.add_option("--peer-wait", options.peer_wait,
+                 "after start, wait up to this long for another server's last reference of a "
+                 "vehicle the state file does not name before answering it, so that a late "
+                 "standby goes on with the active leg, not the nearest one [s]; 0: no wait")
+      ->check(process::in_range(0.0, 10.0, "s"))
+      ->capture_default_str();
   app.add_option("--wait-vehicle", options.wait_vehicle,
                  "--wait-readers applies to this vehicle id only (default: every vehicle)");
   app.add_option("--namespace", options.namespaces,
@@ -147,6 +153,11 @@ int main(int argc, char** argv) {
         throw InputError("strength",
                          "is for the native topics: the ROS 2 profile's cmd_vel is shared "
                          "ownership, ROS 2's default (docs/ros2.md)");
+      }
+      if (app.count("--peer-wait") > 0) {
+        throw InputError("peer-wait",
+                         "is for the native topics: the ROS 2 profile's cmd_vel carries no "
+                         "mission progress");
       }
       prepare_ros2(app, options, scenario_options);
       return guidance_server::run_ros2_server(options);

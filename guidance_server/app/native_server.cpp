@@ -58,6 +58,18 @@ class GuidanceServer {
                                        return participant_->create_writer<msg::CurrentEstimate>(
                                            owned_qos(dds::MessageType::kCurrentEstimate));
                                      })),
+        peer_references_(
+            process::optional_entity(dds::kTopicYawRateReference,
+                                     [&] {
+                                       return participant_->create_reader<msg::YawRateReference>(
+                                           peer_qos(dds::MessageType::kYawRateReference));
+                                     })),
+        peer_estimates_(
+            process::optional_entity(dds::kTopicCurrentEstimate,
+                                     [&] {
+                                       return participant_->create_reader<msg::CurrentEstimate>(
+                                           peer_qos(dds::MessageType::kCurrentEstimate));
+                                     })),
         status_(*participant_, "guidance_server"),
         state_file_(options.state_file, options.resume) {
     service_.resume(options.resume);
@@ -79,6 +91,7 @@ class GuidanceServer {
       // Staleness is judged at the time before this round's solves: a long
       // solve must not make its own vehicle look silent.
       const double round_start = process::monotonic_seconds();
+      take_peer_progress();
       if (fleet_partitions_) {
         take_from_partitions(round_start);
       } else {
@@ -131,11 +144,24 @@ class GuidanceServer {
   }
   void on_nav_state(msg::NavState nav) {
     if (!serves(nav.vehicle_id) || !to_local_frame(nav)) return;
-    if (!readers_ready(nav.vehicle_id)) return;  // vehicle_sim sends it again
+    if (!readers_ready(nav.vehicle_id)) return;       // vehicle_sim sends it again
+    if (listening_for_peers(nav.vehicle_id)) return;  // and the next one
     if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
       write_estimate(nav.vehicle_id);
       write(*ref);
     }
+  }
+
+  /// Within --peer-wait of the start, a vehicle that neither the state file
+  /// names nor another server's reference has placed yet is not answered:
+  /// such a reference (the primary's, to a late standby) comes a round trip
+  /// after discovery, often after the vehicle's first NavState.
+  bool listening_for_peers(const std::string& vehicle_id) const {
+    if (!peer_references_ || options_.peer_wait <= 0.0) return false;
+    if (process::monotonic_seconds() - started_ >= options_.peer_wait) return false;
+    if (peers_heard_.count(vehicle_id) > 0) return false;
+    return std::none_of(options_.resume.begin(), options_.resume.end(),
+                        [&](const auto& p) { return p.vehicle_id == vehicle_id; });
   }
 
   /// Lock-step with --wait-readers: whether the vehicle's reference writer
@@ -145,7 +171,10 @@ class GuidanceServer {
   bool readers_ready(const std::string& vehicle_id) {
     if (!options_.process.lockstep || options_.wait_readers == 0) return true;
     if (!options_.wait_vehicle.empty() && vehicle_id != options_.wait_vehicle) return true;
-    const std::uint32_t matched = references_for(vehicle_id).matched_readers();
+    // Our own reader of other servers' references matches our writer too.
+    const std::uint32_t own = peer_references_ ? 1 : 0;
+    const std::uint32_t all = references_for(vehicle_id).matched_readers();
+    const std::uint32_t matched = all > own ? all - own : 0;
     const bool ready = matched >= options_.wait_readers;
     if (ready != readers_ready_) {
       if (ready) {
@@ -271,11 +300,39 @@ class GuidanceServer {
     }
   }
 
-  /// A per-vehicle stream of this server: exclusive ownership, --strength.
+  /// A per-vehicle stream of this server: exclusive ownership, --strength;
+  /// transient-local, so a server that starts late (a standby, a restart
+  /// beside one) hears each vehicle's last reference at once. The
+  /// controllers' readers stay volatile: an old reference is never theirs.
   dds::QosProfile owned_qos(dds::MessageType type) const {
     dds::QosProfile qos = process::stream_qos(*participant_, type, options_.process.lockstep);
     qos.ownership_strength = options_.strength;
+    qos.durability = dds::Durability::kTransientLocal;
     return qos;
+  }
+
+  /// The reader of other servers' progress: their streams' last sample per
+  /// vehicle, with their history (transient-local).
+  dds::QosProfile peer_qos(dds::MessageType type) const {
+    dds::QosProfile qos = input_qos(type);
+    qos.durability = dds::Durability::kTransientLocal;
+    qos.history_depth = 1;
+    qos.deadline = 0.0;  // no server may be answering: not a fault here
+    return qos;
+  }
+
+  /// Other servers' references and estimates: where a session that has
+  /// answered nothing yet starts (GuidanceService::on_peer_reference).
+  void take_peer_progress() {
+    if (peer_estimates_) {
+      for (const msg::CurrentEstimate& e : peer_estimates_.take()) service_.on_peer_estimate(e);
+    }
+    if (!peer_references_) return;
+    for (const msg::YawRateReference& ref : peer_references_.take()) {
+      if (serves(ref.vehicle_id) && service_.on_peer_reference(ref)) {
+        peers_heard_.insert(ref.vehicle_id);
+      }
+    }
   }
 
   /// Once a second: the other servers' reference writers; a change of role
@@ -427,9 +484,13 @@ class GuidanceServer {
   dds::Reader<msg::NavState> navs_;
   dds::Writer<msg::YawRateReference> references_;
   dds::Writer<msg::CurrentEstimate> estimates_;
+  dds::Reader<msg::YawRateReference> peer_references_;  // empty if not permitted
+  dds::Reader<msg::CurrentEstimate> peer_estimates_;
   process::StatusPublisher status_;
   StateFile state_file_;
   bool readers_ready_ = true;  // as last logged (readers_ready)
+  const double started_ = process::monotonic_seconds();
+  std::set<std::string> peers_heard_;  // vehicles another server's reference placed
   process::Wakeup wakeup_;
   navigation::NavFrame frame_{options_.nav_frame};
   std::uint64_t frame_rejections_ = 0;

@@ -9,14 +9,16 @@
 # test_system_ros2.cpp uses the fixed domains 206..208.
 # test_system_recording.cpp uses the fixed domains 217..218 and 232.
 # test_system_nav_frames.cpp uses the fixed domains 227 and 231.
-# test_system_standby.cpp uses the fixed domain 224.
+# test_system_standby.cpp uses the fixed domain 224, test_system_late_standby.cpp
+# 106 and 107.
 # test_system_nav_feeder.cpp uses the fixed domain 219 (the fixed ones stay clear of
 # the bases 10..89 above, which another build tree may pick).
 add_executable(test_system test_system_lockstep.cpp test_system_faults.cpp
                            test_system_vehicle_faults.cpp test_system_fault_proxy.cpp
                            test_system_arcs.cpp test_system_ros2.cpp
                            test_system_recording.cpp test_system_nav_frames.cpp
-                           test_system_nav_feeder.cpp test_system_standby.cpp)
+                           test_system_nav_feeder.cpp test_system_standby.cpp
+                           test_system_late_standby.cpp)
 target_link_libraries(test_system PRIVATE mpcg_process nlohmann_json::nlohmann_json
                                           GTest::gtest_main)
 string(MD5 build_hash "${PROJECT_BINARY_DIR}")

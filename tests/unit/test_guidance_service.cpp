@@ -395,6 +395,111 @@ TEST(GuidanceService, AStateFileResumesTheActiveLegNotTheNearestOne) {
   EXPECT_EQ(idle->solver_status, msg::SolverStatus::kIdle);
 }
 
+// Issue 17, item 5 for a server that starts late (a standby, or a restart
+// beside one): another server's last reference (transient-local) says where
+// the vehicle is in its mission. Heard before the mission or after it, as
+// long as the session has answered nothing, it is where the session starts:
+// the way back, not the nearest (outbound) line, and that server's d_int.
+// After the first answer the session computes its own.
+TEST(GuidanceService, AnotherServersReferenceIsWhereALateServerStarts) {
+  const std::vector<msg::Point2> out_and_back = {{0, 0}, {50, 0}, {50, 4}, {0, 4}};
+  GuidanceService primary;
+  primary.resume({{"a", 1, 2, false}});
+  primary.on_mission(line_mission("a", out_and_back));
+  std::optional<msg::YawRateReference> heard;
+  for (std::uint64_t seq = 500; seq < 540; ++seq) {
+    heard =
+        primary.on_nav_state(nav_at("a", seq, 30.0 - 0.0625 * double(seq - 500), 1.5, 3.14), 0.0);
+  }
+  ASSERT_TRUE(heard.has_value());
+  ASSERT_EQ(heard->active_line, 2);
+  ASSERT_GT(std::abs(heard->d_int), 1.0);  // 5 s at 2.5 m from the line
+  const msg::NavState next = nav_at("a", 541, 27.4, 1.5, 3.14);
+
+  GuidanceService fresh;
+  fresh.on_mission(line_mission("a", out_and_back));
+  EXPECT_EQ(fresh.on_nav_state(next, 0.0)->active_line, 0) << "the nearest line, wrongly";
+
+  GuidanceService before_mission;
+  EXPECT_TRUE(before_mission.on_peer_reference(*heard));
+  before_mission.on_mission(line_mission("a", out_and_back));
+  const auto first = before_mission.on_nav_state(next, 0.0);
+  EXPECT_EQ(first->active_line, 2);
+  EXPECT_DOUBLE_EQ(first->d_int, heard->d_int);
+
+  GuidanceService after_mission;
+  after_mission.on_mission(line_mission("a", out_and_back));
+  EXPECT_TRUE(after_mission.on_peer_reference(*heard));
+  EXPECT_EQ(after_mission.on_nav_state(next, 0.0)->active_line, 2);
+  // Answered: a later reference of another leg (or its own, echoed) is not taken.
+  msg::YawRateReference outbound = *heard;
+  outbound.active_line = 0;
+  outbound.stamp = next.stamp;
+  EXPECT_FALSE(after_mission.on_peer_reference(outbound));
+  EXPECT_EQ(after_mission.on_nav_state(nav_at("a", 542, 27.34, 1.5, 3.14), 0.0)->active_line, 2);
+
+  // Another mission's reference is not this mission's progress; a state
+  // file newer than the reference wins, an older one loses.
+  GuidanceService other_mission;
+  msg::YawRateReference foreign = *heard;
+  foreign.mission_id = 7;
+  other_mission.on_peer_reference(foreign);
+  other_mission.on_mission(line_mission("a", out_and_back));
+  EXPECT_EQ(other_mission.on_nav_state(next, 0.0)->active_line, 0);
+  VehicleProgress newer{"a", 1, 1, false};
+  newer.stamp = heard->stamp.seconds() + 1.0;
+  GuidanceService newer_file;
+  newer_file.resume({newer});
+  EXPECT_FALSE(newer_file.on_peer_reference(*heard));
+  newer_file.on_mission(line_mission("a", out_and_back));
+  EXPECT_EQ(newer_file.on_nav_state(next, 0.0)->active_line, 1);
+  VehicleProgress older = newer;
+  older.stamp = heard->stamp.seconds() - 1.0;
+  GuidanceService older_file;
+  older_file.resume({older});
+  EXPECT_TRUE(older_file.on_peer_reference(*heard));
+  older_file.on_mission(line_mission("a", out_and_back));
+  EXPECT_EQ(older_file.on_nav_state(next, 0.0)->active_line, 2);
+}
+
+// The other server's current estimate comes with its reference: the late
+// server's estimator goes on from it (its fix count carried), not from none.
+TEST(GuidanceService, AnotherServersEstimateIsTheLateServersPrior) {
+  GuidanceServiceOptions options;
+  options.estimator_defaults = navigation::CurrentEstimatorSettings{};
+  GuidanceService primary(options);
+  primary.on_mission(line_mission("a"));
+  std::optional<msg::YawRateReference> heard;
+  for (std::uint64_t seq = 1; seq <= 80; ++seq) {
+    heard = primary.on_nav_state(nav_at("a", seq, 0.0625 * double(seq), 0.3, 0.0), 0.0);
+  }
+  const std::optional<msg::CurrentEstimate> estimate = primary.current_estimate("a");
+  ASSERT_TRUE(heard && estimate);
+  ASSERT_GT(estimate->samples, 10);
+  const msg::NavState next = nav_at("a", 81, 0.0625 * 81, 0.3, 0.0);
+
+  GuidanceService late(options);
+  late.on_peer_estimate(*estimate);
+  ASSERT_TRUE(late.on_peer_reference(*heard));
+  late.on_mission(line_mission("a"));
+  ASSERT_TRUE(late.on_nav_state(next, 0.0).has_value());
+  EXPECT_EQ(late.current_estimate("a")->samples, estimate->samples + 1);
+
+  GuidanceService fresh(options);
+  fresh.on_mission(line_mission("a"));
+  fresh.on_nav_state(next, 0.0);
+  EXPECT_EQ(fresh.current_estimate("a")->samples, 1);
+
+  msg::CurrentEstimate bad = *estimate;
+  bad.cov_xy = 10.0 * bad.sigma_x * bad.sigma_y + 1.0;  // no covariance
+  GuidanceService refused(options);
+  refused.on_peer_estimate(bad);
+  refused.on_peer_reference(*heard);
+  refused.on_mission(line_mission("a"));
+  refused.on_nav_state(next, 0.0);
+  EXPECT_EQ(refused.current_estimate("a")->samples, 1);
+}
+
 TEST(GuidanceService, ABadStateFileIsNamed) {
   for (const char* text : {"", "{}", "{\"format\": \"other\"}",
                            "{\"format\": \"mpcg guidance_server progress 1\", \"vehicles\": "

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/navigation/navigation_filter.hpp"
 #include "vehicle_session.hpp"
 
 namespace mpcg::guidance_service {
@@ -376,6 +377,59 @@ std::vector<VehicleProgress> GuidanceService::progress() const {
 
 void GuidanceService::resume(const std::vector<VehicleProgress>& progress) {
   for (const VehicleProgress& p : progress) resume_[p.vehicle_id] = p;
+}
+
+bool GuidanceService::on_peer_reference(const msg::YawRateReference& ref) {
+  if (ref.active_line < 0 || !std::isfinite(ref.d_int) || !std::isfinite(ref.stamp.seconds())) {
+    return false;
+  }
+  VehicleProgress peer{ref.vehicle_id, ref.mission_id, static_cast<std::size_t>(ref.active_line),
+                       ref.mission_complete};
+  peer.stamp = ref.stamp.seconds();
+  peer.d_int = ref.d_int;
+  peer.from_peer = true;
+  const auto estimate = peer_estimates_.find(ref.vehicle_id);
+  if (estimate != peer_estimates_.end() && estimate->second.mission_id == ref.mission_id) {
+    const msg::CurrentEstimate& e = estimate->second;
+    peer.current = CurrentProgress{e.nu_x,
+                                   e.nu_y,
+                                   e.sigma_x * e.sigma_x,
+                                   e.sigma_y * e.sigma_y,
+                                   e.cov_xy,
+                                   static_cast<int>(e.samples)};
+  }
+  const auto session = sessions_.find(ref.vehicle_id);
+  if (session != sessions_.end()) return session->second->adopt(peer);
+  if (closed_.count(ref.vehicle_id) > 0) return false;  // its own progress is kept
+  const auto known = resume_.find(ref.vehicle_id);
+  if (known == resume_.end()) {
+    if (resume_.size() >= options_.max_vehicles) return false;
+    resume_.emplace(ref.vehicle_id, peer);
+    return true;
+  }
+  if (known->second.stamp >= peer.stamp) return false;
+  known->second = peer;
+  return true;
+}
+
+void GuidanceService::on_peer_estimate(const msg::CurrentEstimate& estimate) {
+  const auto session = sessions_.find(estimate.vehicle_id);
+  if (session != sessions_.end() && session->second->answered()) {
+    peer_estimates_.erase(estimate.vehicle_id);
+    return;
+  }
+  Eigen::Matrix2d covariance;
+  covariance << estimate.sigma_x * estimate.sigma_x, estimate.cov_xy, estimate.cov_xy,
+      estimate.sigma_y * estimate.sigma_y;
+  if (!navigation::is_covariance(covariance) || !std::isfinite(estimate.nu_x) ||
+      !std::isfinite(estimate.nu_y)) {
+    return;
+  }
+  if (peer_estimates_.size() >= options_.max_vehicles &&
+      peer_estimates_.count(estimate.vehicle_id) == 0) {
+    return;
+  }
+  peer_estimates_[estimate.vehicle_id] = estimate;
 }
 
 bool GuidanceService::degraded() const {

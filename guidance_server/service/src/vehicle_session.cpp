@@ -92,22 +92,39 @@ bool VehicleSession::set_mission(const msg::Mission& mission, path::Path path) {
   current_line_ = 0;
   complete_ = false;
   law_resume_.reset();
-  last_stamp_ = last_d_int_ = 0.0;
-  if (resume_at_) {
+  last_stamp_ = last_d_int_ = start_stamp_ = 0.0;
+  restart_guidance(start);
+  if (resume_at_ && resume_at_->mission_id == mission.mission_id) {
     // A previous server's progress on this very mission: its segment, not
     // the nearest one.
-    current_line_ = std::min(resume_at_->segment, path_->segments().size() - 1);
-    complete_ = resume_at_->complete;
-    start = Start::kCurrent;
-    law_resume_ = law_state(*resume_at_);
-    spdlog::info("guidance: vehicle '{}': mission {} resumes on segment {}{} (state file)",
-                 vehicle_id_, mission.mission_id, current_line_, complete_ ? ", complete" : "");
-    resume_at_.reset();
+    start_from(*resume_at_, resume_at_->from_peer ? "another server's reference" : "state file");
   }
-  restart_guidance(start);
+  resume_at_.reset();  // only the first mission may be the one it was on
   spdlog::info("guidance: vehicle '{}': mission {} with {} segments (turn radius {} m) at {} m/s",
                vehicle_id_, mission.mission_id, path_->segments().size(), mission.turn_radius,
                mission.surge_speed);
+  return true;
+}
+
+void VehicleSession::start_from(const VehicleProgress& progress, const char* source) {
+  current_line_ = std::min(progress.segment, path_->segments().size() - 1);
+  complete_ = progress.complete;
+  law_resume_ = law_state(progress);
+  start_stamp_ = progress.stamp;
+  restart_guidance(Start::kCurrent);
+  spdlog::info("guidance: vehicle '{}': mission {} resumes on segment {}{} ({})", vehicle_id_,
+               mission_->mission_id, current_line_, complete_ ? ", complete" : "", source);
+}
+
+bool VehicleSession::adopt(const VehicleProgress& peer) {
+  if (answered()) return false;
+  if (!mission_) {
+    if (resume_at_ && resume_at_->stamp >= peer.stamp) return false;
+    resume_at_ = peer;
+    return true;
+  }
+  if (peer.mission_id != mission_->mission_id || peer.stamp <= start_stamp_) return false;
+  start_from(peer, "another server's reference");
   return true;
 }
 

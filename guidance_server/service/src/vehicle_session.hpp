@@ -29,6 +29,13 @@ class VehicleSession {
   /// The next set_mission (the first) goes on from `progress` (a previous
   /// server's state file) instead of the nearest line.
   void resume_at(const VehicleProgress& progress) { resume_at_ = progress; }
+  /// Another server's progress on this vehicle (its last reference): taken
+  /// while this session has answered no NavState, if it is on the
+  /// session's mission and newer than what the session starts from. After
+  /// the first answer the session computes its own. True if taken.
+  bool adopt(const VehicleProgress& peer);
+  /// Whether the session has answered a NavState.
+  bool answered() const { return newest_seq_.has_value(); }
   /// Where the vehicle is in its mission; nothing without one.
   std::optional<VehicleProgress> progress() const;
   const std::optional<msg::Mission>& mission() const { return mission_; }
@@ -69,6 +76,9 @@ class VehicleSession {
   msg::YawRateReference solve(const msg::NavState& nav);
   msg::YawRateReference safe_reference(const msg::NavState& nav, msg::SolverStatus status) const;
   void restart_guidance(Start start);
+  /// Goes on from `progress` on the current mission (its segment, its law
+  /// state), logged with where it came from.
+  void start_from(const VehicleProgress& progress, const char* source);
   void record_estimate(const msg::NavState& nav);
   double sample_time() const;
   double guidance_time(const msg::NavState& nav);
@@ -85,8 +95,9 @@ class VehicleSession {
   std::size_t current_line_ = 0;  // the active segment of path_
   Start next_start_ = Start::kNearest;
   bool complete_ = false;
-  std::optional<VehicleProgress> resume_at_;  // for the first mission
+  std::optional<VehicleProgress> resume_at_;       // for the first mission
   std::optional<guidance::LawResume> law_resume_;  // from resume_at_, for the next build
+  double start_stamp_ = 0.0;  // the stamp of the progress it starts from (0: none)
   // The law's state at the last answered NavState (VehicleProgress).
   double last_stamp_ = 0.0;
   double last_d_int_ = 0.0;

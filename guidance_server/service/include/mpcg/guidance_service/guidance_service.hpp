@@ -185,6 +185,20 @@ class GuidanceService {
   /// What a previous server had (its state file): a vehicle's first mission
   /// with the mission id named goes on from that segment.
   void resume(const std::vector<VehicleProgress>& progress);
+  /// Another guidance_server's reference (a standby's, or the primary's
+  /// when this server is a late standby; the topic is transient-local, so
+  /// a server that starts late hears each vehicle's last one at once). Its
+  /// mission id, active segment, completion and d_int are where this
+  /// server's session starts, in place of the nearest line or an older
+  /// state file, until the session has answered a NavState; from then on it
+  /// computes its own, as a standby computes the same from the same inputs.
+  /// True if taken. Ours (the same participant hears them) always come
+  /// after our first answer, so they are never taken.
+  bool on_peer_reference(const msg::YawRateReference& ref);
+  /// Another server's current estimate: the estimator's prior in the
+  /// progress on_peer_reference takes on the same mission.
+  void on_peer_estimate(const msg::CurrentEstimate& estimate);
+
   /// Whether any vehicle is on a fallback right now (stale nav, failed solve).
   bool degraded() const;
 
@@ -210,6 +224,8 @@ class GuidanceService {
   GuidanceServiceOptions options_;
   std::map<std::string, std::unique_ptr<VehicleSession>> sessions_;
   std::map<std::string, VehicleProgress> resume_;  // by vehicle id, until its first mission
+  // Other servers' latest estimate, by vehicle id (at most max_vehicles).
+  std::map<std::string, msg::CurrentEstimate> peer_estimates_;
   // A closed session: what its vehicle's return needs.
   struct ClosedSession {
     msg::Mission mission;

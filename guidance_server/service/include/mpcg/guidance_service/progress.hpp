@@ -44,6 +44,9 @@ struct VehicleProgress {
   double stamp = 0.0;
   double d_int = 0.0;  ///< m s
   std::optional<CurrentProgress> current;
+  /// Heard from another server's reference rather than read from a state
+  /// file (for the log only; not saved).
+  bool from_peer = false;
 
   /// The same mission and leg (what must reach the disk at once).
   bool same_leg(const VehicleProgress& other) const {
