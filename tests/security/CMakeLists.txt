@@ -2,7 +2,8 @@
 # CA is made at test time by scripts/make-test-ca.sh into the build tree (a
 # ctest fixture every test requires); nothing generated is committed.
 # Domains 200-214: 200-201 secure lock-step runs with probes, 202-203
-# cross-vendor runs, 204-205 handshake direction; 104 the provoked stall;
+# cross-vendor runs, 204-205 handshake direction, 209 a tie of two secure
+# Fast DDS servers; 104 the provoked stall;
 # 2, 3, 138 the per-vehicle partitions (test_security_partitions.cpp).
 set(security_ca ${PROJECT_BINARY_DIR}/tests/security-ca)
 add_test(NAME security.make_ca

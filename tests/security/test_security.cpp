@@ -2,7 +2,7 @@
 // secure lock-step runs that complete the lawnmower while intruders on the
 // same domain get nothing in and nothing out, cross-vendor secure runs, and
 // the cross-vendor handshake direction (the trap of dds-interop.md).
-// Domains 200-205 (CMakeLists.txt).
+// Domains 200-205 and 209 (CMakeLists.txt).
 #include <gtest/gtest.h>
 #include <openssl/evp.h>
 #include <openssl/pem.h>
@@ -292,6 +292,43 @@ INSTANTIATE_TEST_SUITE_P(
         CrossCase{"guidance_fastdds", 202, {"--dds", "cyclone", "--dds-guidance", "fastdds"}},
         CrossCase{"guidance_cyclone", 203, {"--dds", "fastdds", "--dds-guidance", "cyclone"}}),
     [](const auto& param) { return std::string(param.param.name); });
+
+// ------------------------------------------------------------ ownership
+
+// Two secure Fast DDS guidance servers of one strength (an operator's
+// mistake): both warn of the tie, and so does a secure Fast DDS monitor.
+// Each writer's strength travels in discovery under DDS Security too.
+// Domain 209.
+TEST(SecureOwnership, ATieOfTwoFastDdsServersIsWarnedByBothAndByTheMonitor) {
+  const fs::path dir = scratch("secure-tie");
+  auto secure = [&](std::vector<std::string> argv) {
+    argv.insert(argv.end(), {"--dds", "fastdds", "--domain", "209", "--secure", kCa.string()});
+    return argv;
+  };
+  std::vector<process::ChildProcess> servers;
+  for (const std::string name : {"first", "second"}) {
+    servers.emplace_back(name, secure({bin("guidance_server"), "--strength", "5"}),
+                         (dir / (name + ".log")).string());
+  }
+  process::ChildProcess monitor("monitor",
+                                secure({bin("mpcg"), "monitor", "--json", "--duration", "6"}),
+                                (dir / "monitor.log").string());
+  const std::optional<int> monitored = monitor.wait_for(40s);
+  ASSERT_TRUE(monitored.has_value()) << "the monitor did not end";
+  EXPECT_EQ(*monitored, 0) << file_text(dir / "monitor.log");
+  const std::string seen = file_text(dir / "monitor.log");
+  EXPECT_NE(seen.find(R"("event":"ownership_tie")"), std::string::npos) << seen;
+  EXPECT_NE(seen.find(R"("strength":5)"), std::string::npos) << seen;
+  EXPECT_NE(seen.find(R"("writers":2)"), std::string::npos) << seen;
+  for (const std::string name : {"first", "second"}) {
+    const std::string log = file_text(dir / (name + ".log"));
+    EXPECT_NE(log.find("publish references at the same strength 5"), std::string::npos)
+        << name << ":\n"
+        << log;
+  }
+  for (process::ChildProcess& server : servers) EXPECT_EQ(server.stop(10s), 0);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
 
 /// The Cyclone and Fast DDS sides of a secure pair in this process, each
 /// with the certificate of `*_cert_vendor` ("cyclone" or "fastdds"-ordered).

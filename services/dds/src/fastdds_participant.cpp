@@ -321,13 +321,11 @@ class FastDdsParticipant final
           free_participant_index(domain_id, options.interface_address);
     }
     if (options.explicit_network()) apply_explicit_network(options, domain_id, qos);
-    // The listener only hears discovery (no status of any entity). Not
-    // under DDS Security: with a participant listener set, a secure Fast
-    // DDS 2.9 participant's endpoints did not match (SecureCrossVendor), so
-    // discovered_writers() is empty there.
+    // The listener only hears discovery (no status of any entity): the
+    // other writers' ownership strengths (discovered_writers()), with and
+    // without DDS Security.
     participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,
-                                               options.security.enabled() ? nullptr : &discovery_,
-                                               fdds::StatusMask::none());
+                                               &discovery_, fdds::StatusMask::none());
     if (participant_ == nullptr) {
       fail("cannot create a participant on domain " + std::to_string(domain_id));
     }
