@@ -110,9 +110,10 @@ int main(int argc, char** argv) {
       ->check(process::in_range(0.0, 1000.0, ""))
       ->capture_default_str();
   app.add_option("--peer-wait", options.peer_wait,
-                 "after start, wait up to this long for another server's last reference of a "
-                 "vehicle the state file does not name before answering it, so that a late "
-                 "standby goes on with the active leg, not the nearest one [s]; 0: no wait")
+                 "after start, while another guidance server is discovered, wait up to this "
+                 "long for its last reference of a vehicle the state file does not name before "
+                 "answering it, so that a late standby goes on with the active leg, not the "
+                 "nearest one [s]; 0: no wait")
       ->check(process::in_range(0.0, 10.0, "s"))
       ->capture_default_str();
   app.add_option("--wait-vehicle", options.wait_vehicle,

@@ -152,16 +152,20 @@ class GuidanceServer {
     }
   }
 
-  /// Within --peer-wait of the start, a vehicle that neither the state file
-  /// names nor another server's reference has placed yet is not answered:
-  /// such a reference (the primary's, to a late standby) comes a round trip
-  /// after discovery, often after the vehicle's first NavState.
-  bool listening_for_peers(const std::string& vehicle_id) const {
+  /// Within --peer-wait of the start, while discovery shows another
+  /// server's reference writer, a vehicle that neither the state file names
+  /// nor that server's reference has placed yet is not answered: the
+  /// reference (the primary's, to a late standby) comes a round trip after
+  /// discovery, often after the vehicle's first NavState. A server alone
+  /// answers the first sample.
+  bool listening_for_peers(const std::string& vehicle_id) {
     if (!peer_references_ || options_.peer_wait <= 0.0) return false;
     if (process::monotonic_seconds() - started_ >= options_.peer_wait) return false;
     if (peers_heard_.count(vehicle_id) > 0) return false;
-    return std::none_of(options_.resume.begin(), options_.resume.end(),
-                        [&](const auto& p) { return p.vehicle_id == vehicle_id; });
+    const bool in_state_file =
+        std::any_of(options_.resume.begin(), options_.resume.end(),
+                    [&](const auto& p) { return p.vehicle_id == vehicle_id; });
+    return !in_state_file && !participant_->discovered_writers(dds::kTopicYawRateReference).empty();
   }
 
   /// Lock-step with --wait-readers: whether the vehicle's reference writer

@@ -45,10 +45,11 @@ struct ServerOptions {
   /// vehicle's reference writer has this many matched readers (0: always).
   unsigned wait_readers = 0;
   std::string wait_vehicle;  ///< --wait-vehicle: the vehicle it applies to; "" every one
-  /// --peer-wait: s after start during which a vehicle the state file does
-  /// not name is not answered until another server's reference for it is
-  /// heard (transient-local, a round trip after discovery): a late standby
-  /// or a restart beside one goes on with the active leg. 0: no wait.
+  /// --peer-wait: s after start during which, while discovery shows another
+  /// server, a vehicle the state file does not name is not answered until
+  /// that server's reference for it is heard (transient-local, a round trip
+  /// after discovery): a late standby or a restart beside one goes on with
+  /// the active leg. 0: no wait.
   double peer_wait = 1.0;
 
   // The ROS 2 profile (--ros2, docs/ros2.md).

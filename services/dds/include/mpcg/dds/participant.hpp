@@ -314,8 +314,7 @@ class Participant : public std::enable_shared_from_this<Participant> {
   /// The writers on `topic` of the other participants (not this one's) that
   /// discovery knows now, with their ownership: how guidance_server and
   /// mpcg monitor see a second server of the same strength. Fast DDS keeps a
-  /// deleted Cyclone writer until its participant's lease ends (docs/dds.md);
-  /// a Fast DDS participant under DDS Security lists none.
+  /// deleted Cyclone writer until its participant's lease ends (docs/dds.md).
   virtual std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) = 0;
 
   /// The other participants discovery knows now, with how many endpoints of
