@@ -100,6 +100,17 @@ TEST(CliInputs, GuidanceServerRefusesANegativeStaleAfter) {
   EXPECT_TRUE(contains(outcome, "--stale-after: must be in (0, 3600] s, got -1")) << outcome.output;
 }
 
+// --peer-wait holds first answers on the native topics only; 0 to 10 s.
+TEST(CliInputs, GuidanceServerChecksPeerWait) {
+  const Outcome negative = run_binary("guidance_server", "--peer-wait -1");
+  EXPECT_EQ(negative.status, 2) << negative.output;
+  EXPECT_TRUE(contains(negative, "--peer-wait: must be in [0, 10] s, got -1")) << negative.output;
+  const Outcome ros2 =
+      run_binary("guidance_server", "--ros2 --namespace asv1 --peer-wait 2 --domain 1");
+  EXPECT_EQ(ros2.status, 2) << ros2.output;
+  EXPECT_TRUE(contains(ros2, "peer-wait: is for the native topics")) << ros2.output;
+}
+
 TEST(CliInputs, AMistypedSubcommandOrFlagGetsASuggestion) {
   const Outcome subcommand = run_mpcg("simulat");
   EXPECT_EQ(subcommand.status, 2);

@@ -21,8 +21,9 @@
 // Where a session starts following its mission (documented in
 // docs/integration.md):
 // - the first mission this service sees for a vehicle, when resume() named
-//   the vehicle with that mission id (a restarted server's --state-file):
-//   the segment it was on, or idle if it was complete;
+//   the vehicle with that mission id (a restarted server's --state-file),
+//   or another server's reference did (on_peer_reference, the newer of the
+//   two): the segment it was on, or idle if it was complete;
 // - else the first mission this service sees for a vehicle: the line
 //   nearest to the vehicle's first position (resume_from_position), so a
 //   restarted server without a state file picks the mission up where the
