@@ -390,13 +390,7 @@ bool GuidanceService::on_peer_reference(const msg::YawRateReference& ref) {
   peer.from_peer = true;
   const auto estimate = peer_estimates_.find(ref.vehicle_id);
   if (estimate != peer_estimates_.end() && estimate->second.mission_id == ref.mission_id) {
-    const msg::CurrentEstimate& e = estimate->second;
-    peer.current = CurrentProgress{e.nu_x,
-                                   e.nu_y,
-                                   e.sigma_x * e.sigma_x,
-                                   e.sigma_y * e.sigma_y,
-                                   e.cov_xy,
-                                   static_cast<int>(e.samples)};
+    peer.current = current_progress(estimate->second);
   }
   const auto session = sessions_.find(ref.vehicle_id);
   if (session != sessions_.end()) return session->second->adopt(peer);

@@ -54,6 +54,19 @@ bool same_sample(const msg::NavState& a, const msg::NavState& b) {
   return a.seq == b.seq && a.stamp == b.stamp;
 }
 
+}  // namespace
+
+CurrentProgress current_progress(const msg::CurrentEstimate& e) {
+  return CurrentProgress{e.nu_x,
+                         e.nu_y,
+                         e.sigma_x * e.sigma_x,
+                         e.sigma_y * e.sigma_y,
+                         e.cov_xy,
+                         static_cast<int>(e.samples)};
+}
+
+namespace {
+
 /// A previous server's law state on `progress`'s segment; nothing if its
 /// file held none (format 1: the leg only).
 std::optional<guidance::LawResume> law_state(const VehicleProgress& progress) {
@@ -158,13 +171,7 @@ std::optional<VehicleProgress> VehicleSession::progress() const {
   p.stamp = last_stamp_;
   p.d_int = last_d_int_;
   if (estimate_ && estimate_->samples > 0) {
-    const msg::CurrentEstimate& e = *estimate_;
-    p.current = CurrentProgress{e.nu_x,
-                                e.nu_y,
-                                e.sigma_x * e.sigma_x,
-                                e.sigma_y * e.sigma_y,
-                                e.cov_xy,
-                                static_cast<int>(e.samples)};
+    p.current = current_progress(*estimate_);
   }
   return p;
 }

@@ -13,6 +13,9 @@
 
 namespace mpcg::guidance_service {
 
+/// A CurrentEstimate's fields as progress (variances from the sigmas).
+CurrentProgress current_progress(const msg::CurrentEstimate& estimate);
+
 class VehicleSession {
  public:
   /// Samples (16 s at 8 Hz) a NavState may fall behind and count as late.
