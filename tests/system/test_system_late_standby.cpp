@@ -69,7 +69,7 @@ void late_standby_keeps_the_leg(const std::string& vendor, int domain) {
   ASSERT_TRUE(back_since && last >= *back_since + 24) << file_text(dir / "primary.log");
 
   start("standby", vendor, {bin("guidance_server"), "--strength", "5"});
-  const std::string taken = "resumes on segment 1 (another server's reference)";
+  const std::string taken = "resumes on segment 1 (another server's reference";
   while (file_text(dir / "standby.log").find(taken) == std::string::npos &&
          std::chrono::steady_clock::now() < give_up) {
     collect();

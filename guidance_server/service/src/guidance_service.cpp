@@ -393,7 +393,7 @@ bool GuidanceService::on_peer_reference(const msg::YawRateReference& ref) {
     peer.current = current_progress(estimate->second);
   }
   const auto session = sessions_.find(ref.vehicle_id);
-  if (session != sessions_.end()) return session->second->adopt(peer);
+  if (session != sessions_.end()) return session->second->adopt(peer, ref.seq);
   if (closed_.count(ref.vehicle_id) > 0) return false;  // its own progress is kept
   const auto known = resume_.find(ref.vehicle_id);
   if (known == resume_.end()) {

@@ -129,8 +129,8 @@ void VehicleSession::start_from(const VehicleProgress& progress, const char* sou
                mission_->mission_id, current_line_, complete_ ? ", complete" : "", source);
 }
 
-bool VehicleSession::adopt(const VehicleProgress& peer) {
-  if (answered()) return false;
+bool VehicleSession::adopt(const VehicleProgress& peer, std::uint64_t seq) {
+  if (answered()) return disagrees_with_guess(peer, seq);
   if (!mission_) {
     if (resume_at_ && resume_at_->stamp >= peer.stamp) return false;
     resume_at_ = peer;
@@ -138,6 +138,19 @@ bool VehicleSession::adopt(const VehicleProgress& peer) {
   }
   if (peer.mission_id != mission_->mission_id || peer.stamp <= start_stamp_) return false;
   start_from(peer, "another server's reference");
+  return true;
+}
+
+// A session that guessed its segment (the nearest line) and answered its
+// first samples hears another server's reference for one of those very
+// samples, on another segment: that server knew where the vehicle was. Our
+// own references, which our reader gets too, always agree with our guess.
+bool VehicleSession::disagrees_with_guess(const VehicleProgress& peer, std::uint64_t seq) {
+  const auto ours = guessed_answers_.find(seq);
+  if (ours == guessed_answers_.end() || ours->second == peer.segment) return false;
+  if (peer.mission_id != mission_->mission_id) return false;
+  guessed_answers_.clear();
+  start_from(peer, "another server's reference, in place of the nearest line");
   return true;
 }
 
@@ -268,6 +281,8 @@ void VehicleSession::build_guidance(path::Point position) {
     law_resume_.reset();
   }
   current_line_ = start;
+  guessed_answers_.clear();
+  guessing_ = nearest;
   if (nearest && start > 0) {
     spdlog::info(
         "guidance: vehicle '{}': resuming on segment {} of {} (nearest to ({:.2f}, {:.2f}))",
@@ -359,6 +374,10 @@ msg::YawRateReference VehicleSession::answer(const msg::NavState& nav, double no
   last_nav_ = nav;
   last_reference_ = ref;
   ++counters.published;
+  if (guessing_) {
+    guessed_answers_[nav.seq] = current_line_;
+    guessing_ = guessed_answers_.size() < kGuessWindow;
+  }
   return ref;
 }
 

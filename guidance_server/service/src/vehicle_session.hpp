@@ -1,6 +1,7 @@
 // One vehicle's guidance state inside GuidanceService.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,11 +33,18 @@ class VehicleSession {
   /// The next set_mission (the first) goes on from `progress` (a previous
   /// server's state file) instead of the nearest line.
   void resume_at(const VehicleProgress& progress) { resume_at_ = progress; }
-  /// Another server's progress on this vehicle (its last reference): taken
-  /// while this session has answered no NavState, if it is on the
-  /// session's mission and newer than what the session starts from. After
-  /// the first answer the session computes its own. True if taken.
-  bool adopt(const VehicleProgress& peer);
+  /// Samples after a start on the nearest line during which another
+  /// server's reference for the same sample on another segment replaces
+  /// the guess (2 s at 8 Hz).
+  static constexpr std::size_t kGuessWindow = 16;
+
+  /// Another server's progress on this vehicle (its reference of sample
+  /// `seq`): taken while this session has answered no NavState, if it is on
+  /// the session's mission and newer than what the session starts from; or
+  /// within kGuessWindow answers of a nearest-line start, if it names
+  /// another segment for a sample the session answered. Otherwise the
+  /// session computes its own. True if taken.
+  bool adopt(const VehicleProgress& peer, std::uint64_t seq);
   /// Whether the session has answered a NavState.
   bool answered() const { return newest_seq_.has_value(); }
   /// Where the vehicle is in its mission; nothing without one.
@@ -82,6 +90,7 @@ class VehicleSession {
   /// Goes on from `progress` on the current mission (its segment, its law
   /// state), logged with where it came from.
   void start_from(const VehicleProgress& progress, const char* source);
+  bool disagrees_with_guess(const VehicleProgress& peer, std::uint64_t seq);
   void record_estimate(const msg::NavState& nav);
   double sample_time() const;
   double guidance_time(const msg::NavState& nav);
@@ -101,6 +110,10 @@ class VehicleSession {
   std::optional<VehicleProgress> resume_at_;       // for the first mission
   std::optional<guidance::LawResume> law_resume_;  // from resume_at_, for the next build
   double start_stamp_ = 0.0;  // the stamp of the progress it starts from (0: none)
+  // After a nearest-line start: the segment answered for each seq, for the
+  // first kGuessWindow answers (adopt).
+  bool guessing_ = false;
+  std::map<std::uint64_t, std::size_t> guessed_answers_;
   // The law's state at the last answered NavState (VehicleProgress).
   double last_stamp_ = 0.0;
   double last_d_int_ = 0.0;

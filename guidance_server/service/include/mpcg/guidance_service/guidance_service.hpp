@@ -191,10 +191,14 @@ class GuidanceService {
   /// a server that starts late hears each vehicle's last one at once). Its
   /// mission id, active segment, completion and d_int are where this
   /// server's session starts, in place of the nearest line or an older
-  /// state file, until the session has answered a NavState; from then on it
-  /// computes its own, as a standby computes the same from the same inputs.
-  /// True if taken. Ours (the same participant hears them) always come
-  /// after our first answer, so they are never taken.
+  /// state file, until the session has answered a NavState. A session that
+  /// had only the nearest line to go by also takes it in its first
+  /// answers (VehicleSession::kGuessWindow) if it names another segment for
+  /// a sample the session answered: the reference came after the vehicle's
+  /// first NavState. Otherwise the session computes its own, as a standby
+  /// computes the same from the same inputs. True if taken. Ours (the same
+  /// participant hears them) agree with what we answered, so they are
+  /// never taken.
   bool on_peer_reference(const msg::YawRateReference& ref);
   /// Another server's current estimate: the estimator's prior in the
   /// progress on_peer_reference takes on the same mission.
