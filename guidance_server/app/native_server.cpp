@@ -8,7 +8,11 @@
 // its references. References and estimates carry --strength (exclusive
 // ownership): beside a stronger server this one is a hot standby that
 // computes the same and is heard only when that one stops; it logs its role
-// and warns of a server of the same strength (docs/reliability.md).
+// and warns of a server of the same strength (docs/reliability.md). Its
+// references and estimates are transient-local, and it reads the other
+// servers' too: a server that starts late (a standby, a restart beside one)
+// starts each vehicle on the leg another server's last reference names,
+// not the nearest line (--peer-wait; docs/reliability.md section 9).
 //
 // --vehicle-partitions without --vehicle (docs/security.md): every vehicle's
 // traffic is in the DDS partition of its id, and DDS Security may grant an
