@@ -438,22 +438,26 @@ TEST(GuidanceService, AnotherServersReferenceIsWhereALateServerStarts) {
   EXPECT_FALSE(after_mission.on_peer_reference(outbound));
   EXPECT_EQ(after_mission.on_nav_state(nav_at("a", 542, 27.34, 1.5, 3.14), 0.0)->active_line, 2);
 
-  // Heard only after its first answer, on the nearest (wrong) line: the
-  // other server's reference for that very sample puts it right; its own
-  // reference (the same segment) changes nothing.
+  // Heard only after its first answers, on the nearest (wrong) line, with
+  // a silence of the vehicle between (a guessed segment stays a guess): the
+  // other server's reference for a sample it answered puts it right; its
+  // own reference (the same segment) changes nothing.
   GuidanceService guessed;
   guessed.on_mission(line_mission("a", out_and_back));
-  const auto guess = guessed.on_nav_state(next, 0.0);
+  ASSERT_EQ(guessed.on_nav_state(next, 0.0)->active_line, 0);
+  EXPECT_FALSE(guessed.stale_references(1.0).empty()) << "silent for 1 s";
+  const msg::NavState back = nav_at("a", 542, 27.34, 1.5, 3.14);
+  const auto guess = guessed.on_nav_state(back, 1.1);
   ASSERT_EQ(guess->active_line, 0);
   EXPECT_FALSE(guessed.on_peer_reference(*guess)) << "its own";
-  msg::YawRateReference for_next = *heard;
-  for_next.seq = next.seq;
-  for_next.stamp = next.stamp;
-  msg::YawRateReference for_an_unanswered_sample = for_next;
-  for_an_unanswered_sample.seq = next.seq + 5;
+  msg::YawRateReference for_back = *heard;
+  for_back.seq = back.seq;
+  for_back.stamp = back.stamp;
+  msg::YawRateReference for_an_unanswered_sample = for_back;
+  for_an_unanswered_sample.seq = back.seq + 5;
   EXPECT_FALSE(guessed.on_peer_reference(for_an_unanswered_sample));
-  EXPECT_TRUE(guessed.on_peer_reference(for_next));
-  EXPECT_EQ(guessed.on_nav_state(nav_at("a", 542, 27.34, 1.5, 3.14), 0.0)->active_line, 2);
+  EXPECT_TRUE(guessed.on_peer_reference(for_back));
+  EXPECT_EQ(guessed.on_nav_state(nav_at("a", 543, 27.28, 1.5, 3.14), 1.2)->active_line, 2);
 
   // Another mission's reference is not this mission's progress; a state
   // file newer than the reference wins, an older one loses.

@@ -124,6 +124,8 @@ void VehicleSession::start_from(const VehicleProgress& progress, const char* sou
   complete_ = progress.complete;
   law_resume_ = law_state(progress);
   start_stamp_ = progress.stamp;
+  guessing_ = false;
+  guessed_answers_.clear();
   restart_guidance(Start::kCurrent);
   spdlog::info("guidance: vehicle '{}': mission {} resumes on segment {}{} ({})", vehicle_id_,
                mission_->mission_id, current_line_, complete_ ? ", complete" : "", source);
@@ -149,7 +151,6 @@ bool VehicleSession::disagrees_with_guess(const VehicleProgress& peer, std::uint
   const auto ours = guessed_answers_.find(seq);
   if (ours == guessed_answers_.end() || ours->second == peer.segment) return false;
   if (peer.mission_id != mission_->mission_id) return false;
-  guessed_answers_.clear();
   start_from(peer, "another server's reference, in place of the nearest line");
   return true;
 }
@@ -281,8 +282,13 @@ void VehicleSession::build_guidance(path::Point position) {
     law_resume_.reset();
   }
   current_line_ = start;
-  guessed_answers_.clear();
-  guessing_ = nearest;
+  // The nearest line is a new guess, a mission's first line is none; a
+  // restart on the current line (NavState back after a silence) keeps a
+  // guessed segment a guess.
+  if (nearest || next_start_ == Start::kFirstLine) {
+    guessed_answers_.clear();
+    guessing_ = nearest;
+  }
   if (nearest && start > 0) {
     spdlog::info(
         "guidance: vehicle '{}': resuming on segment {} of {} (nearest to ({:.2f}, {:.2f}))",
