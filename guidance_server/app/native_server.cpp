@@ -32,6 +32,7 @@
 
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/navigation/nav_frame.hpp"
+#include "mpcg/process/reader_pacing.hpp"
 #include "mpcg/process/standby.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "server_options.hpp"
@@ -150,6 +151,7 @@ class GuidanceServer {
     if (!serves(nav.vehicle_id) || !to_local_frame(nav)) return;
     if (!readers_ready(nav.vehicle_id)) return;       // vehicle_sim sends it again
     if (listening_for_peers(nav.vehicle_id)) return;  // and the next one
+    pace_to_readers(nav.vehicle_id);
     if (auto ref = service_.on_nav_state(nav, process::monotonic_seconds())) {
       write_estimate(nav.vehicle_id);
       write(*ref);
@@ -170,6 +172,16 @@ class GuidanceServer {
         std::any_of(options_.resume.begin(), options_.resume.end(),
                     [&](const auto& p) { return p.vehicle_id == vehicle_id; });
     return !in_state_file && !participant_->discovered_writers(dds::kTopicYawRateReference).empty();
+  }
+
+  /// Lock-step: the answer waits until every reader has the vehicle's last
+  /// reference and estimate (process::ReaderPacing).
+  void pace_to_readers(const std::string& vehicle_id) {
+    try {
+      pacing_.before_write(references_for(vehicle_id), estimates_for(vehicle_id));
+    } catch (const std::exception&) {
+      // No channel for the vehicle: write() logs it.
+    }
   }
 
   /// Lock-step with --wait-readers: whether the vehicle's reference writer
@@ -497,6 +509,7 @@ class GuidanceServer {
   process::StatusPublisher status_;
   StateFile state_file_;
   bool readers_ready_ = true;  // as last logged (readers_ready)
+  process::ReaderPacing pacing_{"guidance_server", options_.process.lockstep};
   const double started_ = process::monotonic_seconds();
   std::set<std::string> peers_heard_;  // vehicles another server's reference placed
   process::Wakeup wakeup_;

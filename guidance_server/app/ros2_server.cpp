@@ -14,6 +14,7 @@
 
 #include "mpcg/checks/message_checks.hpp"
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/process/reader_pacing.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/ros2/diagnostics.hpp"
 #include "mpcg/ros2/parameters.hpp"
@@ -213,6 +214,7 @@ class Ros2GuidanceServer {
                const std::optional<msg::NavState>& nav) {
     try {
       if (nav) {
+        pacing_.before_write(v.cmd_vel, v.predicted);
         const std::optional<msg::CurrentEstimate> estimate = service_.current_estimate(v.id);
         const double cx = estimate ? estimate->nu_x : 0.0;
         const double cy = estimate ? estimate->nu_y : 0.0;
@@ -273,6 +275,7 @@ class Ros2GuidanceServer {
   guidance_service::GuidanceService service_;
   dds::Writer<msg::ros2::DiagnosticArray> diagnostics_;
   std::vector<Vehicle> vehicles_;
+  process::ReaderPacing pacing_{"guidance_server", options_.process.lockstep};
   process::Wakeup wakeup_;
   double last_diagnostics_ = -1e9;
 };

@@ -15,6 +15,7 @@
 #include "mpcg/low_level/low_level_service.hpp"
 #include "mpcg/process/command_line.hpp"
 #include "mpcg/process/process_options.hpp"
+#include "mpcg/process/reader_pacing.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/ros2/profile.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
@@ -76,6 +77,7 @@ class Controller {
 
   void write(const msg::ActuatorCommand& command) {
     try {
+      pacing_.before_write(commands_);
       commands_.write(command);
     } catch (const std::exception& error) {
       spdlog::error("low_level_controller: command not published: {}", error.what());
@@ -101,6 +103,7 @@ class Controller {
   dds::Reader<msg::YawRateReference> references_;
   dds::Writer<msg::ActuatorCommand> commands_;
   process::StatusPublisher status_;
+  process::ReaderPacing pacing_{"low_level_controller", options_.process.lockstep};
   process::Wakeup wakeup_;
 };
 

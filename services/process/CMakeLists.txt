@@ -11,7 +11,8 @@ mpcg_set_warnings(mpcg_process_runtime)
 
 # ... and on DDS: the common flags, the participant, streaming QoS, message
 # time and the Status heartbeat.
-add_library(mpcg_process src/process_options.cpp src/standby.cpp src/match_watch.cpp)
+add_library(mpcg_process src/process_options.cpp src/standby.cpp src/match_watch.cpp
+                         src/reader_pacing.cpp)
 target_include_directories(mpcg_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mpcg_process PUBLIC mpcg_process_runtime mpcg_dds mpcg_checks CLI11::CLI11
                                    PRIVATE spdlog::spdlog)

@@ -100,6 +100,9 @@ TEST(DdsQos, RejectsBadProfiles) {
   QosTiming timing;
   timing.ts = 0.0;
   expect_input_error("qos.ts", [&] { default_qos(MessageType::kNavState, timing); });
+  timing = QosTiming{};
+  timing.heartbeat_period = 0.0;
+  expect_input_error("qos.heartbeat_period", [&] { default_qos(MessageType::kNavState, timing); });
   QosProfile qos;
   qos.history_depth = 0;
   expect_input_error("qos.history_depth", [&] { validate(qos); });

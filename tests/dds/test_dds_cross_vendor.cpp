@@ -1,6 +1,7 @@
 // Cross-vendor behaviour beyond single samples: keys kept apart, the
-// transient-local mission for a late joiner, the two-field Status key, and
-// liveliness, on Cyclone -> Fast DDS and Fast DDS -> Cyclone.
+// transient-local mission for a late joiner, the two-field Status key,
+// liveliness and acknowledgments, on Cyclone -> Fast DDS and Fast DDS ->
+// Cyclone.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -145,6 +146,41 @@ TEST_P(DdsCrossVendor, AutomaticLivelinessHoldsWithoutWrites) {
   EXPECT_TRUE(detail::poll_until([&] { return reader.status().alive_writers == 0; }, 3s))
       << "matched " << reader.status().matched_writers << ", alive "
       << reader.status().alive_writers;
+}
+
+// Domains 212..213: 212 + direction.
+// A lock-step loop paces itself on the readers' acknowledgments
+// (process::ReaderPacing): a writer alone is acknowledged at once, and a
+// burst of samples to a reader of the other vendor within a few heartbeats
+// of the lock-step period (10 ms).
+TEST_P(DdsCrossVendor, AcknowledgmentsComeWithinAFewLockstepHeartbeats) {
+  const Direction dir = GetParam();
+  ParticipantOptions options;
+  options.timing.heartbeat_period = 0.01;
+  const int domain = 212 + GetParam().index;
+  auto publisher = make_participant(dir.writer, domain, options);
+  QosProfile deep = publisher->default_qos(MessageType::kNavState);
+  deep.history_depth = 256;
+  auto writer = publisher->create_writer<msg::NavState>(deep);
+  writer.write(sample_nav_state());
+  EXPECT_TRUE(writer.wait_for_acknowledgments(0s)) << "no reader: nothing to wait for";
+
+  auto subscriber = make_participant(dir.reader, domain, options);
+  auto reader = subscriber->create_reader<msg::NavState>(deep);
+  ASSERT_TRUE(writer.wait_for_readers(1, kMatchTimeout));
+  ASSERT_TRUE(reader.wait_for_writers(1, kMatchTimeout));
+  std::this_thread::sleep_for(500ms);  // the reader's side of the match too
+  msg::NavState nav = sample_nav_state();
+  for (int i = 0; i < 64; ++i) {
+    nav.seq = static_cast<std::uint64_t>(i);
+    writer.write(nav);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(writer.wait_for_acknowledgments(2s));
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("[ 64 samples acknowledged %.1f ms after the last ]\n", waited * 1e3);
+  EXPECT_TRUE(detail::poll_until([&] { return reader.take().size() > 0; }, kDataTimeout));
 }
 
 TEST_P(DdsCrossVendor, IncompatibleQosIsCountedNotMatched) {

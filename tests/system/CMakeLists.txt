@@ -7,7 +7,7 @@
 # test_system_fault_proxy.cpp uses 215..216 (tests/faults).
 # test_system_arcs.cpp uses the fixed domains 177..179.
 # test_system_ros2.cpp uses the fixed domains 206..208.
-# test_system_recording.cpp uses the fixed domains 217..218 and 232.
+# test_system_recording.cpp uses the fixed domains 210..211, 217..218 and 232.
 # test_system_nav_frames.cpp uses the fixed domains 227 and 231.
 # test_system_standby.cpp uses the fixed domain 224, test_system_late_standby.cpp
 # 106 and 107.

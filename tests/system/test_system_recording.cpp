@@ -3,7 +3,9 @@
 // marks a NavState whose seq jumps instead of losing the log, launch,
 // record, compare and tune check their inputs and --out before anything
 // starts, and an interrupted tuning resumes to the same tables.
-// DDS domains 217..218 and 232 (fixed; see CMakeLists.txt).
+// A lock-step recorder that stops for a while loses no row: the loop waits
+// for its acknowledgments (process::ReaderPacing).
+// DDS domains 210..211, 217..218 and 232 (fixed; see CMakeLists.txt).
 #include <signal.h>
 
 #include <chrono>
@@ -19,6 +21,8 @@ using namespace std::chrono_literals;
 constexpr int kKillDomain = 217;
 constexpr int kSeqJumpDomain = 218;
 constexpr int kRos2KillDomain = 232;
+constexpr int kStoppedRecorderCyclone = 210;
+constexpr int kStoppedRecorderFastDds = 211;
 
 /// The pid of the child of `parent` whose command line holds `word` as one
 /// argument (the recorder under a launch), or -1.
@@ -101,6 +105,59 @@ TEST(Recording, AKilledRecorderLeavesTheRowsItHadInARealTimeLaunch) {
 // The ROS 2 profile's recorder (record --ros2 under launch --ros2) streams too.
 TEST(Recording, AKilledRos2RecorderLeavesTheRowsItHadInARealTimeLaunch) {
   kill_the_recorder_12_s_in("record-kill-ros2", kRos2KillDomain, {"--ros2"});
+}
+
+/// A lock-step launch of the lawnmower on `vendor` whose recorder is
+/// stopped (SIGSTOP) for 2 s once it has 200 rows: without pacing the loop
+/// runs on at a few hundred samples a second and the recorder, 256 samples
+/// behind in under a second, loses rows (measured: 724 and 474 of 1740). With
+/// it the loop waits, then catches up: every row is there and answered.
+void stop_the_lockstep_recorder_for_2_s(const std::string& vendor, int domain) {
+  const fs::path dir = scratch("record-stop-" + vendor);
+  const fs::path run_dir = dir / "run";
+  process::ChildProcess launch(
+      "launch",
+      {bin("mpcg"), "launch", "--lockstep", "--dds", vendor, "--domain", std::to_string(domain),
+       "--out", run_dir.string(), "--timeout", "200"},
+      (dir / "launch.out").string());
+  ASSERT_TRUE(wait_for_lines(run_dir / "log.csv", 200, 120s)) << file_text(dir / "launch.out");
+  const pid_t recorder = child_with_argument(launch.pid(), "record");
+  ASSERT_GT(recorder, 0) << "no recorder under the launch";
+  ASSERT_EQ(::kill(recorder, SIGSTOP), 0);
+  const std::size_t rows_when_stopped = line_count(run_dir / "log.csv") - 1;
+  std::this_thread::sleep_for(2s);
+  ASSERT_EQ(::kill(recorder, SIGCONT), 0);
+  const std::optional<int> launched = launch.wait_for(180s);
+  ASSERT_TRUE(launched.has_value()) << "the launch did not end";
+  ASSERT_EQ(*launched, 0) << file_text(dir / "launch.out");
+
+  const std::vector<Row> rows = read_log(run_dir / "log.csv");
+  std::size_t marked = 0;
+  for (const Row& row : rows) {
+    const auto note = row.find("note");  // read_log leaves out an empty last cell
+    marked += note == row.end() || note->second.empty() ? 0 : 1;
+  }
+  std::printf("[ %s: recorder stopped for 2 s at row %zu: %zu rows, %zu marked ]\n", vendor.c_str(),
+              rows_when_stopped, rows.size(), marked);
+  EXPECT_LT(rows_when_stopped, 1000u) << "stopped too late to matter";
+  EXPECT_EQ(rows.size(), 1740u);  // the lawnmower's samples, as without the stop
+  EXPECT_EQ(marked, 0u);          // no seq_gap, no no_guidance
+  test::expect_lawnmower_summary(run_dir);
+  // The stop was felt: a writer of the loop (the first to reach its window's
+  // wait) waited, then the readers caught up.
+  const std::string loop_logs = file_text(run_dir / "vehicle_sim.log") +
+                                file_text(run_dir / "guidance_server.log") +
+                                file_text(run_dir / "low_level_controller.log");
+  EXPECT_NE(loop_logs.find("have caught up"), std::string::npos) << loop_logs;
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+TEST(Recording, AStoppedLockstepRecorderOnCycloneLosesNoRow) {
+  stop_the_lockstep_recorder_for_2_s("cyclone", kStoppedRecorderCyclone);
+}
+
+TEST(Recording, AStoppedLockstepRecorderOnFastDdsLosesNoRow) {
+  stop_the_lockstep_recorder_for_2_s("fastdds", kStoppedRecorderFastDds);
 }
 
 // A participant of the test's own plays vehicle, server and controller: one

@@ -22,6 +22,7 @@
 #include "mpcg/common/input_error.hpp"
 #include "mpcg/process/command_line.hpp"
 #include "mpcg/process/process_options.hpp"
+#include "mpcg/process/reader_pacing.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/scenario/scenario_config.hpp"
 #include "mpcg/vehicle_service/vehicle_simulator.hpp"
@@ -83,6 +84,7 @@ class VehicleSim {
     const std::chrono::duration<double, std::milli> republish(options_.republish_ms);
     while (!process::stop_requested() && sim_.seq() <= last) {
       const msg::NavState nav = sim_.nav_state(sim_.simulation_stamp());
+      pacing_.before_write(navs_);
       write(nav);
       double written = process::monotonic_seconds();
       sim_.published(written);
@@ -90,9 +92,14 @@ class VehicleSim {
              !process::stop_requested()) {
         wakeup_.wait(std::chrono::duration_cast<std::chrono::nanoseconds>(republish));
         take_commands();
+        // Volatile topics can lose a sample (to a reader that matched just
+        // after it): ask again, once every reader has acknowledged it, so
+        // that copies never push a slow reader's originals out of the
+        // history (process::ReaderPacing).
         if (!sim_.answered() &&
-            process::monotonic_seconds() - written >= republish.count() * 1e-3) {
-          write(nav);  // volatile topics can lose a sample: ask again
+            process::monotonic_seconds() - written >= republish.count() * 1e-3 &&
+            navs_.wait_for_acknowledgments(std::chrono::nanoseconds::zero())) {
+          write(nav);
           written = process::monotonic_seconds();
         }
         publish_status(false);
@@ -164,6 +171,7 @@ class VehicleSim {
   dds::Writer<msg::NavState> navs_;
   dds::Reader<msg::ActuatorCommand> commands_;
   process::StatusPublisher status_;
+  process::ReaderPacing pacing_{"vehicle_sim", options_.process.lockstep};
   process::Wakeup wakeup_;
   std::uint64_t published_ = 0;
 };

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/process/reader_pacing.hpp"
 #include "mpcg/process/wakeup.hpp"
 #include "mpcg/vehicle_service/cmd_vel_tracker.hpp"
 #include "mpcg/vehicle_service/vehicle_simulator.hpp"
@@ -93,6 +94,7 @@ class Ros2VehicleSim {
     bool first = true;
     while (!process::stop_requested() && sim_.seq() <= last) {
       const msg::NavState nav = sim_.nav_state(sim_.simulation_stamp());
+      pacing_.before_write(odom_);
       write(nav);
       sim_.published(process::monotonic_seconds());
       // The very first sample waits as long as it takes, as natively.
@@ -236,6 +238,7 @@ class Ros2VehicleSim {
   vehicle_service::CmdVelTracker tracker_;
   dds::Writer<msg::ros2::Odometry> odom_;
   dds::Reader<msg::ros2::Twist> cmd_vel_;
+  process::ReaderPacing pacing_{"vehicle_sim", options_.process.lockstep};
   process::Wakeup wakeup_;
   std::deque<msg::ros2::Twist> pending_;
   std::optional<double> last_cmd_vel_;

@@ -112,6 +112,19 @@ class DomainRegistry {
   std::map<int, Entry> domains_;
 };
 
+/// A heartbeat period other than Cyclone's own (100 ms) merged after
+/// `config`: Internal/HeartbeatInterval, and its minsched (the shortest
+/// period of heartbeats not sent with a sample) no longer than it.
+std::string with_heartbeat(const std::string& config, double period) {
+  constexpr double kCycloneDefault = 0.1;
+  if (std::abs(period - kCycloneDefault) < 1e-9) return config;
+  const std::string ms = std::to_string(std::max(1L, std::lround(period * 1e3))) + "ms";
+  const std::string heartbeat =
+      "<CycloneDDS><Domain id=\"any\"><Internal><HeartbeatInterval min=\"" + ms + "\" minsched=\"" +
+      ms + "\">" + ms + "</HeartbeatInterval></Internal></Domain></CycloneDDS>";
+  return config.empty() ? heartbeat : config + "," + heartbeat;
+}
+
 /// $MPCG_CYCLONE_TRACE (Cyclone tracing categories, e.g.
 /// "security,discovery") merged after `config`, written to
 /// $MPCG_CYCLONE_TRACE_FILE (default /tmp/cyclone-trace-<pid>.log).
@@ -139,6 +152,7 @@ std::string domain_config(const ParticipantOptions& options) {
   } else if (config.empty() && options.network == Network::kLoopback) {
     config = cyclone_loopback_config();
   }
+  config = with_heartbeat(config, options.timing.heartbeat_period);
   config = with_trace(config);
   if (!options.security.enabled()) return config;
   if (config.empty()) {
@@ -536,6 +550,11 @@ class CycloneWriter final : public WriterBackend, public CycloneEntity {
   void unregister(const void* sample) override {
     std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
     record_and_apply(Op::kUnregister, *static_cast<const Msg*>(sample));
+  }
+
+  bool acknowledged() const override {
+    std::shared_lock<std::shared_mutex> handles(participant_->handles_mutex());
+    return dds_wait_for_acks(writer_, 0) == DDS_RETCODE_OK;
   }
 
  protected:

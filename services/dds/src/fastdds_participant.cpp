@@ -232,14 +232,15 @@ void apply_common(const QosProfile& profile, EndpointQos& qos) {
   qos.endpoint().history_memory_policy = frtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 }
 
-fdds::DataWriterQos writer_qos(fdds::Publisher* publisher, const QosProfile& profile) {
+fdds::DataWriterQos writer_qos(fdds::Publisher* publisher, const QosProfile& profile,
+                               double heartbeat_period) {
   fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
   apply_common(profile, qos);
   // Deleting a writer unregisters its instances, it does not dispose them.
   qos.writer_data_lifecycle().autodispose_unregistered_instances = false;
   qos.ownership_strength().value = static_cast<std::uint32_t>(profile.ownership_strength);
   // Repair and late-joiner delivery at Cyclone's pace (100 ms), not 3 s.
-  qos.reliable_writer_qos().times.heartbeatPeriod = frtps::Duration_t(0, 100000000);
+  qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(heartbeat_period);
   return qos;
 }
 
@@ -457,7 +458,9 @@ class FastDdsWriter final : public WriterBackend {
         listener_(*this) {
     fdds::Topic* t = participant_->template topic<Msg>(topic);
     publisher_ = participant_->publisher(profile.partitions);
-    writer_ = publisher_->create_datawriter(t, writer_qos(publisher_, profile), &listener_);
+    writer_ = publisher_->create_datawriter(
+        t, writer_qos(publisher_, profile, participant_->options().timing.heartbeat_period),
+        &listener_);
     // Under DDS Security: also when the permissions do not grant the topic
     // in these partitions.
     if (writer_ == nullptr) fail("cannot create a writer on '" + topic + "'" + where(profile));
@@ -491,6 +494,10 @@ class FastDdsWriter final : public WriterBackend {
     if (rc != ReturnCode_t::RETCODE_OK) {
       fail("unregister on '" + topic() + "' failed (code " + std::to_string(rc()) + ")");
     }
+  }
+
+  bool acknowledged() const override {
+    return writer_->wait_for_acknowledgments(frtps::Duration_t(0, 0)) == ReturnCode_t::RETCODE_OK;
   }
 
  protected:

@@ -57,6 +57,7 @@ void validate(const QosTiming& timing) {
   require_non_negative("qos.status_deadline", timing.status_deadline);
   require_non_negative("qos.reference_deadline_periods", timing.reference_deadline_periods);
   require_non_negative("qos.reference_lease", timing.reference_lease);
+  require_positive("qos.heartbeat_period", timing.heartbeat_period);
 }
 
 void validate_partition(const std::string& name, const std::string& field) {

@@ -158,7 +158,10 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
         ros2_environment().localhost_only ? dds::Network::kLoopback : dds::Network::kVendorDefault;
   }
   apply_network(options, participant);
-  if (options.lockstep) participant.timing.deadline_periods = 0.0;
+  if (options.lockstep) {
+    participant.timing.deadline_periods = 0.0;
+    participant.timing.heartbeat_period = kLockstepHeartbeatPeriod;
+  }
   if (!options.secure.empty()) {
     const std::string identity =
         options.secure_identity.empty() ? identity_name(name) : options.secure_identity;

@@ -222,6 +222,13 @@ class Writer {
   bool wait_for_readers(std::uint32_t count, std::chrono::nanoseconds timeout) const {
     return detail::poll_until([&] { return matched_readers() >= count; }, timeout);
   }
+  /// Waits until every matched reliable reader has acknowledged every
+  /// sample written so far; false on timeout. Acknowledged means in the
+  /// reader's history, not yet taken by its application. A lock-step loop
+  /// paces itself on it, so that no reader falls behind the writer's history.
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
+    return detail::poll_until([&] { return backend().acknowledged(); }, timeout);
+  }
   const std::string& topic() const { return backend().topic(); }
   explicit operator bool() const { return backend_ != nullptr; }
 

@@ -74,6 +74,12 @@ struct QosTiming {
   /// s, the liveliness lease of the YawRateReference and CurrentEstimate;
   /// 0 = infinite.
   double reference_lease = 0.2;
+  /// s, how often a reliable writer with unacknowledged samples sends a
+  /// heartbeat (the readers acknowledge and ask for repairs on it): Fast
+  /// DDS per writer, Cyclone per domain (Internal/HeartbeatInterval).
+  /// Lock-step runs use less, as they wait for acknowledgments
+  /// (process::ReaderPacing).
+  double heartbeat_period = 0.1;
 };
 
 /// The per-topic profiles (docs/dds.md):

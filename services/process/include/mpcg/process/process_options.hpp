@@ -129,6 +129,11 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
 std::vector<std::string> vehicle_partitions(const ProcessOptions& options,
                                             const std::string& vehicle);
 
+/// The reliable writers' heartbeat period in lock-step (dds::QosTiming):
+/// acknowledgments, which the loop waits for now and then
+/// (process::ReaderPacing), come within about this.
+inline constexpr double kLockstepHeartbeatPeriod = 0.01;
+
 /// How long a peer participant may be known without any of its endpoints
 /// before make_participant's watch recreates the participant (secure runs).
 inline constexpr double kStalledPeerBound = 5.0;

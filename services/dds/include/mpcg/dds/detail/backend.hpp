@@ -63,6 +63,9 @@ class WriterBackend {
   virtual void write(const void* sample) = 0;
   virtual void dispose(const void* sample) = 0;
   virtual void unregister(const void* sample) = 0;
+  /// Whether every matched reliable reader has acknowledged every sample
+  /// written so far (true with no reader); does not block.
+  virtual bool acknowledged() const = 0;
   /// The middleware's counters and the ones kept here.
   WriterStatus status() const;
   const std::string& topic() const { return entity_.topic(); }
