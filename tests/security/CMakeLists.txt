@@ -1,7 +1,7 @@
 # tests/security: DDS Security on both vendors (label `security`). The test
 # CA is made at test time by scripts/make-test-ca.sh into the build tree (a
 # ctest fixture every test requires); nothing generated is committed.
-# Domains 200-214: 200-201 secure lock-step runs with probes, 202-203
+# Domains 200-205 and 209: 200-201 secure lock-step runs with probes, 202-203
 # cross-vendor runs, 204-205 handshake direction, 209 a tie of two secure
 # Fast DDS servers; 104 the provoked stall;
 # 2, 3, 138 the per-vehicle partitions (test_security_partitions.cpp).
