@@ -69,13 +69,17 @@ void late_standby_keeps_the_leg(const std::string& vendor, int domain) {
   ASSERT_TRUE(back_since && last >= *back_since + 24) << file_text(dir / "primary.log");
 
   start("standby", vendor, {bin("guidance_server"), "--strength", "5"});
+  // Mostly the standby's nearest line is the outbound leg (the two legs are
+  // one line), and it takes the primary's. Near the turn its own follower
+  // may already have passed the end of the outbound leg, and then there is
+  // nothing to take. Either way the kill below shows which leg it flies.
   const std::string taken = "resumes on segment 1 (another server's reference";
+  const auto standby_started = std::chrono::steady_clock::now();
   while (file_text(dir / "standby.log").find(taken) == std::string::npos &&
-         std::chrono::steady_clock::now() < give_up) {
+         std::chrono::steady_clock::now() < standby_started + 5s) {
     collect();
   }
-  ASSERT_NE(file_text(dir / "standby.log").find(taken), std::string::npos)
-      << file_text(dir / "standby.log");
+  const bool took = file_text(dir / "standby.log").find(taken) != std::string::npos;
   // Two more seconds of both, then the primary goes.
   for (const auto both = std::chrono::steady_clock::now() + 2s;
        std::chrono::steady_clock::now() < both;) {
@@ -87,10 +91,11 @@ void late_standby_keeps_the_leg(const std::string& vendor, int domain) {
   killed = true;
   while (!complete && std::chrono::steady_clock::now() < give_up) collect();
   std::printf(
-      "[ measured ] %s standby: way back from seq %llu, primary killed at %llu, complete at "
-      "%llu\n",
-      vendor.c_str(), static_cast<unsigned long long>(*back_since),
-      static_cast<unsigned long long>(killed_at), static_cast<unsigned long long>(last));
+      "[ measured ] %s standby (%s): way back from seq %llu, primary killed at %llu, complete "
+      "at %llu\n",
+      vendor.c_str(), took ? "took the primary's leg" : "on the way back by itself",
+      static_cast<unsigned long long>(*back_since), static_cast<unsigned long long>(killed_at),
+      static_cast<unsigned long long>(last));
   EXPECT_TRUE(complete) << "the standby completed the mission\n" << file_text(dir / "standby.log");
   // A standby on the nearest line would answer on the outbound leg (0) and
   // turn the vehicle round again.

@@ -169,7 +169,9 @@ TEST(Limits, AnOutOfRangeConfigOrMissionIsRefusedAndTheFleetFliesOn) {
   EXPECT_EQ(server.stop(10s), 0);
   const double stop_s = std::chrono::duration<double>(Clock::now() - stopping).count();
   std::printf("[limits] guidance_server exited %.3f s after SIGTERM\n", stop_s);
-  EXPECT_LT(stop_s, 2.0);
+  // A stalled solve would hold it until stop()'s 10 s; the participant's
+  // teardown alone took 2.19 s at load 7 on 2 cores.
+  EXPECT_LT(stop_s, 5.0);
   for (auto it = children.rbegin(); it != children.rend(); ++it) it->stop();
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }

@@ -453,11 +453,33 @@ TEST(GuidanceService, AnotherServersReferenceIsWhereALateServerStarts) {
   msg::YawRateReference for_back = *heard;
   for_back.seq = back.seq;
   for_back.stamp = back.stamp;
-  msg::YawRateReference for_an_unanswered_sample = for_back;
-  for_an_unanswered_sample.seq = back.seq + 5;
-  EXPECT_FALSE(guessed.on_peer_reference(for_an_unanswered_sample));
+  msg::YawRateReference for_an_older_unanswered_sample = for_back;
+  for_an_older_unanswered_sample.seq = next.seq - 3;  // before its first answer
+  EXPECT_FALSE(guessed.on_peer_reference(for_an_older_unanswered_sample));
   EXPECT_TRUE(guessed.on_peer_reference(for_back));
   EXPECT_EQ(guessed.on_nav_state(nav_at("a", 543, 27.28, 1.5, 3.14), 1.2)->active_line, 2);
+
+  // The other server answers faster: its reference names a sample newer
+  // than any this one answered. While guessing that is taken too; once the
+  // guess window is over, it is not.
+  GuidanceService slower;
+  slower.on_mission(line_mission("a", out_and_back));
+  ASSERT_EQ(slower.on_nav_state(next, 0.0)->active_line, 0);
+  msg::YawRateReference ahead = for_back;  // seq 542, not answered here yet
+  EXPECT_TRUE(slower.on_peer_reference(ahead));
+  EXPECT_EQ(slower.on_nav_state(back, 0.1)->active_line, 2);
+  GuidanceService settled;
+  settled.on_mission(line_mission("a", out_and_back));
+  std::uint64_t seq = next.seq;
+  for (std::size_t i = 0; i < 40; ++i, ++seq) {  // past the guess window (32 answers)
+    ASSERT_EQ(
+        settled
+            .on_nav_state(nav_at("a", seq, 27.4 - 0.0625 * double(i), 1.5, 3.14), 0.125 * double(i))
+            ->active_line,
+        0);
+  }
+  ahead.seq = seq;
+  EXPECT_FALSE(settled.on_peer_reference(ahead));
 
   // Another mission's reference is not this mission's progress; a state
   // file newer than the reference wins, an older one loses.

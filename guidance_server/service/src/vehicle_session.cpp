@@ -145,11 +145,19 @@ bool VehicleSession::adopt(const VehicleProgress& peer, std::uint64_t seq) {
 
 // A session that guessed its segment (the nearest line) and answered its
 // first samples hears another server's reference for one of those very
-// samples, on another segment: that server knew where the vehicle was. Our
-// own references, which our reader gets too, always agree with our guess.
+// samples, or, while it still guesses, for a sample newer than any it
+// answered (that server answers faster), on another segment: that server
+// knew where the vehicle was. Our own references, which our reader gets
+// too, always agree with what we answered for their sample.
 bool VehicleSession::disagrees_with_guess(const VehicleProgress& peer, std::uint64_t seq) {
   const auto ours = guessed_answers_.find(seq);
-  if (ours == guessed_answers_.end() || ours->second == peer.segment) return false;
+  std::optional<std::size_t> answered_segment;
+  if (ours != guessed_answers_.end()) {
+    answered_segment = ours->second;
+  } else if (guessing_ && newest_seq_ && seq > *newest_seq_) {
+    answered_segment = current_line_;
+  }
+  if (!answered_segment || *answered_segment == peer.segment) return false;
   if (peer.mission_id != mission_->mission_id) return false;
   start_from(peer, "another server's reference, in place of the nearest line");
   return true;

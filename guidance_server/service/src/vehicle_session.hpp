@@ -35,14 +35,16 @@ class VehicleSession {
   void resume_at(const VehicleProgress& progress) { resume_at_ = progress; }
   /// Samples after a start on the nearest line during which another
   /// server's reference for the same sample on another segment replaces
-  /// the guess (2 s at 8 Hz).
-  static constexpr std::size_t kGuessWindow = 16;
+  /// the guess (4 s at 8 Hz: a late Fast DDS standby at load 7 heard the
+  /// other server a second after its first answer).
+  static constexpr std::size_t kGuessWindow = 32;
 
   /// Another server's progress on this vehicle (its reference of sample
   /// `seq`): taken while this session has answered no NavState, if it is on
   /// the session's mission and newer than what the session starts from; or
   /// within kGuessWindow answers of a nearest-line start, if it names
-  /// another segment for a sample the session answered. Otherwise the
+  /// another segment for a sample the session answered (or, within the
+  /// window, for a newer one than the session's current segment). Otherwise the
   /// session computes its own. True if taken.
   bool adopt(const VehicleProgress& peer, std::uint64_t seq);
   /// Whether the session has answered a NavState.
