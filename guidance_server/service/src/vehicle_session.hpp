@@ -35,8 +35,8 @@ class VehicleSession {
   void resume_at(const VehicleProgress& progress) { resume_at_ = progress; }
   /// Samples after a start on the nearest line during which another
   /// server's reference for the same sample on another segment replaces
-  /// the guess (4 s at 8 Hz: a late Fast DDS standby at load 7 heard the
-  /// other server a second after its first answer).
+  /// the guess (4 s at 8 Hz: under load, discovering the other server and
+  /// hearing its reference can take more than a second).
   static constexpr std::size_t kGuessWindow = 32;
 
   /// Another server's progress on this vehicle (its reference of sample

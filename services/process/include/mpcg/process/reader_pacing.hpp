@@ -28,7 +28,8 @@ inline constexpr std::uint64_t kLockstepPacingWindow = 64;
 /// reader that hangs never puts the vehicle on the safe command.
 inline constexpr std::chrono::milliseconds kLockstepAckWait{400};
 
-/// The waits of one process, counted, logged as it falls behind and catches up.
+/// The waits of one process, logged as it falls behind (with how many
+/// waits ran out so far) and as it catches up.
 class ReaderPacing {
  public:
   /// `process` names the log lines; `enabled` is the process's --lockstep.
@@ -54,9 +55,6 @@ class ReaderPacing {
     note(acknowledged, topics);
     return acknowledged;
   }
-
-  /// Waits that ran out so far.
-  std::uint64_t timeouts() const { return timeouts_; }
 
  private:
   void note(bool acknowledged, const std::string& topics);
