@@ -22,9 +22,12 @@ cd build
 
 # The whole suite runs once, with no retry. Each test that failed then runs
 # once more (ctest --rerun-failed), and the command fails if any fails again.
-# Why a second run at all: a secure cross-vendor lawnmower (Cyclone 0.10
-# beside Fast DDS 2.9) still stalls about once in ten runs, an interop fault
-# of the vendors' not yet recovered from (issue 18), not a test's race.
+# Why a second run at all: a few system tests hold wall-clock bounds of a
+# real-time loop (the Fast DDS capacity flood: at most 2 answers missed in a
+# row; an ownership handover within 2 samples; a standby's 1-sample gap),
+# and a machine loaded far beyond its cores can miss them without a fault
+# in the product. The secure cross-vendor stall is not a reason: the
+# processes recover from it (docs/security.md).
 # Every test that needed the second run is named in the last lines, so a
 # retry never goes unseen (docs/reliability.md, section 1).
 failed_list=Testing/Temporary/LastTestsFailed.log
