@@ -129,6 +129,7 @@ TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
   EXPECT_EQ(text.wait_for(20s), std::optional<int>(3)) << file_text(dir / "monitor-text.log");
 
   std::size_t deadline_events = 0, server_lines = 0;
+  int last_count = 0;
   for (const nlohmann::json& l : json_lines(dir / "monitor-json.log")) {
     SCOPED_TRACE(l.dump());
     if (l.value("process", "") == "guidance_server") {
@@ -143,9 +144,15 @@ TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
     EXPECT_EQ(l.at("topic"), "mpcg/yaw_rate_reference");
     EXPECT_EQ(l.at("policy"), "deadline");
     EXPECT_NE(l.at("hint").get<std::string>().find("--lockstep"), std::string::npos);
+    // Each line is a new mismatch in the vendor's count, never one printed
+    // twice. One writer gives one line, or two: under load Fast DDS 2.9 has
+    // counted the one writer twice (docs/reliability.md, section 6).
+    EXPECT_GT(l.at("count").get<int>(), last_count);
+    last_count = l.at("count").get<int>();
     ++deadline_events;
   }
-  EXPECT_EQ(deadline_events, 1u) << file_text(dir / "monitor-json.log");
+  EXPECT_GE(deadline_events, 1u) << file_text(dir / "monitor-json.log");
+  EXPECT_LE(deadline_events, 2u) << file_text(dir / "monitor-json.log");
   EXPECT_GE(server_lines, 1u) << file_text(dir / "monitor-json.log");
   const std::string out = file_text(dir / "monitor-text.log");
   EXPECT_NE(out.find("incompatible QoS on mpcg/yaw_rate_reference"), std::string::npos) << out;
