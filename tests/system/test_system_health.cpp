@@ -145,8 +145,8 @@ TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
     EXPECT_EQ(l.at("policy"), "deadline");
     EXPECT_NE(l.at("hint").get<std::string>().find("--lockstep"), std::string::npos);
     // Each line is a new mismatch in the vendor's count, never one printed
-    // twice. One writer gives one line, or two: under load Fast DDS 2.9 has
-    // counted the one writer twice (docs/reliability.md, section 6).
+    // twice. One writer gives one line; two were seen once under load on
+    // Fast DDS 2.9, not explained yet (docs/reliability.md, section 6).
     EXPECT_GT(l.at("count").get<int>(), last_count);
     last_count = l.at("count").get<int>();
     ++deadline_events;
