@@ -145,14 +145,15 @@ TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
     EXPECT_EQ(l.at("policy"), "deadline");
     EXPECT_NE(l.at("hint").get<std::string>().find("--lockstep"), std::string::npos);
     // Each line is a new mismatch in the vendor's count, never one printed
-    // twice. One writer gives one line; two were seen once under load on
-    // Fast DDS 2.9, not explained yet (docs/reliability.md, section 6).
-    EXPECT_GT(l.at("count").get<int>(), last_count);
-    last_count = l.at("count").get<int>();
+    // twice.
+    const int count = l.at("count").get<int>();
+    EXPECT_GT(count, last_count);
+    last_count = count;
     ++deadline_events;
   }
-  EXPECT_GE(deadline_events, 1u) << file_text(dir / "monitor-json.log");
-  EXPECT_LE(deadline_events, 2u) << file_text(dir / "monitor-json.log");
+  // One writer, one mismatch. A second line once on Fast DDS under load is
+  // not explained yet (docs/reliability.md, section 6).
+  EXPECT_EQ(deadline_events, 1u) << file_text(dir / "monitor-json.log");
   EXPECT_GE(server_lines, 1u) << file_text(dir / "monitor-json.log");
   const std::string out = file_text(dir / "monitor-text.log");
   EXPECT_NE(out.find("incompatible QoS on mpcg/yaw_rate_reference"), std::string::npos) << out;
