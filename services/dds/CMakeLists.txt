@@ -16,6 +16,8 @@ add_library(mpcg_dds
   src/security.cpp
   src/vendor.cpp
   src/network.cpp
+  src/rtps_ports.cpp
+  src/local_udp_sockets.cpp
   src/cyclone_convert.cpp
   src/cyclone_participant.cpp
   src/fastdds_convert.cpp

@@ -146,6 +146,35 @@ TEST(DdsQos, PartitionsAreCheckedByName) {
             std::vector<std::string>{"asv-1"});
 }
 
+// The RTPS default mapping worked out by hand: domain 179 starts at
+// 7400 + 250 * 179 = 52150; participant 0 listens at +10 and +11.
+TEST(DdsPorts, WellKnownPortsFollowTheRtpsMapping) {
+  EXPECT_EQ(discovery_multicast_port(0), 7400u);
+  EXPECT_EQ(user_multicast_port(0), 7401u);
+  EXPECT_EQ(discovery_unicast_port(179, 0), 52160u);
+  EXPECT_EQ(user_unicast_port(179, 0), 52161u);
+  EXPECT_EQ(discovery_unicast_port(72, 3), 25416u);
+
+  EXPECT_EQ(well_known_port_owner(52160), (WellKnownPort{179, 0, true}));
+  EXPECT_EQ(well_known_port_owner(52161), (WellKnownPort{179, 0, false}));
+  EXPECT_EQ(well_known_port_owner(52150), (WellKnownPort{179, -1, true}));
+  EXPECT_EQ(well_known_port_owner(7401), (WellKnownPort{0, -1, false}));
+  EXPECT_EQ(well_known_port_owner(7473), (WellKnownPort{0, 31, false}));
+  EXPECT_EQ(well_known_port_owner(65410), (WellKnownPort{232, 0, true}));
+  // Offsets 2..9 belong to nobody, nor do indices from 32, nor ports below
+  // 7400.
+  EXPECT_FALSE(well_known_port_owner(52152).has_value());
+  EXPECT_FALSE(well_known_port_owner(52159).has_value());
+  EXPECT_FALSE(well_known_port_owner(7474).has_value());
+  EXPECT_FALSE(well_known_port_owner(65535).has_value());
+  EXPECT_FALSE(well_known_port_owner(7399).has_value());
+  EXPECT_FALSE(well_known_port_owner(0).has_value());
+
+  EXPECT_EQ(describe(WellKnownPort{179, 0, true}),
+            "the unicast discovery port of participant 0 on domain 179");
+  EXPECT_EQ(describe(WellKnownPort{5, -1, false}), "the multicast user data port of domain 5");
+}
+
 TEST(DdsMessages, TimeConvertsToAndFromSeconds) {
   EXPECT_EQ(msg::Time::from_seconds(12.125), (msg::Time{12, 125000000}));
   EXPECT_EQ(msg::Time::from_seconds(-0.5), (msg::Time{-1, 500000000}));

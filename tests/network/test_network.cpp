@@ -7,7 +7,9 @@
 //
 // DDS domains 70..77 (inside the namespaces they only need to differ from
 // each other; the checks of the flags use 77 on the host's loopback, and a
-// refused process never makes a participant).
+// refused process never makes a participant). One test narrows a
+// namespace's ephemeral ports so that Cyclone's transmit socket lands on
+// another domain's port.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/processes.hpp"
@@ -251,8 +254,6 @@ TEST(Network, GuidanceServerAnswersAClientOnAnotherHost) {
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
-// ------------------------------------------- refused before any participant
-
 struct Refusal {
   int status;
   std::string log;
@@ -264,6 +265,100 @@ Refusal run_refused(const std::string& name, const std::vector<std::string>& arg
   const int status = mpcg::test::run(name, argv, log, std::chrono::seconds(30));
   return {status, file_text(log)};
 }
+
+// ------------------------------------------------ one host, two domains
+
+/// One namespace with only its loopback up, for the tests that narrow its
+/// ephemeral port range; removed again by the destructor.
+class OneHost {
+ public:
+  OneHost() : name_("mpcg-net-l-" + std::to_string(::getpid())) {
+    for (const std::string& step :
+         {"ip netns add " + name_, "ip -n " + name_ + " link set lo up"}) {
+      if (shell(step) != 0) {
+        failed_step = step;
+        return;
+      }
+    }
+  }
+  ~OneHost() { shell("ip netns del " + name_); }
+
+  std::vector<std::string> in(const std::vector<std::string>& argv) const {
+    std::vector<std::string> out = {"/usr/sbin/ip", "netns", "exec", name_};
+    out.insert(out.end(), argv.begin(), argv.end());
+    return out;
+  }
+  /// The ports the kernel picks from for sockets bound to port 0.
+  bool set_ephemeral_ports(int low, int high) const {
+    return shell("ip netns exec " + name_ + " sysctl -qw net.ipv4.ip_local_port_range='" +
+                 std::to_string(low) + " " + std::to_string(high) + "'") == 0;
+  }
+  bool udp_port_bound(int port) const {
+    const std::string command =
+        "ip netns exec " + name_ + " ss -Huan 'sport = :" + std::to_string(port) + "' | grep -q .";
+    return std::system(command.c_str()) == 0;
+  }
+
+  std::optional<std::string> failed_step;
+
+ private:
+  std::string name_;
+};
+
+// Cyclone 0.10 binds its transmit socket to an ephemeral port and reads it,
+// and it takes a participant announcement without a domain id, as Fast DDS
+// 2.9 sends them, as one of its own domain. A Cyclone participant whose
+// transmit port is another domain's discovery port was therefore joined by
+// that domain's Fast DDS participants (they probe it). mpcg makes such a
+// domain again on other ports. Here the namespace's ephemeral ports are
+// 25409 (no domain's) and 25410, the discovery port of participant 0 on
+// domain 72; the Cyclone echo is on domain 71.
+TEST(Network, ACycloneSocketOnAnotherDomainsPortIsMovedAndThatDomainStaysOut) {
+  OneHost host;
+  if (host.failed_step) GTEST_SKIP() << "cannot make a network namespace: " << *host.failed_step;
+  const fs::path dir = scratch("net-port-collision");
+  constexpr int kFree = 25409, kDomain72Discovery = 25410;
+  const std::string moved =
+      "UDP port 25410, the unicast discovery port of participant 0 on domain 72";
+
+  // With no other port to move to, the echo refuses to run, naming the port.
+  ASSERT_TRUE(host.set_ephemeral_ports(kDomain72Discovery, kDomain72Discovery));
+  Refusal r = run_refused("cornered", host.in(peer("echo", "cyclone", 71, "", "", 5)), dir);
+  EXPECT_NE(r.status, 0) << r.log;
+  EXPECT_NE(r.log.find(moved), std::string::npos) << r.log;
+
+  // With one: the kernel picks either; start the echo until it had picked
+  // 25410 once (an even chance each time) and moved to 25409.
+  ASSERT_TRUE(host.set_ephemeral_ports(kFree, kDomain72Discovery));
+  std::optional<ChildProcess> echo;
+  bool was_moved = false;
+  for (int start = 0; start < 16 && !was_moved; ++start) {
+    if (echo) echo->stop();
+    fs::remove(dir / "echo.log");
+    echo.emplace("echo", host.in(peer("echo", "cyclone", 71, "", "", 60)),
+                 (dir / "echo.log").string());
+    const auto until = std::chrono::steady_clock::now() + 15s;
+    while (!host.udp_port_bound(kFree) && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(100ms);
+    }
+    ASSERT_TRUE(host.udp_port_bound(kFree)) << file_text(dir / "echo.log");
+    ASSERT_TRUE(echo->running()) << file_text(dir / "echo.log");
+    was_moved = file_text(dir / "echo.log").find(moved) != std::string::npos;
+  }
+  ASSERT_TRUE(was_moved) << "16 starts, never on port 25410";
+  ASSERT_TRUE(host.set_ephemeral_ports(32768, 60999));  // for the Fast DDS participants
+
+  // Domain 72 probes 25410 and finds nobody; domain 71 is answered.
+  r = run_refused("ask-72", host.in(peer("ask", "fastdds", 72, "", "", 8)), dir);
+  EXPECT_EQ(r.status, 3) << r.log << file_text(dir / "echo.log");
+  EXPECT_NE(r.log.find("no reference"), std::string::npos) << r.log;
+  r = run_refused("ask-71", host.in(peer("ask", "fastdds", 71, "", "", 15)), dir);
+  EXPECT_EQ(r.status, 0) << r.log << file_text(dir / "echo.log");
+  EXPECT_EQ(echo->stop(), 0) << file_text(dir / "echo.log");
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+// ------------------------------------------- refused before any participant
 
 TEST(NetworkFlags, AnUnknownInterfaceOrABadPeerExitsTwoNamingTheFlag) {
   const fs::path dir = scratch("net-flags");

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <shared_mutex>
 #include <string>
@@ -20,6 +21,7 @@
 
 #include "cyclone_convert.hpp"
 #include "dispatch.hpp"
+#include "local_udp_sockets.hpp"
 #include "mpcg/dds/participant.hpp"
 #include "vendor_factories.hpp"
 
@@ -69,10 +71,73 @@ dds_duration_t to_duration(double seconds) {
 
 // ------------------------------------------------------------------ domains
 
+/// The sockets among `before`'s complement (those opened since) that sit on
+/// a well-known port of a domain other than `domain_id`.
+std::vector<PortCollision> sockets_on_other_domains(int domain_id,
+                                                    const std::set<std::uint64_t>& before) {
+  std::set<std::uint64_t> opened;
+  for (std::uint64_t inode : own_socket_inodes()) {
+    if (before.count(inode) == 0) opened.insert(inode);
+  }
+  std::vector<PortCollision> found;
+  for (const auto& [inode, port] : udp_ports(opened)) {
+    const std::optional<WellKnownPort> owner = well_known_port_owner(port);
+    if (owner && owner->domain != domain_id) found.push_back({port, *owner});
+  }
+  return found;
+}
+
+std::string describe(const std::vector<PortCollision>& collisions) {
+  std::string text;
+  for (const PortCollision& collision : collisions) {
+    text += (text.empty() ? "" : "; ") + std::string("UDP port ") + std::to_string(collision.port) +
+            ", " + describe(collision.owner);
+  }
+  return text;
+}
+
+/// dds_create_domain, made again for as long as one of its sockets sits on
+/// another domain's well-known port. Cyclone 0.10 binds its transmit socket
+/// to an ephemeral port, reads it, and takes a participant announcement
+/// without a domain id (Fast DDS 2.9 sends none) as one of its own domain:
+/// a participant of the other domain probing that port would join this
+/// one. Each such port is held until the domain is clear, so that the
+/// kernel cannot hand it out again. 0: the domain existed already.
+dds_entity_t create_domain_clear_of_others(int domain_id, const std::string& config,
+                                           std::vector<PortCollision>& collisions) {
+  constexpr int kAttempts = 8;
+  std::vector<PortHold> holds;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    const std::set<std::uint64_t> before = own_socket_inodes();
+    const dds_entity_t domain =
+        dds_create_domain(static_cast<dds_domainid_t>(domain_id), config.c_str());
+    // PRECONDITION_NOT_MET: the domain exists already (created implicitly by
+    // a participant outside this registry); share it, do not delete it.
+    if (domain == DDS_RETCODE_PRECONDITION_NOT_MET) return 0;
+    if (domain < 0) {
+      fail("cannot create domain " + std::to_string(domain_id) +
+               (collisions.empty() ? ""
+                                   : " after moving its sockets off other domains' ports (" +
+                                         describe(collisions) + "); no other port was free?"),
+           domain);
+    }
+    const std::vector<PortCollision> found = sockets_on_other_domains(domain_id, before);
+    if (found.empty()) return domain;
+    dds_delete(domain);
+    for (const PortCollision& collision : found) {
+      holds.emplace_back(collision.port);
+      collisions.push_back(collision);
+    }
+  }
+  throw DdsError("Cyclone DDS: cannot create domain " + std::to_string(domain_id) +
+                 " without a socket on another domain's well-known port in " +
+                 std::to_string(kAttempts) + " attempts (" + describe(collisions) + ")");
+}
+
 /// Cyclone keeps one domain (configuration, sockets, threads) per domain id
-/// and process. The loopback configuration is installed with
-/// dds_create_domain() before the first participant; the domain is deleted
-/// when the last participant created through it goes.
+/// and process. The configuration is installed with dds_create_domain()
+/// before the first participant; the domain is deleted when the last
+/// participant created through it goes.
 class DomainRegistry {
  public:
   static DomainRegistry& instance() {
@@ -80,19 +145,19 @@ class DomainRegistry {
     return registry;
   }
 
-  void acquire(int domain_id, const std::string& config) {
+  /// The sockets moved off other domains' ports if this made the domain.
+  std::vector<PortCollision> acquire(int domain_id, const std::string& config) {
     std::lock_guard<std::mutex> lock(mutex_);
     Entry& entry = domains_[domain_id];
-    if (entry.refs++ > 0) return;
-    const dds_entity_t domain =
-        dds_create_domain(static_cast<dds_domainid_t>(domain_id), config.c_str());
-    // PRECONDITION_NOT_MET: the domain exists already (created implicitly by
-    // a participant outside this registry); share it, do not delete it.
-    if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {
+    if (entry.refs++ > 0) return {};
+    std::vector<PortCollision> collisions;
+    try {
+      entry.handle = create_domain_clear_of_others(domain_id, config, collisions);
+    } catch (...) {
       domains_.erase(domain_id);
-      fail("cannot create domain " + std::to_string(domain_id), domain);
+      throw;
     }
-    entry.handle = domain > 0 ? domain : 0;
+    return collisions;
   }
 
   void release(int domain_id) {
@@ -144,21 +209,20 @@ std::string with_trace(const std::string& config) {
 /// interface and peers (explicit_network), else the loopback one
 /// (kLoopback) or CYCLONEDDS_URI (kVendorDefault), and the
 /// <Security> block after it (Cyclone merges comma-separated sources).
-/// Empty: let Cyclone create the domain from CYCLONEDDS_URI itself.
+/// Empty: Cyclone's own defaults (kVendorDefault without CYCLONEDDS_URI).
 std::string domain_config(const ParticipantOptions& options) {
   std::string config = options.cyclone_config;
   if (config.empty() && options.explicit_network()) {
     config = cyclone_network_config(options.interface_address, options.peers);
   } else if (config.empty() && options.network == Network::kLoopback) {
     config = cyclone_loopback_config();
+  } else if (config.empty()) {
+    const char* uri = std::getenv("CYCLONEDDS_URI");
+    if (uri != nullptr) config = uri;
   }
   config = with_heartbeat(config, options.timing.heartbeat_period);
   config = with_trace(config);
   if (!options.security.enabled()) return config;
-  if (config.empty()) {
-    const char* uri = std::getenv("CYCLONEDDS_URI");
-    if (uri != nullptr) config = uri;
-  }
   const std::string security = cyclone_security_config(options.security);
   return config.empty() ? security : config + "," + security;
 }
@@ -226,14 +290,10 @@ class CycloneParticipant final
  public:
   CycloneParticipant(int domain_id, const ParticipantOptions& options)
       : TypedParticipant(domain_id, options) {
-    const std::string config = domain_config(options);
-    if (!config.empty()) {
-      DomainRegistry::instance().acquire(domain_id, config);
-      registered_ = true;
-    }
+    collisions_ = DomainRegistry::instance().acquire(domain_id, domain_config(options));
     participant_ = create_first();
     if (participant_ < 0) {
-      if (registered_) DomainRegistry::instance().release(domain_id);
+      DomainRegistry::instance().release(domain_id);
       // With DDS Security, Cyclone logs the plugin's reason (a bad
       // signature, no grant for the subject, ...) and returns only "Error".
       fail("cannot create a participant on domain " + std::to_string(domain_id) +
@@ -253,7 +313,7 @@ class CycloneParticipant final
       watch_.join();
     }
     dds_delete(participant_);
-    if (registered_) DomainRegistry::instance().release(domain_id());
+    DomainRegistry::instance().release(domain_id());
   }
 
   Vendor vendor() const override { return Vendor::kCyclone; }
@@ -271,6 +331,7 @@ class CycloneParticipant final
   }
 
   std::uint64_t recreations() const override { return recreations_.load(); }
+  std::vector<PortCollision> port_collisions() const override { return collisions_; }
 
   std::vector<DiscoveredWriter> discovered_writers(const std::string& topic) override {
     std::shared_lock<std::shared_mutex> handles(handles_mutex_);
@@ -477,7 +538,7 @@ class CycloneParticipant final
   }
 
   dds_entity_t participant_ = 0;
-  bool registered_ = false;
+  std::vector<PortCollision> collisions_;  // made while acquiring the domain
   TopicTable<dds_entity_t> topics_;
   PartitionTable<dds_entity_t> publishers_;
   PartitionTable<dds_entity_t> subscribers_;

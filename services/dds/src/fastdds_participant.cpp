@@ -83,12 +83,6 @@ frtps::Duration_t to_duration(double seconds) {
                            static_cast<std::uint32_t>(ns % 1000000000LL));
 }
 
-// The RTPS well-known port of the unicast discovery (metatraffic) locator
-// of participant `index` on `domain`: PB + DG * domain + d1 + PG * index.
-std::uint32_t discovery_port(int domain, int index) {
-  return static_cast<std::uint32_t>(7400 + 250 * domain + 10 + 2 * index);
-}
-
 /// True if UDP `port` on `address` (network order) can be bound (nobody,
 /// Cyclone or Fast DDS, in any process, holds it).
 bool port_free(in_addr_t address, std::uint32_t port) {
@@ -123,7 +117,7 @@ bool ports_free(const std::string& interface_address, std::uint32_t port) {
 /// probes after kMaxLocalParticipants participants.
 int free_participant_index(int domain, const std::string& interface_address) {
   for (int index = 0; index < kMaxLocalParticipants; ++index) {
-    if (ports_free(interface_address, discovery_port(domain, index))) return index;
+    if (ports_free(interface_address, discovery_unicast_port(domain, index))) return index;
   }
   return -1;
 }
@@ -144,7 +138,7 @@ void announce_to(const std::vector<std::string>& hosts, int domain,
   peers.clear();
   for (const std::string& host : hosts) {
     for (int index = 0; index < kMaxLocalParticipants; ++index) {
-      peers.push_back(udp_locator(host, discovery_port(domain, index)));
+      peers.push_back(udp_locator(host, discovery_unicast_port(domain, index)));
     }
   }
 }
@@ -185,7 +179,7 @@ void apply_explicit_network(const ParticipantOptions& options, int domain,
   const std::string listen =
       options.interface_address.empty() ? "0.0.0.0" : options.interface_address;
   builtin.metatrafficUnicastLocatorList.push_back(
-      udp_locator(listen, discovery_port(domain, index)));
+      udp_locator(listen, discovery_unicast_port(domain, index)));
 }
 
 /// Serialises participant creation in this process, so that two threads do

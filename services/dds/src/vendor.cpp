@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <mutex>
 #include <string>
 
 #include "mpcg/common/input_error.hpp"
@@ -99,6 +100,11 @@ std::shared_ptr<Participant> make_participant(Vendor vendor, int domain_id,
   QosProfile partitions;
   partitions.partitions = options.partitions;
   validate(partitions);
+  // One at a time: a new Cyclone domain's sockets are told apart by having
+  // opened while it was made (cyclone_participant.cpp), so no other
+  // participant may open its sockets meanwhile.
+  static std::mutex creating;
+  std::lock_guard<std::mutex> one_at_a_time(creating);
   switch (vendor) {
     case Vendor::kCyclone:
       return detail::make_cyclone_participant(domain_id, options);

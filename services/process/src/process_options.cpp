@@ -171,6 +171,12 @@ std::shared_ptr<dds::Participant> make_participant(const ProcessOptions& options
   participant.partitions = vehicle_partitions(options, vehicle);
   if (participant.security.enabled()) participant.peer_watch = stalled_peer_watch(name);
   auto made = dds::make_participant(vendor, domain, participant);
+  for (const dds::PortCollision& moved : made->port_collisions()) {
+    spdlog::warn(
+        "{}: DDS had bound a socket to UDP port {}, {}: made domain {} again on other ports, "
+        "so that participants of domain {} cannot join it (docs/dds.md)",
+        name, moved.port, dds::describe(moved.owner), domain, moved.owner.domain);
+  }
   made->set_event_handler(log_dds_event(name));
   return made;
 }

@@ -27,6 +27,7 @@
 #include "mpcg/dds/detail/backend.hpp"
 #include "mpcg/dds/messages.hpp"
 #include "mpcg/dds/qos.hpp"
+#include "mpcg/dds/rtps_ports.hpp"
 #include "mpcg/dds/status.hpp"
 #include "mpcg/dds/topics.hpp"
 #include "mpcg/dds/validate.hpp"
@@ -175,6 +176,15 @@ std::string cyclone_loopback_config();
 std::string cyclone_security_config(const SecurityFiles& security);
 /// How many participants per domain and host loopback discovery reaches.
 inline constexpr int kMaxLocalParticipants = 32;
+
+/// A socket the middleware had bound to another domain's well-known port,
+/// moved by creating this participant's domain again: a participant of
+/// that domain announcing itself there would otherwise have joined this one
+/// (docs/dds.md, "Vendor, domain, network").
+struct PortCollision {
+  std::uint32_t port = 0;
+  WellKnownPort owner;
+};
 
 // --------------------------------------------------------- writer, reader
 
@@ -330,6 +340,10 @@ class Participant : public std::enable_shared_from_this<Participant> {
   virtual std::vector<DiscoveredPeer> discovered_peers() { return {}; }
   /// How many times options().peer_watch had this participant recreated.
   virtual std::uint64_t recreations() const { return 0; }
+  /// The sockets moved off other domains' ports while this participant's
+  /// domain was made. Cyclone only: Fast DDS does not read its transmit
+  /// sockets.
+  virtual std::vector<PortCollision> port_collisions() const { return {}; }
 
   /// Internal: where the vendors' entities report their events.
   const std::shared_ptr<detail::EventSink>& event_sink() const { return events_; }
