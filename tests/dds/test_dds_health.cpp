@@ -37,6 +37,19 @@ class EventLog {
 
 class DdsHealth : public ::testing::TestWithParam<VendorPair> {};
 
+/// One remote endpoint, one mismatch. Fast DDS 2.9 counts it twice about
+/// once in 30 runs, also with nothing else on the network: its local
+/// endpoint's creation and the remote one's discovery both pair them, and
+/// an incompatible pair is not remembered (docs/dds.md, "Fast DDS counts
+/// one mismatch twice"). Cyclone counts exactly.
+void expect_one_mismatch(Vendor counter, std::uint64_t count, const char* side) {
+  if (counter == Vendor::kFastDds) {
+    EXPECT_TRUE(count == 1u || count == 2u) << side << " counted " << count;
+  } else {
+    EXPECT_EQ(count, 1u) << side;
+  }
+}
+
 TEST_P(DdsHealth, BestEffortWriterBesideReliableReaderIsReportedOnBothSides) {
   const int domain = kDomainBase + GetParam().index;
   auto subscriber = make_participant(GetParam().reader, domain);
@@ -58,9 +71,9 @@ TEST_P(DdsHealth, BestEffortWriterBesideReliableReaderIsReportedOnBothSides) {
       << writer.status().incompatible_qos;
   EXPECT_EQ(reader.matched_writers(), 0u);
   EXPECT_EQ(writer.matched_readers(), 0u);
-  EXPECT_EQ(reader.status().incompatible_qos, 1u);
+  expect_one_mismatch(GetParam().reader, reader.status().incompatible_qos, "reader");
   EXPECT_EQ(reader.status().last_incompatible_policy, "reliability");
-  EXPECT_EQ(writer.status().incompatible_qos, 1u);
+  expect_one_mismatch(GetParam().writer, writer.status().incompatible_qos, "writer");
   EXPECT_EQ(writer.status().last_incompatible_policy, "reliability");
 
   const DdsEvent requested = reader_events.events().front();
@@ -76,10 +89,11 @@ TEST_P(DdsHealth, BestEffortWriterBesideReliableReaderIsReportedOnBothSides) {
   EXPECT_EQ(offered.policy, "reliability");
 
   const DdsEventTotals totals = subscriber->event_totals();
-  EXPECT_EQ(totals.incompatible_qos, 1u);
+  expect_one_mismatch(GetParam().reader, totals.incompatible_qos, "reader's participant");
   EXPECT_EQ(totals.last_incompatible_topic, "mpcg/nav_state");
   EXPECT_EQ(totals.last_incompatible_policy, "reliability");
-  EXPECT_EQ(publisher->event_totals().incompatible_qos, 1u);
+  expect_one_mismatch(GetParam().writer, publisher->event_totals().incompatible_qos,
+                      "writer's participant");
 }
 
 TEST(DdsHealthNames, PolicyNamesFollowTheDdsSpecification) {

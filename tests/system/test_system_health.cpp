@@ -151,9 +151,16 @@ TEST_P(Health, MonitorBesideLockstepSystemReportsTheMismatch) {
     last_count = count;
     ++deadline_events;
   }
-  // One writer, one mismatch. A second line once on Fast DDS under load is
-  // not explained yet (docs/reliability.md, section 6).
-  EXPECT_EQ(deadline_events, 1u) << file_text(dir / "monitor-json.log");
+  // One writer, one mismatch; Fast DDS 2.9 counts it twice about once in
+  // 30 runs (docs/dds.md, "Fast DDS counts one mismatch twice"), and then
+  // the second line says count 2. No other domain can reach this one: its
+  // ports lie above the kernel's ephemeral range.
+  if (GetParam().vendor == dds::Vendor::kFastDds) {
+    EXPECT_TRUE(deadline_events == 1u || deadline_events == 2u)
+        << file_text(dir / "monitor-json.log");
+  } else {
+    EXPECT_EQ(deadline_events, 1u) << file_text(dir / "monitor-json.log");
+  }
   EXPECT_GE(server_lines, 1u) << file_text(dir / "monitor-json.log");
   const std::string out = file_text(dir / "monitor-text.log");
   EXPECT_NE(out.find("incompatible QoS on mpcg/yaw_rate_reference"), std::string::npos) << out;
