@@ -71,8 +71,9 @@ dds_duration_t to_duration(double seconds) {
 
 // ------------------------------------------------------------------ domains
 
-/// The sockets among `before`'s complement (those opened since) that sit on
-/// a well-known port of a domain other than `domain_id`.
+/// The sockets opened since `before` that sit on a discovery port of a
+/// domain other than `domain_id`: where that domain's participants send
+/// their announcements. (Its data ports see traffic only after discovery.)
 std::vector<PortCollision> sockets_on_other_domains(int domain_id,
                                                     const std::set<std::uint64_t>& before) {
   std::set<std::uint64_t> opened;
@@ -82,7 +83,7 @@ std::vector<PortCollision> sockets_on_other_domains(int domain_id,
   std::vector<PortCollision> found;
   for (const auto& [inode, port] : udp_ports(opened)) {
     const std::optional<WellKnownPort> owner = well_known_port_owner(port);
-    if (owner && owner->domain != domain_id) found.push_back({port, *owner});
+    if (owner && owner->discovery && owner->domain != domain_id) found.push_back({port, *owner});
   }
   return found;
 }
@@ -97,7 +98,7 @@ std::string describe(const std::vector<PortCollision>& collisions) {
 }
 
 /// dds_create_domain, made again for as long as one of its sockets sits on
-/// another domain's well-known port. Cyclone 0.10 binds its transmit socket
+/// another domain's discovery port. Cyclone 0.10 binds its transmit socket
 /// to an ephemeral port, reads it, and takes a participant announcement
 /// without a domain id (Fast DDS 2.9 sends none) as one of its own domain:
 /// a participant of the other domain probing that port would join this
@@ -105,7 +106,11 @@ std::string describe(const std::vector<PortCollision>& collisions) {
 /// kernel cannot hand it out again. 0: the domain existed already.
 dds_entity_t create_domain_clear_of_others(int domain_id, const std::string& config,
                                            std::vector<PortCollision>& collisions) {
-  constexpr int kAttempts = 8;
+  // About one port in eight is some domain's discovery port, and without
+  // ParticipantIndex=auto Cyclone binds three sockets to ephemeral ports:
+  // two attempts in three are clean, and 32 fail together about once in
+  // 10^15.
+  constexpr int kAttempts = 32;
   std::vector<PortHold> holds;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const std::set<std::uint64_t> before = own_socket_inodes();
@@ -130,7 +135,7 @@ dds_entity_t create_domain_clear_of_others(int domain_id, const std::string& con
     }
   }
   throw DdsError("Cyclone DDS: cannot create domain " + std::to_string(domain_id) +
-                 " without a socket on another domain's well-known port in " +
+                 " without a socket on another domain's discovery port in " +
                  std::to_string(kAttempts) + " attempts (" + describe(collisions) + ")");
 }
 

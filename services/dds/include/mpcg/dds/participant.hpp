@@ -177,7 +177,7 @@ std::string cyclone_security_config(const SecurityFiles& security);
 /// How many participants per domain and host loopback discovery reaches.
 inline constexpr int kMaxLocalParticipants = 32;
 
-/// A socket the middleware had bound to another domain's well-known port,
+/// A socket the middleware had bound to another domain's discovery port,
 /// moved by creating this participant's domain again: a participant of
 /// that domain announcing itself there would otherwise have joined this one
 /// (docs/dds.md, "Vendor, domain, network").
