@@ -182,13 +182,6 @@ void apply_explicit_network(const ParticipantOptions& options, int domain,
       udp_locator(listen, discovery_unicast_port(domain, index)));
 }
 
-/// Serialises participant creation in this process, so that two threads do
-/// not pick the same free index.
-std::mutex& creation_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 // --------------------------------------------------------------------- QoS
 
 /// Settings shared by readers and writers; both vendors get the same ones.
@@ -305,11 +298,12 @@ class FastDdsParticipant final
       announce_to({"127.0.0.1"}, domain_id, qos);
     }
     if (options.security.enabled()) apply_security(options.security, qos);
-    std::lock_guard<std::mutex> lock(creation_mutex());
-    // Under kVendorDefault too, unless the XML profile fixes an id: Fast DDS's
-    // own choice does not see the ports Cyclone participants hold, so a Fast
-    // DDS participant could share a discovery port with a Cyclone one on the
-    // same host and neither would hear the other.
+    // make_participant() makes one participant at a time, so no other
+    // thread picks the same free index meanwhile. Under kVendorDefault too,
+    // unless the XML profile fixes an id: Fast DDS's own choice does not see
+    // the ports Cyclone participants hold, so a Fast DDS participant could
+    // share a discovery port with a Cyclone one on the same host and neither
+    // would hear the other.
     if (options.network == Network::kLoopback || options.explicit_network() ||
         qos.wire_protocol().participant_id < 0) {
       qos.wire_protocol().participant_id =

@@ -101,8 +101,9 @@ std::shared_ptr<Participant> make_participant(Vendor vendor, int domain_id,
   partitions.partitions = options.partitions;
   validate(partitions);
   // One at a time: a new Cyclone domain's sockets are told apart by having
-  // opened while it was made (cyclone_participant.cpp), so no other
-  // participant may open its sockets meanwhile.
+  // opened while it was made, and a Fast DDS participant picks the first
+  // free participant index; neither may race another participant's
+  // creation.
   static std::mutex creating;
   std::lock_guard<std::mutex> one_at_a_time(creating);
   switch (vendor) {
