@@ -41,6 +41,13 @@ int shell(const std::string& command) {
   return std::system((command + " >/dev/null 2>&1").c_str());
 }
 
+/// `argv` run inside network namespace `ns`.
+std::vector<std::string> in_namespace(const std::string& ns, const std::vector<std::string>& argv) {
+  std::vector<std::string> out = {"/usr/sbin/ip", "netns", "exec", ns};
+  out.insert(out.end(), argv.begin(), argv.end());
+  return out;
+}
+
 /// Namespaces A and B, their veth ends (named after this process, so that
 /// two runs never meet) addressed and up; removed again by the destructor.
 class TwoHosts {
@@ -78,18 +85,17 @@ class TwoHosts {
   }
 
   /// `argv` run inside namespace A or B.
-  std::vector<std::string> in_a(const std::vector<std::string>& argv) const { return in(a_, argv); }
-  std::vector<std::string> in_b(const std::vector<std::string>& argv) const { return in(b_, argv); }
+  std::vector<std::string> in_a(const std::vector<std::string>& argv) const {
+    return in_namespace(a_, argv);
+  }
+  std::vector<std::string> in_b(const std::vector<std::string>& argv) const {
+    return in_namespace(b_, argv);
+  }
 
   std::string veth_a, veth_b;
   std::optional<std::string> failed_step;
 
  private:
-  static std::vector<std::string> in(const std::string& ns, const std::vector<std::string>& argv) {
-    std::vector<std::string> out = {"/usr/sbin/ip", "netns", "exec", ns};
-    out.insert(out.end(), argv.begin(), argv.end());
-    return out;
-  }
   std::string a_, b_;
 };
 
@@ -284,9 +290,7 @@ class OneHost {
   ~OneHost() { shell("ip netns del " + name_); }
 
   std::vector<std::string> in(const std::vector<std::string>& argv) const {
-    std::vector<std::string> out = {"/usr/sbin/ip", "netns", "exec", name_};
-    out.insert(out.end(), argv.begin(), argv.end());
-    return out;
+    return in_namespace(name_, argv);
   }
   /// The ports the kernel picks from for sockets bound to port 0.
   bool set_ephemeral_ports(int low, int high) const {
