@@ -58,6 +58,7 @@ mpcg_add_unit_test(test_marked_rows SOURCES unit/test_marked_rows.cpp LIBS mpcg_
 mpcg_add_unit_test(test_messages SOURCES unit/test_messages.cpp LIBS mpcg_checks)
 mpcg_add_unit_test(test_guidance_service SOURCES unit/test_guidance_service.cpp LIBS mpcg_guidance_service)
 mpcg_add_unit_test(test_guidance_capacity SOURCES unit/test_guidance_capacity.cpp LIBS mpcg_guidance_service)
+mpcg_add_unit_test(test_nav_backlog SOURCES unit/test_nav_backlog.cpp LIBS mpcg_guidance_service)
 mpcg_add_unit_test(test_low_level_service SOURCES unit/test_low_level_service.cpp LIBS mpcg_low_level_service)
 mpcg_add_unit_test(test_message_checks SOURCES unit/test_message_checks.cpp LIBS mpcg_checks)
 # Issue 17 items 1, 7: every topic number within the ranges the command line uses.

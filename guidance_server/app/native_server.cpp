@@ -31,6 +31,7 @@
 #include <set>
 
 #include "mpcg/common/input_error.hpp"
+#include "mpcg/guidance_service/nav_backlog.hpp"
 #include "mpcg/navigation/nav_frame.hpp"
 #include "mpcg/process/reader_pacing.hpp"
 #include "mpcg/process/standby.hpp"
@@ -97,13 +98,7 @@ class GuidanceServer {
       // solve must not make its own vehicle look silent.
       const double round_start = process::monotonic_seconds();
       take_peer_progress();
-      if (fleet_partitions_) {
-        take_from_partitions(round_start);
-      } else {
-        for (const msg::Mission& m : missions_.take()) on_mission(m);
-        for (const msg::GuidanceConfig& c : configs_.take()) on_config(c);
-        for (const msg::NavState& nav : navs_.take()) on_nav_state(nav);
-      }
+      answer_round(round_start);
       const double now = process::monotonic_seconds();
       if (now >= next_tick) {
         next_tick += options_.ts * std::ceil((now - next_tick) / options_.ts + 1e-9);
@@ -140,6 +135,43 @@ class GuidanceServer {
   /// only by samples of other partitions (an impostor's) holds a channel no
   /// longer than this.
   static constexpr double kChannelGrace = 5.0;
+
+  /// s between two takes of the inputs while a round answers its backlog:
+  /// a solve (about a millisecond) or a few hundred refusals.
+  static constexpr double kRetakeAfter = 0.002;
+
+  /// This round's inputs: Missions and GuidanceConfigs go to the service at
+  /// once, NavStates through the backlog (vehicles under way first), taken
+  /// again between answers so that a flood cannot hold a vehicle's next
+  /// sample back for the whole round. Not beyond one Ts, so that a steady
+  /// stream cannot hold back the safe references and Status of the tick.
+  void answer_round(double round_start) {
+    take_inputs(round_start);
+    double last_take = process::monotonic_seconds();
+    while (const std::optional<msg::NavState> nav = backlog_.next()) {
+      on_nav_state(*nav);
+      const double now = process::monotonic_seconds();
+      if (now - last_take >= kRetakeAfter && now - round_start < options_.ts) {
+        take_inputs(round_start);
+        last_take = now;
+      }
+    }
+  }
+
+  void take_inputs(double now) {
+    if (fleet_partitions_) {
+      take_from_partitions(now);
+      return;
+    }
+    for (const msg::Mission& m : missions_.take()) on_mission(m);
+    for (const msg::GuidanceConfig& c : configs_.take()) on_config(c);
+    for (msg::NavState& nav : navs_.take()) queue(std::move(nav));
+  }
+
+  void queue(msg::NavState nav) {
+    const bool under_way = service_.under_way(nav.vehicle_id);
+    backlog_.add(std::move(nav), under_way);
+  }
 
   void on_mission(const msg::Mission& m) {
     if (serves(m.vehicle_id)) service_.on_mission(m);
@@ -231,9 +263,9 @@ class GuidanceServer {
         channel.heard = true;
         if (in_partition(id, "GuidanceConfig", c.vehicle_id)) on_config(c);
       }
-      for (const msg::NavState& nav : channel.navs.take()) {
+      for (msg::NavState& nav : channel.navs.take()) {
         channel.heard = true;
-        if (in_partition(id, "NavState", nav.vehicle_id)) on_nav_state(nav);
+        if (in_partition(id, "NavState", nav.vehicle_id)) queue(std::move(nav));
       }
     }
   }
@@ -498,6 +530,7 @@ class GuidanceServer {
   ServerOptions options_;
   std::shared_ptr<dds::Participant> participant_;
   guidance_service::GuidanceService service_;
+  guidance_service::NavBacklog backlog_;
   const bool fleet_partitions_;  // --vehicle-partitions without --vehicle
   dds::Reader<msg::Mission> missions_;
   dds::Reader<msg::GuidanceConfig> configs_;

@@ -57,11 +57,12 @@ int main(int argc, char** argv) {
   std::printf(
       "real vehicle: %llu samples, %llu answered, longest run unanswered %d samples, "
       "longest gap %.3f s, %llu stale-nav references, last line %d, %llu tracking "
-      "commands\n",
+      "commands, %llu stalls of its own loop\n",
       static_cast<unsigned long long>(r.real_sent),
       static_cast<unsigned long long>(r.real_references), r.longest_unanswered, r.longest_gap,
       static_cast<unsigned long long>(r.real_stale), r.last_line,
-      static_cast<unsigned long long>(r.commands));
+      static_cast<unsigned long long>(r.commands),
+      static_cast<unsigned long long>(r.vehicle_stalls));
   std::printf(
       "guidance_server: alive %s, RSS %.1f MB before, %.1f MB max; sessions %ld at the "
       "end, %ld refused, %ld closed for silence\n",

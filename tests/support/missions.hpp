@@ -21,4 +21,17 @@ inline msg::Mission line_mission(const std::string& vehicle,
   return mission;
 }
 
+/// A NavState of `vehicle` (sample `seq`, Ts = 0.125 s apart) at rest
+/// beside the start of line_mission's first line, at its speed.
+inline msg::NavState nav_sample(const std::string& vehicle, std::uint64_t seq) {
+  msg::NavState nav;
+  nav.vehicle_id = vehicle;
+  nav.seq = seq;
+  nav.stamp = msg::Time::from_seconds(0.125 * static_cast<double>(seq));
+  nav.x = 1.0;
+  nav.y = 0.5;
+  nav.u = 0.5;
+  return nav;
+}
+
 }  // namespace mpcg::test

@@ -44,10 +44,11 @@ struct FloodSettings {
 
 struct FloodResult {
   bool server_alive = false;
-  std::uint64_t real_references = 0;  ///< answers to the real vehicle's NavStates
+  std::uint64_t real_references = 0;  ///< its NavStates of the flood answered (by 1 s after)
   std::uint64_t real_stale = 0;       ///< stale-nav references it got meanwhile
   std::uint64_t real_sent = 0;        ///< its NavStates during the flood
   int longest_unanswered = 0;         ///< samples in a row without an answer, in the flood
+  std::uint64_t vehicle_stalls = 0;   ///< the real vehicle's own ticks late by over Ts / 2
   double longest_gap = 0.0;           ///< s between answers, in the flood
   std::int32_t last_line = -1;        ///< the real vehicle's active line at the end
   std::uint64_t commands = 0;         ///< its ActuatorCommands (tracking) in the flood
@@ -103,6 +104,23 @@ inline FloodResult run_capacity_flood(const FloodSettings& s) {
   std::thread flood;
   std::optional<process::ChildProcess> recorder;
   const double record_seconds = s.seconds - 3.0;
+  const auto take_answers = [&] {
+    for (const msg::YawRateReference& ref : refs.take()) {
+      if (ref.vehicle_id != "real") continue;
+      if (ref.solver_status == msg::SolverStatus::kStaleNav) {
+        if (flooding) ++result.real_stale;
+        continue;
+      }
+      if (!answered.insert(ref.seq).second) continue;
+      r_ref = ref.r_ref;
+      result.last_line = ref.active_line;
+      const double at = now_s();
+      if (flooding && last_answer >= 0.0) {
+        result.longest_gap = std::max(result.longest_gap, at - last_answer);
+      }
+      last_answer = at;
+    }
+  };
   auto next = steady_clock::now();
   for (;;) {
     const double t = now_s();
@@ -118,22 +136,16 @@ inline FloodResult run_capacity_flood(const FloodSettings& s) {
     navs.write(nav);
     next += microseconds(125000);
     std::this_thread::sleep_until(next);
-    for (const msg::YawRateReference& ref : refs.take()) {
-      if (ref.vehicle_id != "real") continue;
-      if (ref.solver_status == msg::SolverStatus::kStaleNav) {
-        if (flooding) ++result.real_stale;
-        continue;
-      }
-      if (!answered.insert(ref.seq).second) continue;
-      r_ref = ref.r_ref;
-      result.last_line = ref.active_line;
-      const double at = now_s();
-      if (flooding) {
-        ++result.real_references;
-        if (last_answer >= 0.0) result.longest_gap = std::max(result.longest_gap, at - last_answer);
-      }
-      last_answer = at;
+    // After a stall of this process, a vehicle's clock goes on from now
+    // rather than sending the samples it missed back to back: those would
+    // replace each other in the keep-last-1 readers (the server's and the
+    // references') and count as unanswered. Counted, to tell a starved test
+    // from a slow server.
+    if (steady_clock::now() - next > microseconds(62500)) {
+      next = steady_clock::now();
+      if (flooding) ++result.vehicle_stalls;
     }
+    take_answers();
     for (const msg::ActuatorCommand& command : commands.take()) {
       if (flooding && command.vehicle_id == "real" && command.mode == msg::ActuatorMode::kTracking)
         ++result.commands;
@@ -179,12 +191,23 @@ inline FloodResult run_capacity_flood(const FloodSettings& s) {
     }
     if (flood_start < 0.0 && t > 30.0) break;  // never under way: reported as no answers
   }
+  // The answers to the flood's last samples may still be on their way.
+  const auto all_answered = [&] {
+    return !answered.empty() && *answered.rbegin() + 1 >= last_flood_seq;
+  };
+  for (const auto drain_end = steady_clock::now() + 1s;
+       flood_start >= 0.0 && !all_answered() && steady_clock::now() < drain_end;
+       std::this_thread::sleep_for(20ms)) {
+    take_answers();
+  }
   result.real_sent = last_flood_seq - first_flood_seq;
   // The longest run of the real vehicle's samples without an answer, in
-  // the flood (the last two may still be on their way).
+  // the flood.
   int run = 0;
-  for (std::uint64_t k = first_flood_seq; k + 2 < last_flood_seq; ++k) {
-    run = answered.count(k) ? 0 : run + 1;
+  for (std::uint64_t k = first_flood_seq; k < last_flood_seq; ++k) {
+    const bool got = answered.count(k) > 0;
+    if (got) ++result.real_references;
+    run = got ? 0 : run + 1;
     result.longest_unanswered = std::max(result.longest_unanswered, run);
   }
   if (flood_start < 0.0) result.longest_unanswered = 1 << 20;

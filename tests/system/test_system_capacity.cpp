@@ -46,7 +46,9 @@ TEST_P(Capacity, AFloodOfVehicleIdsIsRefusedOrExpiredAndTheRealVehicleFlies) {
   // within 2 samples (Ts = 0.125 s) and none taken for stale navigation.
   EXPECT_GE(r.real_sent, 100u);
   EXPECT_GE(r.real_references, r.real_sent - 4) << log;
-  EXPECT_LE(r.longest_unanswered, 2) << "longest gap " << r.longest_gap << " s\n" << log;
+  EXPECT_LE(r.longest_unanswered, 2) << "longest gap " << r.longest_gap << " s, "
+                                     << r.vehicle_stalls << " stalls of the test's vehicle\n"
+                                     << log;
   EXPECT_EQ(r.real_stale, 0u) << log;
   EXPECT_GE(r.last_line, 1) << "the real vehicle's mission did not reach its second leg";
   // The controller was not blinded: a tracking command for most samples.

@@ -10,18 +10,9 @@
 namespace mpcg::guidance_service {
 namespace {
 
-using test::line_mission;
+using test::nav_sample;
 
-msg::NavState nav_of(const std::string& id, std::uint64_t seq) {
-  msg::NavState n;
-  n.vehicle_id = id;
-  n.seq = seq;
-  n.stamp = msg::Time::from_seconds(0.125 * static_cast<double>(seq));
-  n.x = 1.0;
-  n.y = 0.5;
-  n.u = 0.5;
-  return n;
-}
+using test::line_mission;
 
 GuidanceServiceOptions fleet(std::size_t max_vehicles, double session_timeout) {
   GuidanceServiceOptions options;
@@ -55,8 +46,8 @@ TEST(GuidanceCapacity, ANewVehicleBeyondTheFleetIsRefusedAndCounted) {
   EXPECT_TRUE(service.on_mission(second));
   EXPECT_TRUE(service.on_config(config_of("b")));
   // The refused one has no session: its NavState is refused, not answered.
-  EXPECT_FALSE(service.on_nav_state(nav_of("c", 0), 1.0).has_value());
-  EXPECT_TRUE(service.on_nav_state(nav_of("a", 0), 1.0).has_value());
+  EXPECT_FALSE(service.on_nav_state(nav_sample("c", 0), 1.0).has_value());
+  EXPECT_TRUE(service.on_nav_state(nav_sample("a", 0), 1.0).has_value());
   EXPECT_EQ(service.capacity().refused, 2u);
   EXPECT_EQ(service.counters().rejected, 3u);
 }
@@ -64,7 +55,7 @@ TEST(GuidanceCapacity, ANewVehicleBeyondTheFleetIsRefusedAndCounted) {
 TEST(GuidanceCapacity, ASilentSessionClosesAndFreesItsRoom) {
   GuidanceService service(fleet(2, 30.0));
   service.on_mission(line_mission("a"));
-  ASSERT_TRUE(service.on_nav_state(nav_of("a", 0), 10.0).has_value());
+  ASSERT_TRUE(service.on_nav_state(nav_sample("a", 0), 10.0).has_value());
   service.on_mission(line_mission("b"));  // never sends a NavState
   // b's silence counts from the first pass after it opened (20 s).
   EXPECT_TRUE(service.close_idle_sessions(20.0).empty());
@@ -82,13 +73,13 @@ TEST(GuidanceCapacity, ASilentSessionClosesAndFreesItsRoom) {
   EXPECT_TRUE(service.on_mission(line_mission("d")));
   EXPECT_EQ(service.capacity().refused, 0u);
   // A closed vehicle coming back now finds no room: refused and counted.
-  EXPECT_FALSE(service.on_nav_state(nav_of("a", 1), 51.0).has_value());
+  EXPECT_FALSE(service.on_nav_state(nav_sample("a", 1), 51.0).has_value());
   EXPECT_EQ(service.capacity().refused, 1u);
   EXPECT_EQ(service.capacity().sessions, 2u);
 }
 
 msg::NavState nav_at(const std::string& id, std::uint64_t seq, double x, double y, double psi) {
-  msg::NavState n = nav_of(id, seq);
+  msg::NavState n = nav_sample(id, seq);
   n.x = x;
   n.y = y;
   n.psi = psi;
@@ -168,15 +159,15 @@ TEST(GuidanceCapacity, ClosedSessionsAreKeptForTheFleetSizeAtMost) {
   double now = 0.0;
   for (const char* id : {"a", "b", "c"}) {
     ASSERT_TRUE(service.on_mission(line_mission(id)));
-    ASSERT_TRUE(service.on_nav_state(nav_of(id, 0), now).has_value());
+    ASSERT_TRUE(service.on_nav_state(nav_sample(id, 0), now).has_value());
     now += 10.0;
     ASSERT_EQ(service.close_idle_sessions(now), (std::vector<std::string>{id}));
   }
   // a closed first and is forgotten: its NavState is an unknown vehicle's.
   EXPECT_EQ(service.closed_vehicle_ids(), (std::vector<std::string>{"b", "c"}));
-  EXPECT_FALSE(service.on_nav_state(nav_of("a", 1), now).has_value());
+  EXPECT_FALSE(service.on_nav_state(nav_sample("a", 1), now).has_value());
   EXPECT_NE(service.counters().last_problem.find("unknown vehicle"), std::string::npos);
-  EXPECT_TRUE(service.on_nav_state(nav_of("b", 1), now).has_value());
+  EXPECT_TRUE(service.on_nav_state(nav_sample("b", 1), now).has_value());
   EXPECT_EQ(service.capacity().expired, 3u);
 }
 
@@ -200,10 +191,10 @@ TEST(GuidanceCapacity, AClosedSessionGetsNoMoreStaleReferences) {
   GuidanceService service(options);
   for (const char* id : {"a", "b", "c"}) {
     service.on_mission(line_mission(id));
-    service.on_nav_state(nav_of(id, 0), 10.0);
+    service.on_nav_state(nav_sample(id, 0), 10.0);
   }
   EXPECT_EQ(service.stale_references(11.0).size(), 3u);
-  service.on_nav_state(nav_of("a", 1), 14.0);               // a comes back
+  service.on_nav_state(nav_sample("a", 1), 14.0);           // a comes back
   EXPECT_EQ(service.close_idle_sessions(15.5).size(), 2u);  // b and c: 5.5 s
   const std::vector<msg::YawRateReference> stale = service.stale_references(15.5);
   ASSERT_EQ(stale.size(), 1u);
@@ -216,7 +207,7 @@ TEST(GuidanceCapacity, ALiveVehicleNeverCloses) {
   service.on_mission(line_mission("a"));
   for (std::uint64_t seq = 0; seq < 80; ++seq) {
     const double now = 0.125 * static_cast<double>(seq);
-    ASSERT_TRUE(service.on_nav_state(nav_of("a", seq), now).has_value());
+    ASSERT_TRUE(service.on_nav_state(nav_sample("a", seq), now).has_value());
     EXPECT_TRUE(service.close_idle_sessions(now + 0.9).empty()) << seq;
   }
   EXPECT_EQ(service.capacity().expired, 0u);
@@ -225,7 +216,7 @@ TEST(GuidanceCapacity, ALiveVehicleNeverCloses) {
 TEST(GuidanceCapacity, TimeoutZeroKeepsEverySession) {
   GuidanceService service(fleet(2, 0.0));
   service.on_mission(line_mission("a"));
-  service.on_nav_state(nav_of("a", 0), 0.0);
+  service.on_nav_state(nav_sample("a", 0), 0.0);
   EXPECT_TRUE(service.close_idle_sessions(0.0).empty());
   EXPECT_TRUE(service.close_idle_sessions(1e6).empty());
   EXPECT_EQ(service.capacity().sessions, 1u);

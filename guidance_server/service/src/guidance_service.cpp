@@ -433,4 +433,9 @@ bool GuidanceService::degraded() const {
   return false;
 }
 
+bool GuidanceService::under_way(const std::string& vehicle_id) const {
+  const VehicleSession* session = find(vehicle_id);
+  return session != nullptr && session->has_mission() && session->answered();
+}
+
 }  // namespace mpcg::guidance_service

@@ -206,6 +206,9 @@ class GuidanceService {
 
   /// Whether any vehicle is on a fallback right now (stale nav, failed solve).
   bool degraded() const;
+  /// Whether `vehicle_id` has an open session with a mission that has
+  /// answered a NavState: a vehicle under way (NavBacklog answers it first).
+  bool under_way(const std::string& vehicle_id) const;
 
  private:
   /// The vehicle's session, opened if there is room; nullptr (refused,
