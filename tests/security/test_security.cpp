@@ -331,20 +331,25 @@ TEST(SecureOwnership, ATieOfTwoFastDdsServersIsWarnedByBothAndByTheMonitor) {
 }
 
 /// The Cyclone and Fast DDS sides of a secure pair in this process, each
-/// with the certificate of `*_cert_vendor` ("cyclone" or "fastdds"-ordered).
+/// with the certificate of `*_cert_vendor` ("cyclone" or "fastdds"-ordered),
+/// with the stall recovery the processes have (process::stalled_peer_watch)
+/// or, `Recovery::kNone`, the vendors alone.
 struct SecurePair {
+  enum class Recovery { kPeerWatch, kNone };
   std::shared_ptr<dds::Participant> cyclone, fastdds;
 
   SecurePair(int domain, const std::string& cyclone_cert_vendor,
-             const std::string& fastdds_cert_vendor) {
+             const std::string& fastdds_cert_vendor, Recovery recovery) {
     cyclone = dds::make_participant(dds::Vendor::kCyclone, domain,
-                                    options("guidance_server", cyclone_cert_vendor));
+                                    options("guidance_server", cyclone_cert_vendor, recovery));
     fastdds = dds::make_participant(dds::Vendor::kFastDds, domain,
-                                    options("vehicle_sim", fastdds_cert_vendor));
+                                    options("vehicle_sim", fastdds_cert_vendor, recovery));
   }
   static dds::ParticipantOptions options(const std::string& identity,
-                                         const std::string& cert_vendor) {
+                                         const std::string& cert_vendor, Recovery recovery) {
     dds::ParticipantOptions options;
+    if (recovery == Recovery::kPeerWatch)
+      options.peer_watch = process::stalled_peer_watch(identity);
     options.name = identity;
     options.security.identity_ca = (kCa / "identity_ca.pem").string();
     options.security.permissions_ca = (kCa / "permissions_ca.pem").string();
@@ -374,9 +379,15 @@ bool nav_flows(SecurePair& pair, std::chrono::seconds timeout) {
   return received >= 5;
 }
 
+// With the processes' recovery: the vendors' handshake stall (about one
+// pair in ten, docs/security.md) recreates a participant after 5 s rather
+// than failing the pair for good.
 TEST(SecureHandshake, CycloneStartingWorksAcrossVendors) {
-  SecurePair pair(204, "cyclone", "fastdds");
+  SecurePair pair(204, "cyclone", "fastdds", SecurePair::Recovery::kPeerWatch);
   EXPECT_TRUE(nav_flows(pair, 60s));
+  std::printf("[ measured ] participants recreated: Cyclone %llu, Fast DDS %llu\n",
+              static_cast<unsigned long long>(pair.cyclone->recreations()),
+              static_cast<unsigned long long>(pair.fastdds->recreations()));
 }
 
 // The known failure, kept as a check so that a vendor update that fixes it
@@ -385,7 +396,7 @@ TEST(SecureHandshake, CycloneStartingWorksAcrossVendors) {
 // sequence to ASN1 integer"), and nothing ever flows. Both sides still
 // work with peers of their own vendor.
 TEST(SecureHandshake, FastDdsStartingFailsWithCyclone0102) {
-  SecurePair pair(205, "fastdds", "cyclone");
+  SecurePair pair(205, "fastdds", "cyclone", SecurePair::Recovery::kNone);
   EXPECT_FALSE(nav_flows(pair, 8s));
 }
 
