@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <set>
 #include <thread>
 
 #include "dds_test_util.hpp"
@@ -289,7 +290,16 @@ TEST(DdsOwnership, AFastDdsReaderTakesARecreatedCycloneWritersSamples) {
     }
     return 8.0;
   };
+  // The GUID prefixes of the reference writers the Fast DDS side knows.
+  auto known_writers = [&] {
+    std::set<std::string> prefixes;
+    for (const auto& w : fastdds->discovered_writers(kTopicYawRateReference))
+      prefixes.insert(w.participant);
+    return prefixes;
+  };
   ASSERT_LT(first_of_round(0.0), 5.0) << "no sample before any recreation";
+  const std::set<std::string> first = known_writers();
+  ASSERT_EQ(first.size(), 1u);
   for (int i = 1; i <= kRecreations; ++i) {
     const std::uint64_t before = cyclone->recreations();
     recreate->store(true);
@@ -299,7 +309,17 @@ TEST(DdsOwnership, AFastDdsReaderTakesARecreatedCycloneWritersSamples) {
                 took);
     EXPECT_LT(took, 6.0) << "recreation " << i << ": longer than the lease (4 s)";
     if (i == 1) {
-      EXPECT_LT(took, 1.0) << "the first successor's GUID is not below its ghost's";
+      // The draw itself: the successor's GUID is below its ghost's, as
+      // hex strings of equal length compare like the GUIDs' bytes. (Fast
+      // DDS then usually takes its samples at once, but in about 1 run in
+      // 25 only after the ghost's lease: docs/security.md.)
+      std::set<std::string> now = known_writers();
+      for (const std::string& prefix : first) now.erase(prefix);
+      ASSERT_EQ(now.size(), 1u) << "the successor's writer is not discovered";
+      EXPECT_LT(*now.begin(), *first.begin())
+          << "the first successor's GUID is not below its ghost's";
+      std::printf("[ measured ] ghost %s, successor %s\n", first.begin()->c_str(),
+                  now.begin()->c_str());
     }
   }
 }

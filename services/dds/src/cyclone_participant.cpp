@@ -458,10 +458,12 @@ class CycloneParticipant final
   /// GUID only. So a recreated writer whose GUID is above its ghost's goes
   /// unheard there until the lease ends (lock-step runs have no deadline
   /// to pass the instance on). Cyclone draws a participant's GUID at random
-  /// (bytes 4-11; under DDS Security bytes 0-5 are a hash of the identity's
-  /// subject and 6-11 random); a participant that may be recreated (a peer
-  /// watch) starts with one in the upper half, and its successor is the
-  /// first draw below it. One participant at a time: with two secure ones of
+  /// (bytes 0-1 are the vendor id, 2-3 the same for every participant of a
+  /// domain, 4-11 random; under DDS Security bytes 0-5 are a hash of the
+  /// identity's subject and 6-11 random); a participant that may be
+  /// recreated (a peer watch) starts with one in the upper half (its first
+  /// random byte, in the order GUIDs compare, at 0x80 or more), and its
+  /// successor is the first draw below it. One participant at a time: with two secure ones of
   /// one identity side by side, Cyclone 0.10 crashed (docs/security.md).
   static bool below(const dds_guid_t& a, const dds_guid_t& b) {
     return std::memcmp(a.v, b.v, sizeof a.v) < 0;  // as RTPS orders GUIDs
@@ -471,7 +473,7 @@ class CycloneParticipant final
     if (!options().peer_watch) return create_participant();
     for (int draw = 1;; ++draw) {
       const dds_entity_t made = create_participant();
-      if (made < 0 || draw == kFirstDraws || guid_of(made).v[kFirstRandomByte] >= 0x80) {
+      if (made < 0 || draw == kFirstDraws || guid_of(made).v[first_random_byte()] >= 0x80) {
         return made;
       }
       dds_delete(made);
@@ -489,8 +491,8 @@ class CycloneParticipant final
     }
   }
 
-  static constexpr int kFirstDraws = 8;
-  static constexpr int kFirstRandomByte = 6;  // random with and without DDS Security
+  static constexpr int kFirstDraws = 16;
+  std::size_t first_random_byte() const { return options().security.enabled() ? 6 : 4; }
   static constexpr int kSuccessorDraws = 16;
 
   /// A built-in topic reader, made on first use: Cyclone fills it with what
