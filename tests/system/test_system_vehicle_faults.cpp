@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <regex>
 #include <thread>
 
 #include "mpcg/dds/participant.hpp"
@@ -214,21 +215,40 @@ TEST(ControllerRestart, TheVehicleGoesStraightOnAndTheMissionCompletes) {
   ASSERT_EQ(*recorded, 0) << p.log("recorder");
   EXPECT_LE(observer.worst_ref, kRmax * (1 + 1e-12));
   EXPECT_EQ(p["vehicle"].stop(), 0);
-  EXPECT_NE(p.log("vehicle").find("samples on the safe command"), std::string::npos);
 
   // A kinematic vehicle's yaw rate is the command it integrated: 0 after a
-  // safe step however much the reference asked for, the surge held.
+  // safe step however much the reference asked for, the surge held. Until
+  // the crashed controller's reader is gone (its lease), the server paces
+  // each answer to it too (up to 0.4 s, process::ReaderPacing), so some of those
+  // references reach the recorder after vehicle_sim has moved on: their
+  // rows are marked no_guidance (r_ref unknown) and count as safe steps if
+  // the yaw rate after them is 0. The controller died on line 1, so rows
+  // before it (line 0, the start's rows without guidance) are not counted,
+  // and the count is vehicle_sim's own at most.
   const std::vector<Row> log = read_log(dir / "log.csv");
   ASSERT_GT(log.size(), 100u);
   std::size_t safe_steps = 0;
   for (std::size_t i = 0; i + 1 < log.size(); ++i) {
     EXPECT_LE(std::abs(number(log[i], "r_ref")), kRmax * (1 + 1e-12));
-    if (number(log[i + 1], "r") == 0.0 && std::abs(number(log[i], "r_ref")) > 1e-6) {
+    const auto note = log[i].find("note");  // read_log leaves out an empty last cell
+    const bool unguided =
+        note != log[i].end() && note->second.find("no_guidance") != std::string::npos;
+    const bool turn_asked_or_unknown = std::abs(number(log[i], "r_ref")) > 1e-6 || unguided;
+    if (std::stoi(log[i].at("line")) >= 1 && number(log[i + 1], "r") == 0.0 &&
+        turn_asked_or_unknown) {
       ++safe_steps;
       EXPECT_EQ(number(log[i + 1], "u"), number(log[i], "u")) << "row " << i;
     }
   }
+  std::smatch held;
+  const std::string vehicle_log = p.log("vehicle");
+  ASSERT_TRUE(std::regex_search(vehicle_log, held,
+                                std::regex(R"(stopped at .*, (\d+) samples on the safe command)")))
+      << vehicle_log;
+  std::printf("[ measured ] %zu safe steps in the log, vehicle_sim held %s samples\n", safe_steps,
+              held[1].str().c_str());
   EXPECT_GE(safe_steps, 5u);
+  EXPECT_LE(safe_steps, std::stoul(held[1].str())) << vehicle_log;
   EXPECT_TRUE(read_json(dir / "summary.json")["mission_complete"].get<bool>());
   p.stop_all();
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
